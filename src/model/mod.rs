@@ -1,0 +1,13 @@
+//! The drive model (MODEL.md): parameters, inputs, equations of motion, contact modes, and
+//! [`Drive`], which simulates them with every mode change located as an event.
+
+mod params;
+mod inputs;
+mod signals;
+
+pub use inputs::{InputRamp, Inputs};
+pub use params::{Mechanism, Params, ValueError};
+pub use signals::{EventKind, ModeEvent, Signal, Wheel};
+mod drive;
+
+pub use drive::{AdvanceError, Drive, Settings};

@@ -1,0 +1,1 @@
+//! Numerical methods: the Dormand–Prince 5(4) pair with dense output.
