@@ -1,6 +1,19 @@
 //! [`Drive`]: parameters, state and solver in one plain-data value.
 
-use super::{InputRamp, Inputs, ModeEvent, Params, Signal, ValueError, Wheel};
+use super::dynamics::{
+    self, C2, C3, Eval, Mode, ModeSystem, Modes, R2, R3, evaluate, ix, moment_functionals,
+    switching,
+};
+use super::inputs::InputFunction;
+use super::modes::decide;
+use super::params::check;
+use super::peaks::{Extrema, Quartic};
+use super::{
+    EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal, ValueError, Wheel,
+};
+use crate::solver::{
+    Attempt, Controller, DIM, Dense, Rhs as _, Tolerance, Vector, bracket_crossing, initial_step,
+};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -14,9 +27,31 @@ pub struct Settings {
     pub max_steps_per_advance: u64,
 }
 
+impl Settings {
+    pub fn validate(&self) -> Result<(), ValueError> {
+        check(
+            "tolerance",
+            self.rel_tol,
+            |v| (1e-13..=0.1).contains(&v),
+            "must lie in [1e-13, 0.1]",
+        )?;
+        if self.max_steps_per_advance == 0 {
+            return Err(ValueError {
+                name: "max_steps_per_advance",
+                value: 0.0,
+                rule: "must be at least 1",
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for Settings {
     fn default() -> Self {
-        Settings { rel_tol: 1e-6, max_steps_per_advance: 2_000_000 }
+        Settings {
+            rel_tol: 1e-6,
+            max_steps_per_advance: 2_000_000,
+        }
     }
 }
 
@@ -25,7 +60,11 @@ impl Default for Settings {
 #[derive(Clone, Debug, PartialEq)]
 pub enum AdvanceError {
     /// `t` is before the current time, not finite, or past the stop time.
-    BadTarget { target: f64, now: f64, reason: &'static str },
+    BadTarget {
+        target: f64,
+        now: f64,
+        reason: &'static str,
+    },
     /// The step limit of [`Settings::max_steps_per_advance`] was reached.
     StepLimit { reached: f64, steps: u64 },
     /// The step size fell below what the time's resolution allows (a stiff or singular case).
@@ -34,12 +73,18 @@ pub enum AdvanceError {
     NonFinite { reached: f64 },
     /// The inputs given for the advance are invalid.
     BadInput(ValueError),
+    /// The mode logic found no consistent assignment and kept re-firing at one instant.
+    NoConsistentMode { reached: f64 },
 }
 
 impl fmt::Display for AdvanceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            AdvanceError::BadTarget { target, now, reason } => {
+            AdvanceError::BadTarget {
+                target,
+                now,
+                reason,
+            } => {
                 write!(f, "cannot advance from t = {now} to t = {target}: {reason}")
             }
             AdvanceError::StepLimit { reached, steps } => write!(
@@ -53,18 +98,67 @@ impl fmt::Display for AdvanceError {
                 write!(f, "solution is no longer finite at t = {reached}")
             }
             AdvanceError::BadInput(e) => write!(f, "{e}"),
+            AdvanceError::NoConsistentMode { reached } => {
+                write!(f, "no consistent contact-mode assignment at t = {reached}")
+            }
         }
     }
 }
 
 impl std::error::Error for AdvanceError {}
 
+/// Two events closer than this (s) are one event: their elements are decided together.
+const SIMULTANEOUS: f64 = 1e-9;
+/// Events located to this width (s), relative to max(1, |t|).
+const EVENT_WIDTH: f64 = 1e-12;
+/// Mode decisions allowed at one instant before the advance gives up.
+const MAX_EVENTS_AT_ONE_INSTANT: u32 = 32;
+
 /// The simulated drive: parameters, inputs, continuous state, contact modes, counters and the
 /// solver's own state, all plain data. `Clone` it (or serialize it with serde) to save a state;
 /// restoring the copy and repeating an advance reproduces the result bit for bit.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+///
+/// The integrator takes its own steps, independent of the times `advance_to` is called with:
+/// the solution at such a time is served from the dense output of the step that covers it, and
+/// the integration restarts there only when the inputs change. So results do not depend on the
+/// communication step, and small steps cost little.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Drive {
-    _todo: (),
+    params: Params,
+    settings: Settings,
+    stop_time: Option<f64>,
+    tol: Tolerance,
+    /// M12 = l[0]·y, M13 = l[1]·y.
+    moments: [Vector; 2],
+    inputs: InputFunction,
+    sys: ModeSystem,
+
+    /// The current segment of the solution: the dense output of the last step, from its start
+    /// to `seg_end` (θ; below 1 when the step was cut at an event).
+    seg: Dense,
+    seg_end: f64,
+    /// Elements whose switching function fired at the end of the segment.
+    seg_event: Option<[bool; 4]>,
+    /// f(t, y) and the switching functions at the end of the segment.
+    f_end: Vector,
+    h_end: [f64; 8],
+    /// None until the first step.
+    ctrl: Option<Controller>,
+    /// M12, M13 on the segment and their interior extrema (when they may exceed the peak).
+    seg_moment: [Quartic; 2],
+    seg_extrema: [Extrema; 2],
+    /// Peaks of |M12|, |M13| up to the start of the segment.
+    peak_base: [f64; 2],
+
+    /// The present: time, state, evaluation, peaks and counters at `t`.
+    t: f64,
+    y: Vector,
+    now: Eval,
+    peaks: [f64; 2],
+    slips: [u32; 2],
+    /// Guard against a mode logic that keeps firing at one instant.
+    last_event: f64,
+    events_at_last: u32,
 }
 
 impl Drive {
@@ -77,64 +171,673 @@ impl Drive {
         t0: f64,
         stop_time: Option<f64>,
     ) -> Result<Drive, ValueError> {
-        let _ = (params, inputs, settings, t0, stop_time);
-        todo!()
+        params.validate()?;
+        inputs.validate()?;
+        settings.validate()?;
+        check("startTime", t0, |_| true, "")?;
+        if let Some(ts) = stop_time {
+            check("stopTime", ts, |_| true, "")?;
+            if ts < t0 {
+                return Err(ValueError {
+                    name: "stopTime",
+                    value: ts,
+                    rule: "must not be before startTime",
+                });
+            }
+        }
+        let tol = tolerance(&params, &inputs, settings.rel_tol);
+        let moments = moment_functionals(&params);
+        let sys = ModeSystem::new(&params, [Mode::Stuck; 4]);
+        let y = [0.0; DIM];
+        let u = InputFunction {
+            t0,
+            ramp: InputRamp::constant(inputs),
+        };
+        let now = evaluate(&params, &sys, &y, &inputs);
+        let mut drive = Drive {
+            params,
+            settings,
+            stop_time,
+            tol,
+            moments,
+            inputs: u,
+            sys,
+            seg: Dense::point(t0, &y),
+            seg_end: 0.0,
+            seg_event: None,
+            f_end: [0.0; DIM],
+            h_end: [0.0; 8],
+            ctrl: None,
+            seg_moment: [Quartic::from_dense([0.0; 5]); 2],
+            seg_extrema: [Extrema::NONE; 2],
+            peak_base: [0.0; 2],
+            t: t0,
+            y,
+            now,
+            peaks: [0.0; 2],
+            slips: [0; 2],
+            last_event: f64::NAN,
+            events_at_last: 0,
+        };
+        // The start need not be consistent with "all stuck" (a lifted wheel, say).
+        drive.settle(&mut |_| {}).map_err(|_| ValueError {
+            name: "startTime",
+            value: t0,
+            rule: "no consistent contact mode at the start",
+        })?;
+        Ok(drive)
     }
 
     /// Advances to `t` with the inputs `ramp` (value at the current time, constant slope).
     /// Every mode change on the way is passed to `on_event` at the time it happens.
+    /// On an error the drive stays valid at [`Drive::time`], the furthest time it reached.
     pub fn advance_to(
         &mut self,
         t: f64,
         ramp: &InputRamp,
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
-        let _ = (t, ramp, on_event);
-        todo!()
+        if !t.is_finite() || t < self.t {
+            let reason = if t.is_nan() {
+                "the target is not a number"
+            } else {
+                "the target is before the current time"
+            };
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason,
+            });
+        }
+        if self.stop_time.is_some_and(|ts| t > ts) {
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason: "the target is past the stop time",
+            });
+        }
+        ramp.validate().map_err(AdvanceError::BadInput)?;
+        if !self.inputs.continues(self.t, ramp) {
+            self.inputs = InputFunction {
+                t0: self.t,
+                ramp: *ramp,
+            };
+            self.settle(on_event)?;
+        }
+        let mut steps = 0u64;
+        loop {
+            let t_end = self.seg_t_end();
+            if t < t_end || (t == t_end && self.seg_event.is_none()) {
+                self.serve(t);
+                return Ok(());
+            }
+            self.close_segment();
+            if let Some(fired) = self.seg_event.take() {
+                self.serve(t_end);
+                self.on_event_at_now(fired, on_event)?;
+                if t == self.t {
+                    return Ok(());
+                }
+            }
+            if let Err(e) = self.step(&mut steps) {
+                let t_reached = self.seg_t_end();
+                self.serve(t_reached);
+                return Err(e);
+            }
+        }
     }
 
     /// Current time.
     pub fn time(&self) -> f64 {
-        todo!()
+        self.t
     }
     pub fn params(&self) -> &Params {
-        todo!()
+        &self.params
     }
     pub fn settings(&self) -> &Settings {
-        todo!()
+        &self.settings
+    }
+    pub fn stop_time(&self) -> Option<f64> {
+        self.stop_time
     }
     /// The inputs in effect now.
     pub fn inputs(&self) -> Inputs {
-        todo!()
+        self.inputs.at(self.t)
     }
+
     /// A real output or local at the current time.
     pub fn real(&self, s: Signal) -> f64 {
-        let _ = s;
-        todo!()
+        let (p, y, ev) = (&self.params, &self.y, &self.now);
+        match s {
+            Signal::M12 => ev.m12,
+            Signal::M13 => ev.m13,
+            Signal::V20 => ev.g[C2],
+            Signal::V30 => ev.g[C3],
+            Signal::W1 => y[ix::W1],
+            Signal::W2 => y[ix::W2],
+            Signal::W3 => y[ix::W3],
+            Signal::V => y[ix::V],
+            Signal::X => y[ix::X],
+            Signal::F2 => ev.force(C2),
+            Signal::F3 => ev.force(C3),
+            Signal::MMotor => ev.m_motor,
+            Signal::M12Peak => self.peaks[0],
+            Signal::M13Peak => self.peaks[1],
+            Signal::WSlip2 => y[ix::W_SLIP2],
+            Signal::WSlip3 => y[ix::W_SLIP3],
+            Signal::EMotor => y[ix::E_MOTOR],
+            Signal::Phi1 => y[ix::PHI1],
+            Signal::Phi2 => y[ix::PHI1] + y[ix::DELTA] - y[ix::E2],
+            Signal::Phi3 => y[ix::PHI1] - y[ix::DELTA] - y[ix::E3],
+            Signal::Delta => y[ix::DELTA],
+            Signal::EKinetic => {
+                0.5 * (p.j1 * y[ix::W1].powi(2)
+                    + p.j2 * y[ix::W2].powi(2)
+                    + p.j3 * y[ix::W3].powi(2)
+                    + p.m * y[ix::V].powi(2))
+            }
+            Signal::EElastic => 0.5 * (p.c12 * y[ix::E2].powi(2) + p.c13 * y[ix::E3].powi(2)),
+            Signal::EDamping => y[ix::E_DAMP],
+            Signal::ERolling => y[ix::E_ROLL],
+        }
     }
-    /// The first time derivative of `s` at the current time, where it is defined (not for the
-    /// peaks, and not at an instant where the signal jumps).
+
+    /// The first time derivative of `s` at the current time, where it is defined: not for the
+    /// peaks, and not for the rail forces while the vehicle is at rest on both wheels (where
+    /// they are statically indeterminate). At an event instant it is the derivative after it.
     pub fn derivative(&self, s: Signal) -> Option<f64> {
-        let _ = s;
-        todo!()
+        let (p, y, ev) = (&self.params, &self.y, &self.now);
+        let a = ev.a;
+        let slope = self.inputs.ramp.slope;
+        // Second derivatives of the twists: de_i' = w1' ± delta'' - w_i'.
+        let dddelta = match p.mechanism {
+            Mechanism::RigidAxle => 0.0,
+            Mechanism::Differential => {
+                let bsum = p.b12 + p.b13;
+                if bsum > 0.0 {
+                    (p.c13 * ev.de3 - p.c12 * ev.de2 + p.b13 * (a[0] - a[2])
+                        - p.b12 * (a[0] - a[1]))
+                        / bsum
+                } else {
+                    (p.c13 * (a[0] - a[2]) - p.c12 * (a[0] - a[1])) / (p.c12 + p.c13)
+                }
+            }
+        };
+        let dm12 = p.c12 * ev.de2 + p.b12 * (a[0] + dddelta - a[1]);
+        let dm13 = p.c13 * ev.de3 + p.b13 * (a[0] - dddelta - a[2]);
+        let dm_motor = -p.motor_b * a[0] + slope.tau_ext;
+        let mut dy = [0.0; DIM];
+        self.rhs().eval(self.t, y, &mut dy);
+        let force_rate = |e: usize| -> Option<f64> {
+            let u = self.inputs.at(self.t);
+            // d(f0 P)/dt of contact e's static limit.
+            let dlimit = |e: usize| match e {
+                C2 => slope.f0_2 * u.p2 + u.f0_2 * slope.p2,
+                C3 => slope.f0_3 * u.p3 + u.f0_3 * slope.p3,
+                R2 => p.k * slope.p2,
+                _ => p.k * slope.p3,
+            };
+            let kin_rate = |e: usize| {
+                if e < 2 {
+                    p.fk_ratio * dlimit(e)
+                } else {
+                    dlimit(e)
+                }
+            };
+            match self.sys.modes[e] {
+                Mode::Stuck if self.sys.rest => None,
+                Mode::Stuck => {
+                    let mut dq = [dm_motor - dm12 - dm13, dm12, dm13, 0.0];
+                    for k in 0..4 {
+                        let d = self.sys.modes[k].dir();
+                        if d != 0.0 {
+                            let dl = -kin_rate(k) * d;
+                            match k {
+                                C2 => {
+                                    dq[1] -= p.r2 * dl;
+                                    dq[3] += dl;
+                                }
+                                C3 => {
+                                    dq[2] -= p.r3 * dl;
+                                    dq[3] += dl;
+                                }
+                                R2 => dq[1] += dl,
+                                _ => dq[2] += dl,
+                            }
+                        }
+                    }
+                    Some(self.sys.reaction(e, &dq))
+                }
+                m => Some(-kin_rate(e) * m.dir()),
+            }
+        };
+        Some(match s {
+            Signal::M12 => dm12,
+            Signal::M13 => dm13,
+            Signal::V20 => a[3] - p.r2 * a[1],
+            Signal::V30 => a[3] - p.r3 * a[2],
+            Signal::W1 => a[0],
+            Signal::W2 => a[1],
+            Signal::W3 => a[2],
+            Signal::V => a[3],
+            Signal::X => y[ix::V],
+            Signal::F2 => return force_rate(C2),
+            Signal::F3 => return force_rate(C3),
+            Signal::MMotor => dm_motor,
+            Signal::M12Peak | Signal::M13Peak => return None,
+            Signal::WSlip2 => dy[ix::W_SLIP2],
+            Signal::WSlip3 => dy[ix::W_SLIP3],
+            Signal::EMotor => dy[ix::E_MOTOR],
+            Signal::Phi1 => y[ix::W1],
+            Signal::Phi2 => y[ix::W2],
+            Signal::Phi3 => y[ix::W3],
+            Signal::Delta => ev.ddelta,
+            Signal::EKinetic => {
+                p.j1 * y[ix::W1] * a[0]
+                    + p.j2 * y[ix::W2] * a[1]
+                    + p.j3 * y[ix::W3] * a[2]
+                    + p.m * y[ix::V] * a[3]
+            }
+            Signal::EElastic => p.c12 * y[ix::E2] * ev.de2 + p.c13 * y[ix::E3] * ev.de3,
+            Signal::EDamping => dy[ix::E_DAMP],
+            Signal::ERolling => dy[ix::E_ROLL],
+        })
     }
+
     /// Contact mode of a wheel: 0 stick, +1 skid (v_i0 > 0), -1 spin (v_i0 < 0).
     pub fn mode(&self, w: Wheel) -> i32 {
-        let _ = w;
-        todo!()
+        self.sys.modes[contact(w)].code() as i32
     }
+
+    /// Rotation mode of a wheel: 0 held by rolling resistance, +1 / -1 turning forward /
+    /// backward.
+    pub fn rotation(&self, w: Wheel) -> i32 {
+        self.sys.modes[contact(w) + 2].code() as i32
+    }
+
     /// Number of stick -> slip transitions of a wheel so far.
     pub fn slips(&self, w: Wheel) -> u32 {
-        let _ = w;
-        todo!()
+        self.slips[contact(w)]
     }
-    /// True while the vehicle is held at rest (v = 0 kept by the constraints).
+
+    /// True while the vehicle is held at rest: some wheel sticks to its rail and is held by
+    /// rolling resistance, so v = 0 is kept by the constraints.
     pub fn at_rest(&self) -> bool {
-        todo!()
+        let m = &self.sys.modes;
+        (m[C2] == Mode::Stuck && m[R2] == Mode::Stuck)
+            || (m[C3] == Mode::Stuck && m[R3] == Mode::Stuck)
     }
-    /// Checks a deserialized drive before it is used: parameters valid, every number finite,
-    /// modes consistent with the state. A foreign or tampered state is refused here.
+
+    /// Checks a deserialized drive before it is used: parameters, settings and inputs valid,
+    /// every number finite, and everything derived from the parameters (tolerances, mode
+    /// matrices, the present evaluation) equal to what they give. A foreign or tampered
+    /// state is refused here.
     pub fn validate(&self) -> Result<(), ValueError> {
-        todo!()
+        self.params.validate()?;
+        self.settings.validate()?;
+        self.inputs.ramp.validate()?;
+        let bad = |name: &'static str, value: f64| ValueError {
+            name,
+            value,
+            rule: "inconsistent saved state",
+        };
+        let numbers = [
+            self.t,
+            self.inputs.t0,
+            self.seg.t0,
+            self.seg.h,
+            self.seg_end,
+        ]
+        .into_iter()
+        .chain(self.y)
+        .chain(self.f_end)
+        .chain(self.seg.r.iter().flatten().copied())
+        .chain(self.peaks)
+        .chain(self.peak_base);
+        for v in numbers {
+            if !v.is_finite() {
+                return Err(bad("state", v));
+            }
+        }
+        if let Some(ts) = self.stop_time {
+            if !ts.is_finite() || self.t > ts {
+                return Err(bad("stopTime", ts));
+            }
+        }
+        if !(0.0..=1.0).contains(&self.seg_end)
+            || self.seg.h < 0.0
+            || self.t < self.seg.t0
+            || self.t > self.seg_t_end()
+        {
+            return Err(bad("time", self.t));
+        }
+        // The absolute tolerances depend on the start inputs; they must be positive exactly
+        // where the mechanism's controlled components are.
+        let expected = tolerance(&self.params, &Inputs::default(), self.settings.rel_tol);
+        let atol_ok = (0..DIM).all(|i| {
+            let a = self.tol.atol[i];
+            a.is_finite()
+                && if expected.controlled[i] {
+                    a > 0.0
+                } else {
+                    a == 0.0
+                }
+        });
+        if self.tol.rtol != self.settings.rel_tol
+            || self.tol.controlled != expected.controlled
+            || !atol_ok
+        {
+            return Err(bad("tolerance", self.tol.rtol));
+        }
+        if self.moments != moment_functionals(&self.params) {
+            return Err(bad("moments", f64::NAN));
+        }
+        if self.sys != ModeSystem::new(&self.params, self.sys.modes) {
+            return Err(bad("mode", f64::NAN));
+        }
+        if self.now != evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t)) {
+            return Err(bad("state", self.t));
+        }
+        Ok(())
+    }
+
+    // ---- integration ----
+
+    fn rhs(&self) -> dynamics::Rhs<'_> {
+        dynamics::Rhs {
+            p: &self.params,
+            sys: &self.sys,
+            inputs: &self.inputs,
+        }
+    }
+
+    fn seg_t_end(&self) -> f64 {
+        if self.seg_end == 1.0 {
+            self.seg.t1()
+        } else {
+            self.seg.t0 + self.seg_end * self.seg.h
+        }
+    }
+
+    /// State at θ of the segment; its end is the step's own end state (not re-interpolated).
+    fn state_at(&self, theta: f64) -> Vector {
+        if theta == 1.0 {
+            return self.seg.end();
+        }
+        let mut y = [0.0; DIM];
+        self.seg.eval(theta, &mut y);
+        y
+    }
+
+    /// Makes time `t` (inside the segment) the present.
+    fn serve(&mut self, t: f64) {
+        let theta = if t >= self.seg_t_end() {
+            self.seg_end
+        } else {
+            self.seg.theta(t)
+        };
+        self.y = self.state_at(theta);
+        self.t = t;
+        self.now = evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(t));
+        for k in 0..2 {
+            let m = if k == 0 { self.now.m12 } else { self.now.m13 };
+            self.peaks[k] = self.peak_base[k]
+                .max(m.abs())
+                .max(self.seg_extrema[k].max_until(theta));
+        }
+    }
+
+    /// Folds the segment's peaks into the base before moving past it.
+    fn close_segment(&mut self) {
+        for k in 0..2 {
+            let end = self.seg_moment[k].at(self.seg_end).abs();
+            self.peak_base[k] = self.peak_base[k]
+                .max(end)
+                .max(self.seg_extrema[k].max_until(self.seg_end));
+            self.seg_extrema[k] = Extrema::NONE;
+        }
+    }
+
+    /// Restarts the integration at the present: re-decides the modes if a switching function
+    /// is negative (an input jumped, or the start), then takes f and the switching functions
+    /// there.
+    fn settle(&mut self, on_event: &mut dyn FnMut(&ModeEvent)) -> Result<(), AdvanceError> {
+        let h = switching(&self.sys, &self.now);
+        let fired: [bool; 4] = std::array::from_fn(|e| h[2 * e] < 0.0 || h[2 * e + 1] < 0.0);
+        if fired.iter().any(|&f| f) {
+            self.on_event_at_now(fired, on_event)
+        } else {
+            self.restart_here();
+            Ok(())
+        }
+    }
+
+    /// Decides the modes after the elements `fired` at the present, reports and counts the
+    /// changes, and restarts the integration.
+    fn on_event_at_now(
+        &mut self,
+        fired: [bool; 4],
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<(), AdvanceError> {
+        if self.t == self.last_event {
+            self.events_at_last += 1;
+            if self.events_at_last > MAX_EVENTS_AT_ONE_INSTANT {
+                return Err(AdvanceError::NoConsistentMode { reached: self.t });
+            }
+        } else {
+            self.last_event = self.t;
+            self.events_at_last = 0;
+        }
+        let u = self.inputs.at(self.t);
+        let old: Modes = self.sys.modes;
+        let decision = decide(&self.params, &u, &mut self.y, &old, &self.now, fired);
+        for e in 0..4 {
+            let new = decision.sys.modes[e];
+            if new == old[e] {
+                continue;
+            }
+            if e < 2 && old[e] == Mode::Stuck {
+                self.slips[e] += 1;
+            }
+            // Report the force just before the change and the static limit.
+            let (kind, force) = if e < 2 {
+                (EventKind::Contact, self.now.lam[e])
+            } else {
+                (EventKind::Rotation, -self.now.lam[e])
+            };
+            on_event(&ModeEvent {
+                time: self.t,
+                kind,
+                wheel: if e % 2 == 0 {
+                    Wheel::Left
+                } else {
+                    Wheel::Right
+                },
+                old: old[e].code(),
+                new: new.code(),
+                force,
+                limit: self.now.limits.stat[e],
+            });
+        }
+        self.sys = decision.sys;
+        self.now = decision.eval;
+        for k in 0..2 {
+            let m = if k == 0 { self.now.m12 } else { self.now.m13 };
+            self.peaks[k] = self.peaks[k].max(m.abs());
+        }
+        self.restart_here();
+        Ok(())
+    }
+
+    /// A new segment of zero length at the present.
+    fn restart_here(&mut self) {
+        self.seg = Dense::point(self.t, &self.y);
+        self.seg_end = 1.0;
+        self.seg_event = None;
+        self.seg_moment = [
+            Quartic::from_dense([self.now.m12, 0.0, 0.0, 0.0, 0.0]),
+            Quartic::from_dense([self.now.m13, 0.0, 0.0, 0.0, 0.0]),
+        ];
+        self.seg_extrema = [Extrema::NONE; 2];
+        self.peak_base = self.peaks;
+        let mut f = [0.0; DIM];
+        self.rhs().eval(self.t, &self.y, &mut f);
+        self.f_end = f;
+        self.h_end = switching(&self.sys, &self.now);
+    }
+
+    /// Takes one accepted step from the end of the segment, cut at the first event in it.
+    fn step(&mut self, steps: &mut u64) -> Result<(), AdvanceError> {
+        let t0 = self.seg_t_end();
+        let y0 = self.state_at(self.seg_end);
+        let h_max = self.stop_time.map_or(f64::INFINITY, |ts| ts - t0);
+        let tiny = 1e-14 * t0.abs().max(1.0);
+        let mut ctrl = match self.ctrl.take() {
+            Some(c) => c,
+            None => Controller::new(initial_step(
+                &self.rhs(),
+                &self.tol,
+                t0,
+                &y0,
+                &self.f_end,
+                h_max,
+            )),
+        };
+        let result = loop {
+            if *steps >= self.settings.max_steps_per_advance {
+                break Err(AdvanceError::StepLimit {
+                    reached: t0,
+                    steps: *steps,
+                });
+            }
+            *steps += 1;
+            if ctrl.h.min(h_max) < tiny {
+                break Err(AdvanceError::StepSizeUnderflow {
+                    reached: t0,
+                    step: ctrl.h,
+                });
+            }
+            match ctrl.attempt(&self.rhs(), &self.tol, t0, &y0, &self.f_end, h_max) {
+                Attempt::Rejected => continue,
+                Attempt::Accepted { dense, f1 } => break Ok((dense, f1)),
+            }
+        };
+        self.ctrl = Some(ctrl);
+        let (dense, f1) = result?;
+        let y1 = dense.end();
+        if y1.iter().chain(&f1).any(|v| !v.is_finite()) {
+            return Err(AdvanceError::NonFinite { reached: t0 });
+        }
+        let t1 = dense.t1();
+        let ev1 = evaluate(&self.params, &self.sys, &y1, &self.inputs.at(t1));
+        let h1 = switching(&self.sys, &ev1);
+        self.seg = dense;
+        self.seg_end = 1.0;
+        self.seg_event = None;
+        self.f_end = f1;
+        if let Some((theta, fired)) = self.locate_event(&h1) {
+            self.seg_end = theta;
+            self.seg_event = Some(fired);
+            // f and the switching functions at the cut are recomputed after the event.
+        } else {
+            self.h_end = h1;
+        }
+        for k in 0..2 {
+            self.seg_moment[k] = Quartic::from_dense(self.seg.functional(&self.moments[k]));
+            self.seg_extrema[k] = if self.seg_moment[k].bound() > self.peak_base[k] {
+                self.seg_moment[k].extrema()
+            } else {
+                Extrema::NONE
+            };
+        }
+        Ok(())
+    }
+
+    /// The first zero crossing of a switching function on the new segment: its θ (just past
+    /// the crossing) and the elements that fire there (all whose crossings lie within
+    /// [`SIMULTANEOUS`] of the first).
+    fn locate_event(&self, h1: &[f64; 8]) -> Option<(f64, [bool; 4])> {
+        let h0 = self.h_end;
+        let seg_len = self.seg.h;
+        let tol = EVENT_WIDTH * self.seg.t0.abs().max(1.0) / seg_len;
+        let mut hi_theta = [f64::INFINITY; 8];
+        let mut first = f64::INFINITY;
+        for j in 0..8 {
+            if h1[j] < 0.0 {
+                let f = |theta: f64| {
+                    let y = self.state_at(theta);
+                    let t = self.seg.t0 + theta * seg_len;
+                    let ev = evaluate(&self.params, &self.sys, &y, &self.inputs.at(t));
+                    switching(&self.sys, &ev)[j]
+                };
+                let (_, hi) = bracket_crossing(f, 0.0, h0[j].max(0.0), 1.0, h1[j], tol);
+                hi_theta[j] = hi;
+                first = first.min(hi);
+            }
+        }
+        if first.is_infinite() {
+            return None;
+        }
+        let window = SIMULTANEOUS / seg_len;
+        let mut fired = [false; 4];
+        let mut theta = first;
+        for j in 0..8 {
+            if hi_theta[j] <= first + window {
+                fired[j / 2] = true;
+                theta = theta.max(hi_theta[j]);
+            }
+        }
+        Some((theta, fired))
+    }
+}
+
+fn contact(w: Wheel) -> usize {
+    match w {
+        Wheel::Left => C2,
+        Wheel::Right => C3,
+    }
+}
+
+/// Error weights: the twists, delta and the speeds are controlled, with absolute tolerances
+/// rtol times a scale from the parameters; the angles, position and energy integrals are
+/// quadratures of controlled quantities and left out.
+/// Scales: a moment Ms (the largest of motor torque, friction and rolling moments), twist
+/// Ms/c, speed Ms/(b + b12 + b13) (or Ms/J1 in one second without damping), v = speed * r.
+fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance {
+    let ms = [
+        p.motor_a.abs(),
+        u.tau_ext.abs(),
+        u.f0_2 * u.p2 * p.r2,
+        u.f0_3 * u.p3 * p.r3,
+        p.k * (u.p2 + u.p3),
+        1.0,
+    ]
+    .into_iter()
+    .fold(0.0, f64::max);
+    let damping = p.motor_b + p.b12 + p.b13;
+    let ws = if damping > 0.0 {
+        ms / damping
+    } else {
+        ms / p.j1
+    };
+    let mut atol = [0.0; DIM];
+    let mut controlled = [false; DIM];
+    let mut set = |i: usize, scale: f64| {
+        atol[i] = rtol * scale;
+        controlled[i] = true;
+    };
+    set(ix::E2, ms / p.c12);
+    set(ix::E3, ms / p.c13);
+    set(ix::W1, ws);
+    set(ix::W2, ws);
+    set(ix::W3, ws);
+    set(ix::V, ws * p.r2.max(p.r3));
+    if p.mechanism == Mechanism::Differential {
+        set(ix::DELTA, ms / (p.c12 + p.c13));
+    }
+    Tolerance {
+        rtol,
+        atol,
+        controlled,
     }
 }

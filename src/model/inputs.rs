@@ -19,12 +19,24 @@ pub struct Inputs {
 impl Default for Inputs {
     /// The start values of the paper case.
     fn default() -> Self {
-        Inputs { tau_ext: 0.0, f0_2: 0.25, f0_3: 0.25, p2: 412_000.0, p3: 412_000.0 }
+        Inputs {
+            tau_ext: 0.0,
+            f0_2: 0.25,
+            f0_3: 0.25,
+            p2: 412_000.0,
+            p3: 412_000.0,
+        }
     }
 }
 
 impl Inputs {
-    pub const ZERO: Inputs = Inputs { tau_ext: 0.0, f0_2: 0.0, f0_3: 0.0, p2: 0.0, p3: 0.0 };
+    pub const ZERO: Inputs = Inputs {
+        tau_ext: 0.0,
+        f0_2: 0.0,
+        f0_3: 0.0,
+        p2: 0.0,
+        p3: 0.0,
+    };
 
     /// Input values must be finite; friction coefficients and loads must not be negative.
     pub fn validate(&self) -> Result<(), ValueError> {
@@ -71,7 +83,10 @@ pub struct InputRamp {
 
 impl InputRamp {
     pub fn constant(value: Inputs) -> InputRamp {
-        InputRamp { value, slope: Inputs::ZERO }
+        InputRamp {
+            value,
+            slope: Inputs::ZERO,
+        }
     }
 
     pub fn validate(&self) -> Result<(), ValueError> {

@@ -1,8 +1,8 @@
 //! The drive model (MODEL.md): parameters, inputs, equations of motion, contact modes, and
 //! [`Drive`], which simulates them with every mode change located as an event.
 
-mod params;
 mod inputs;
+mod params;
 mod signals;
 
 pub use inputs::{InputRamp, Inputs};
@@ -11,3 +11,6 @@ pub use signals::{EventKind, ModeEvent, Signal, Wheel};
 mod drive;
 
 pub use drive::{AdvanceError, Drive, Settings};
+mod dynamics;
+mod modes;
+mod peaks;

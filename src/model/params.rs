@@ -84,7 +84,11 @@ pub struct ValueError {
 
 impl fmt::Display for ValueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is invalid: {}", self.name, self.value, self.rule)
+        write!(
+            f,
+            "{} = {} is invalid: {}",
+            self.name, self.value, self.rule
+        )
     }
 }
 
@@ -98,7 +102,11 @@ pub(crate) fn check(
     rule: &'static str,
 ) -> Result<(), ValueError> {
     if !value.is_finite() {
-        return Err(ValueError { name, value, rule: "must be a finite number" });
+        return Err(ValueError {
+            name,
+            value,
+            rule: "must be a finite number",
+        });
     }
     if ok(value) {
         Ok(())
@@ -137,7 +145,12 @@ impl Params {
         check("r2", self.r2, positive, POS)?;
         check("r3", self.r3, positive, POS)?;
         check("k", self.k, non_negative, NONNEG)?;
-        check("fk_ratio", self.fk_ratio, unit_interval, "must lie in (0, 1]")?;
+        check(
+            "fk_ratio",
+            self.fk_ratio,
+            unit_interval,
+            "must lie in (0, 1]",
+        )?;
         check("m", self.m, positive, POS)?;
         Ok(())
     }

@@ -1,0 +1,427 @@
+//! Equations of motion (MODEL.md §3) with the four Coulomb elements of the drive (§4).
+//!
+//! The drive has four generalized velocities u = (w1, w2, w3, v) with the diagonal mass
+//! matrix diag(J1, J2, J3, m), and four dry-friction elements, each a linear velocity
+//! g_e = G_e·u with a force λ_e acting along G_eᵀ:
+//!
+//! | element | g_e | λ_e | static limit S_e | kinetic limit K_e |
+//! |---|---|---|---|---|
+//! | contact 2 / 3 | v_i0 = v - r_i w_i | F_i (rail force on the vehicle) | f0_i P_i | fk_ratio f0_i P_i |
+//! | rotation 2 / 3 | w_i | -R_i (rolling resistance moment) | k P_i | k P_i |
+//!
+//! A stuck element keeps g_e = 0 with |λ_e| <= S_e; a sliding one has λ_e = -K_e·d_e with
+//! d_e = sign(g_e). For a given set of stuck elements the accelerations solve
+//! M a = Q + Gᵀλ, G a = 0 (the stuck rows), a linear map of the applied forces Q that
+//! [`ModeSystem`] precomputes once per mode change. The one rank-deficient set, all four
+//! stuck (the vehicle at rest on both wheels), is statically indeterminate — the redundant
+//! constraint itself — and gets the resolution documented on [`rest_forces`].
+
+use super::inputs::Inputs;
+use super::params::{Mechanism, Params};
+use crate::solver::Vector;
+use nalgebra::{Matrix4, Vector4};
+use serde::{Deserialize, Serialize};
+
+/// Indices into the state vector.
+pub(crate) mod ix {
+    /// Rotor angle, rad.
+    pub const PHI1: usize = 0;
+    pub const W1: usize = 1;
+    /// Twist of branch 2: psi2 - phi2 (psi2 = phi1 + delta), rad.
+    pub const E2: usize = 2;
+    pub const W2: usize = 3;
+    /// Twist of branch 3: psi3 - phi3 (psi3 = phi1 - delta), rad.
+    pub const E3: usize = 4;
+    pub const W3: usize = 5;
+    pub const DELTA: usize = 6;
+    pub const X: usize = 7;
+    pub const V: usize = 8;
+    /// Work of the motor, J.
+    pub const E_MOTOR: usize = 9;
+    /// Friction work at contacts 2 and 3, J.
+    pub const W_SLIP2: usize = 10;
+    pub const W_SLIP3: usize = 11;
+    /// Energy dissipated in the branch dampers, J.
+    pub const E_DAMP: usize = 12;
+    /// Energy dissipated by rolling resistance, J.
+    pub const E_ROLL: usize = 13;
+}
+
+/// Element indices: contacts 2, 3 and wheel rotations 2, 3.
+pub(crate) const C2: usize = 0;
+pub(crate) const C3: usize = 1;
+pub(crate) const R2: usize = 2;
+pub(crate) const R3: usize = 3;
+
+/// State of one friction element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) enum Mode {
+    Stuck,
+    /// Sliding with g_e > 0.
+    Pos,
+    /// Sliding with g_e < 0.
+    Neg,
+}
+
+impl Mode {
+    pub fn dir(self) -> f64 {
+        match self {
+            Mode::Stuck => 0.0,
+            Mode::Pos => 1.0,
+            Mode::Neg => -1.0,
+        }
+    }
+
+    pub fn sliding(dir: f64) -> Mode {
+        if dir > 0.0 { Mode::Pos } else { Mode::Neg }
+    }
+
+    /// The FMU's integer code: 0 stick, +1 / -1 sliding forward / backward.
+    pub fn code(self) -> i8 {
+        self.dir() as i8
+    }
+}
+
+pub(crate) type Modes = [Mode; 4];
+
+/// Constraint rows G_e over u = (w1, w2, w3, v).
+fn rows(p: &Params) -> [[f64; 4]; 4] {
+    [
+        [0.0, -p.r2, 0.0, 1.0],
+        [0.0, 0.0, -p.r3, 1.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ]
+}
+
+/// Static and kinetic limits of the four elements under the inputs `u`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Limits {
+    pub stat: [f64; 4],
+    pub kin: [f64; 4],
+}
+
+impl Limits {
+    pub fn new(p: &Params, u: &Inputs) -> Limits {
+        let s2 = u.f0_2 * u.p2;
+        let s3 = u.f0_3 * u.p3;
+        let r2 = p.k * u.p2;
+        let r3 = p.k * u.p3;
+        Limits {
+            stat: [s2, s3, r2, r3],
+            kin: [p.fk_ratio * s2, p.fk_ratio * s3, r2, r3],
+        }
+    }
+}
+
+/// The linear maps a = acc·Q and λ = lam·Q for one set of stuck elements.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct ModeSystem {
+    pub modes: Modes,
+    /// All four elements stuck: the vehicle at rest on both wheels (see [`rest_forces`]).
+    pub rest: bool,
+    acc: [[f64; 4]; 4],
+    lam: [[f64; 4]; 4],
+}
+
+impl ModeSystem {
+    pub fn new(p: &Params, modes: Modes) -> ModeSystem {
+        let stuck = modes.map(|m| m == Mode::Stuck);
+        let minv = Vector4::new(1.0 / p.j1, 1.0 / p.j2, 1.0 / p.j3, 1.0 / p.m);
+        let rest = stuck.iter().all(|&s| s);
+        let mut acc = [[0.0; 4]; 4];
+        let mut lam = [[0.0; 4]; 4];
+        if rest {
+            acc[0][0] = minv[0];
+        } else {
+            // G with zero rows for sliding elements; W = G M⁻¹ Gᵀ padded with 1 on their
+            // diagonal so that it stays invertible. λ = -W⁻¹ G M⁻¹ Q, a = M⁻¹ (Q + Gᵀ λ).
+            let all = rows(p);
+            let mut g = Matrix4::zeros();
+            for e in 0..4 {
+                if stuck[e] {
+                    for j in 0..4 {
+                        g[(e, j)] = all[e][j];
+                    }
+                }
+            }
+            let gm = g * Matrix4::from_diagonal(&minv);
+            let mut w = gm * g.transpose();
+            for e in 0..4 {
+                if !stuck[e] {
+                    w[(e, e)] = 1.0;
+                }
+            }
+            let winv = w
+                .try_inverse()
+                .expect("stuck constraint rows are independent");
+            let l = -(winv * gm);
+            let a = Matrix4::from_diagonal(&minv) * (Matrix4::identity() + g.transpose() * l);
+            for i in 0..4 {
+                for j in 0..4 {
+                    acc[i][j] = a[(i, j)];
+                    lam[i][j] = l[(i, j)];
+                }
+            }
+        }
+        ModeSystem {
+            modes,
+            rest,
+            acc,
+            lam,
+        }
+    }
+}
+
+impl ModeSystem {
+    /// The reaction λ_e of stuck element `e` for applied forces `q` (linear in q; also maps
+    /// force rates to reaction rates). Not for the rest set.
+    pub fn reaction(&self, e: usize, q: &[f64; 4]) -> f64 {
+        (0..4).map(|j| self.lam[e][j] * q[j]).sum()
+    }
+}
+
+/// Everything the equations give at one instant: moments, forces, accelerations, element
+/// velocities and limits.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Eval {
+    pub m12: f64,
+    pub m13: f64,
+    /// delta' (zero for the rigid axle).
+    pub ddelta: f64,
+    /// Twist rates psi2' - w2 and psi3' - w3.
+    pub de2: f64,
+    pub de3: f64,
+    pub m_motor: f64,
+    /// Applied generalized forces (without the stuck elements' reactions).
+    pub q: [f64; 4],
+    /// Accelerations (w1', w2', w3', v').
+    pub a: [f64; 4],
+    /// Element forces λ_e (stuck: the reaction; sliding: -K_e d_e).
+    pub lam: [f64; 4],
+    /// Element velocities g_e.
+    pub g: [f64; 4],
+    pub limits: Limits,
+}
+
+impl Eval {
+    /// Rail force F_i on the vehicle (i = element C2 or C3).
+    pub fn force(&self, e: usize) -> f64 {
+        self.lam[e]
+    }
+
+    /// Element acceleration g_e' = G_e·a.
+    pub fn g_dot(&self, p: &Params, e: usize) -> f64 {
+        let r = rows(p)[e];
+        (0..4).map(|j| r[j] * self.a[j]).sum()
+    }
+
+    /// Power into or out of each energy store, in state-derivative order (see [`ix`]).
+    fn rates(&self, y: &Vector, p: &Params, sys: &ModeSystem, dy: &mut Vector) {
+        dy[ix::PHI1] = y[ix::W1];
+        dy[ix::W1] = self.a[0];
+        dy[ix::E2] = self.de2;
+        dy[ix::W2] = self.a[1];
+        dy[ix::E3] = self.de3;
+        dy[ix::W3] = self.a[2];
+        dy[ix::DELTA] = self.ddelta;
+        dy[ix::X] = y[ix::V];
+        dy[ix::V] = self.a[3];
+        dy[ix::E_MOTOR] = self.m_motor * y[ix::W1];
+        // Dissipation -λ_e g_e = K_e d_e g_e of each sliding element (zero when stuck).
+        let diss = |e: usize| {
+            let d = sys.modes[e].dir();
+            self.limits.kin[e] * d * self.g[e]
+        };
+        dy[ix::W_SLIP2] = diss(C2);
+        dy[ix::W_SLIP3] = diss(C3);
+        dy[ix::E_DAMP] = p.b12 * self.de2 * self.de2 + p.b13 * self.de3 * self.de3;
+        dy[ix::E_ROLL] = diss(R2) + diss(R3);
+    }
+}
+
+/// delta' of the massless differential from M12 = M13 (MODEL.md §3):
+/// (b12 + b13) delta' = c13 e3 - c12 e2 + b13 (w1 - w3) - b12 (w1 - w2);
+/// without damping the elastic balance c12 e2 = c13 e3 is kept:
+/// (c12 + c13) delta' = c13 (w1 - w3) - c12 (w1 - w2).
+fn delta_rate(p: &Params, y: &Vector) -> f64 {
+    let (w1, w2, w3) = (y[ix::W1], y[ix::W2], y[ix::W3]);
+    let bsum = p.b12 + p.b13;
+    if bsum > 0.0 {
+        (p.c13 * y[ix::E3] - p.c12 * y[ix::E2] + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bsum
+    } else {
+        (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
+    }
+}
+
+/// Evaluates the equations at state `y` under inputs `u` in the mode set `sys`.
+pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> Eval {
+    let (w1, w2, w3, v) = (y[ix::W1], y[ix::W2], y[ix::W3], y[ix::V]);
+    let ddelta = match p.mechanism {
+        Mechanism::RigidAxle => 0.0,
+        Mechanism::Differential => delta_rate(p, y),
+    };
+    let de2 = w1 + ddelta - w2;
+    let de3 = w1 - ddelta - w3;
+    let m12 = p.c12 * y[ix::E2] + p.b12 * de2;
+    let m13 = p.c13 * y[ix::E3] + p.b13 * de3;
+    let m_motor = p.motor_a - p.motor_b * w1 + u.tau_ext;
+    let limits = Limits::new(p, u);
+    let g_rows = rows(p);
+    let uvec = [w1, w2, w3, v];
+    let mut g = [0.0; 4];
+    for e in 0..4 {
+        g[e] = (0..4).map(|j| g_rows[e][j] * uvec[j]).sum();
+    }
+    // Applied forces: motor and branch moments, plus the sliding elements' forces.
+    let mut q = [m_motor - m12 - m13, m12, m13, 0.0];
+    let mut lam = [0.0; 4];
+    for e in 0..4 {
+        let d = sys.modes[e].dir();
+        if d != 0.0 {
+            lam[e] = -limits.kin[e] * d;
+            for j in 0..4 {
+                q[j] += g_rows[e][j] * lam[e];
+            }
+        }
+    }
+    let mut a = [0.0; 4];
+    if sys.rest {
+        a[0] = sys.acc[0][0] * q[0];
+        lam = rest_forces(p, u, q[1], q[2]);
+    } else {
+        for i in 0..4 {
+            a[i] = (0..4).map(|j| sys.acc[i][j] * q[j]).sum();
+            if sys.modes[i] == Mode::Stuck {
+                lam[i] = (0..4).map(|j| sys.lam[i][j] * q[j]).sum();
+            }
+        }
+    }
+    Eval {
+        m12,
+        m13,
+        ddelta,
+        de2,
+        de3,
+        m_motor,
+        q,
+        a,
+        lam,
+        g,
+        limits,
+    }
+}
+
+/// Forces of the vehicle at rest on both wheels (w2 = w3 = v = 0 held). The wheel equations
+/// 0 = M1i - r_i F_i - R_i and the vehicle's 0 = F2 + F3 leave one force undetermined (the
+/// redundant constraint). The rest condition of MODEL.md §4 is
+/// |M12/r2 + M13/r3| <= k (P2/r2 + P3/r3); we take the resolution in which both wheels use
+/// the same fraction s of their rolling resistance, R_i = s k P_i with
+/// s = (M12/r2 + M13/r3) / (k (P2/r2 + P3/r3)), so |s| <= 1 is exactly that condition, and
+/// F_i = (M1i - R_i) / r_i. Returns λ = (F2, F3, -R2, -R3).
+fn rest_forces(p: &Params, u: &Inputs, m12: f64, m13: f64) -> [f64; 4] {
+    let drive = m12 / p.r2 + m13 / p.r3;
+    let capacity = p.k * (u.p2 / p.r2 + u.p3 / p.r3);
+    let s = if capacity > 0.0 {
+        drive / capacity
+    } else if drive == 0.0 {
+        0.0
+    } else {
+        drive.signum() * f64::INFINITY
+    };
+    let (rr2, rr3) = (s * p.k * u.p2, s * p.k * u.p3);
+    let f2 = if rr2.is_finite() {
+        (m12 - rr2) / p.r2
+    } else {
+        0.0
+    };
+    let f3 = if rr3.is_finite() {
+        (m13 - rr3) / p.r3
+    } else {
+        0.0
+    };
+    [f2, f3, -rr2, -rr3]
+}
+
+/// The right-hand side for the integrator: a mode set with its inputs as a function of time.
+pub(crate) struct Rhs<'a> {
+    pub p: &'a Params,
+    pub sys: &'a ModeSystem,
+    pub inputs: &'a super::inputs::InputFunction,
+}
+
+impl crate::solver::Rhs for Rhs<'_> {
+    fn eval(&self, t: f64, y: &Vector, dy: &mut Vector) {
+        let u = self.inputs.at(t);
+        let ev = evaluate(self.p, self.sys, y, &u);
+        ev.rates(y, self.p, self.sys, dy);
+    }
+}
+
+/// Switching functions, one pair per element, positive while the mode set is consistent:
+/// stuck: S_e - λ_e and S_e + λ_e; sliding: d_e g_e (and an inactive +1).
+pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; 8] {
+    let mut h = [1.0; 8];
+    for e in 0..4 {
+        match sys.modes[e] {
+            Mode::Stuck => {
+                h[2 * e] = ev.limits.stat[e] - ev.lam[e];
+                h[2 * e + 1] = ev.limits.stat[e] + ev.lam[e];
+            }
+            m => h[2 * e] = m.dir() * ev.g[e],
+        }
+    }
+    h
+}
+
+/// Linear functionals l·y giving M12 and M13 (both are linear in the state), for the peak
+/// search on a dense-output segment.
+pub(crate) fn moment_functionals(p: &Params) -> [Vector; 2] {
+    let mut l12 = [0.0; crate::solver::DIM];
+    let mut l13 = [0.0; crate::solver::DIM];
+    // de2 = w1 + delta' - w2, de3 = w1 - delta' - w3, delta' = d·y (differential).
+    let mut dd = [0.0; crate::solver::DIM];
+    if p.mechanism == Mechanism::Differential {
+        let bsum = p.b12 + p.b13;
+        if bsum > 0.0 {
+            dd[ix::E3] = p.c13 / bsum;
+            dd[ix::E2] = -p.c12 / bsum;
+            dd[ix::W1] = (p.b13 - p.b12) / bsum;
+            dd[ix::W3] = -p.b13 / bsum;
+            dd[ix::W2] = p.b12 / bsum;
+        } else {
+            let csum = p.c12 + p.c13;
+            dd[ix::W1] = (p.c13 - p.c12) / csum;
+            dd[ix::W3] = -p.c13 / csum;
+            dd[ix::W2] = p.c12 / csum;
+        }
+    }
+    for i in 0..crate::solver::DIM {
+        l12[i] = p.b12 * dd[i];
+        l13[i] = -p.b13 * dd[i];
+    }
+    l12[ix::E2] += p.c12;
+    l12[ix::W1] += p.b12;
+    l12[ix::W2] -= p.b12;
+    l13[ix::E3] += p.c13;
+    l13[ix::W1] += p.b13;
+    l13[ix::W3] -= p.b13;
+    [l12, l13]
+}
+
+/// Puts the elements in `at_zero` exactly at g_e = 0: a wheel whose contact and rotation are
+/// both at zero holds the vehicle (v = 0); a contact at zero rolls, w_i = v / r_i (MODEL.md
+/// §4); a rotation at zero stops its wheel, w_i = 0.
+pub(crate) fn project(p: &Params, at_zero: [bool; 4], y: &mut Vector) {
+    if (at_zero[C2] && at_zero[R2]) || (at_zero[C3] && at_zero[R3]) {
+        y[ix::V] = 0.0;
+    }
+    let v = y[ix::V];
+    for (c, r, w, radius) in [(C2, R2, ix::W2, p.r2), (C3, R3, ix::W3, p.r3)] {
+        if at_zero[c] {
+            y[w] = v / radius;
+        } else if at_zero[r] {
+            y[w] = 0.0;
+        }
+    }
+}

@@ -1,0 +1,149 @@
+//! Running peaks of |M12| and |M13| over the internal solution (MODEL.md §5).
+//!
+//! Both moments are linear in the state, so on a dense-output segment each is the quartic
+//! M(θ) = p0 + θ(p1 + (1-θ)(p2 + θ(p3 + (1-θ) p4))) of the segment's coefficients. Its interior
+//! extrema are the roots of the cubic M'(θ); we locate them once per step (only when the
+//! segment could exceed the peak so far) and serve the running peak at any communication
+//! point inside the segment from them, so peaks between communication points are not missed
+//! and a peak reported at time t never includes the solution after t.
+
+use serde::{Deserialize, Serialize};
+
+/// A quartic in θ on [0, 1], in monomial form c0 + c1 θ + ... + c4 θ⁴.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Quartic([f64; 5]);
+
+impl Quartic {
+    /// From the dense-output coefficients p (see [`crate::solver::Dense::functional`]):
+    /// θ(1-θ) = θ - θ², θ²(1-θ) = θ² - θ³, θ²(1-θ)² = θ² - 2θ³ + θ⁴.
+    pub fn from_dense(p: [f64; 5]) -> Quartic {
+        Quartic([
+            p[0],
+            p[1] + p[2],
+            -p[2] + p[3] + p[4],
+            -p[3] - 2.0 * p[4],
+            p[4],
+        ])
+    }
+
+    pub fn at(&self, t: f64) -> f64 {
+        let c = &self.0;
+        c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])))
+    }
+
+    fn slope(&self, t: f64) -> f64 {
+        let c = &self.0;
+        c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * 4.0 * c[4]))
+    }
+
+    /// An upper bound of |M| on [0, 1] (sum of the absolute monomial coefficients).
+    pub fn bound(&self) -> f64 {
+        self.0.iter().map(|c| c.abs()).sum()
+    }
+
+    /// The interior extrema (roots of M' in (0, 1)), ascending; at most three.
+    pub fn extrema(&self) -> Extrema {
+        // M' is monotone between the roots of M'' (a quadratic); bisect each monotone piece
+        // on which M' changes sign.
+        let c = &self.0;
+        let (qa, qb, qc) = (12.0 * c[4], 6.0 * c[3], 2.0 * c[2]);
+        let mut cuts = [0.0, 1.0, 1.0, 1.0];
+        let mut n = 1;
+        let mut add = |x: f64| {
+            if x > 0.0 && x < 1.0 {
+                cuts[n] = x;
+                n += 1;
+            }
+        };
+        if qa != 0.0 {
+            let disc = qb * qb - 4.0 * qa * qc;
+            if disc >= 0.0 {
+                let s = disc.sqrt();
+                let (x1, x2) = ((-qb - s) / (2.0 * qa), (-qb + s) / (2.0 * qa));
+                add(x1.min(x2));
+                add(x1.max(x2));
+            }
+        } else if qb != 0.0 {
+            add(-qc / qb);
+        }
+        cuts[n] = 1.0;
+        let mut out = Extrema {
+            theta: [0.0; 3],
+            value: [0.0; 3],
+            n: 0,
+        };
+        for k in 0..n {
+            let (mut lo, mut hi) = (cuts[k], cuts[k + 1]);
+            let (s_lo, s_hi) = (self.slope(lo), self.slope(hi));
+            if s_lo == 0.0 || s_hi == 0.0 || (s_lo > 0.0) == (s_hi > 0.0) {
+                continue;
+            }
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if (self.slope(mid) > 0.0) == (s_lo > 0.0) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let t = 0.5 * (lo + hi);
+            out.theta[out.n] = t;
+            out.value[out.n] = self.at(t).abs();
+            out.n += 1;
+        }
+        out
+    }
+}
+
+/// Interior extrema of |M| on a segment: positions θ and values |M(θ)|.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Extrema {
+    pub theta: [f64; 3],
+    pub value: [f64; 3],
+    pub n: usize,
+}
+
+impl Extrema {
+    pub const NONE: Extrema = Extrema {
+        theta: [0.0; 3],
+        value: [0.0; 3],
+        n: 0,
+    };
+
+    /// The largest |M| among the extrema at or before θ.
+    pub fn max_until(&self, theta: f64) -> f64 {
+        (0..self.n)
+            .filter(|&k| self.theta[k] <= theta)
+            .map(|k| self.value[k])
+            .fold(0.0, f64::max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_the_interior_maximum_of_a_quartic() {
+        // M(θ) = -(θ - 0.3)² (θ + 1)... use a simple one: 1 - (θ-0.3)², max at 0.3.
+        let q = Quartic([1.0 - 0.09, 0.6, -1.0, 0.0, 0.0]);
+        let ex = q.extrema();
+        assert_eq!(ex.n, 1);
+        assert!((ex.theta[0] - 0.3).abs() < 1e-12);
+        assert!((ex.value[0] - 1.0).abs() < 1e-12);
+        assert_eq!(ex.max_until(0.2), 0.0);
+        assert!((ex.max_until(0.5) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn dense_form_and_monomial_form_agree() {
+        let p = [0.3, -1.2, 2.5, 0.7, -3.1];
+        let q = Quartic::from_dense(p);
+        for k in 0..=10 {
+            let t = k as f64 / 10.0;
+            let s = 1.0 - t;
+            let dense = p[0] + t * (p[1] + s * (p[2] + t * (p[3] + s * p[4])));
+            assert!((q.at(t) - dense).abs() < 1e-12);
+        }
+    }
+}
