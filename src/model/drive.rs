@@ -256,7 +256,10 @@ impl Drive {
                 reason: "the target is past the stop time",
             });
         }
-        ramp.validate().map_err(AdvanceError::BadInput)?;
+        // The ramp in use was validated when it was set.
+        if *ramp != self.inputs.ramp {
+            ramp.validate().map_err(AdvanceError::BadInput)?;
+        }
         if !self.inputs.continues(self.t, ramp) {
             self.inputs = InputFunction {
                 t0: self.t,

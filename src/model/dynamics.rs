@@ -120,8 +120,14 @@ pub(crate) struct ModeSystem {
     pub modes: Modes,
     /// All four elements stuck: the vehicle at rest on both wheels (see [`rest_forces`]).
     pub rest: bool,
+    /// Sliding directions d_e (0 for stuck elements).
+    dir: [f64; 4],
     acc: [[f64; 4]; 4],
     lam: [[f64; 4]; 4],
+}
+
+fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
 }
 
 impl ModeSystem {
@@ -167,6 +173,7 @@ impl ModeSystem {
         ModeSystem {
             modes,
             rest,
+            dir: modes.map(Mode::dir),
             acc,
             lam,
         }
@@ -177,7 +184,7 @@ impl ModeSystem {
     /// The reaction λ_e of stuck element `e` for applied forces `q` (linear in q; also maps
     /// force rates to reaction rates). Not for the rest set.
     pub fn reaction(&self, e: usize, q: &[f64; 4]) -> f64 {
-        (0..4).map(|j| self.lam[e][j] * q[j]).sum()
+        dot4(&self.lam[e], q)
     }
 }
 
@@ -267,33 +274,27 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
     let m13 = p.c13 * y[ix::E3] + p.b13 * de3;
     let m_motor = p.motor_a - p.motor_b * w1 + u.tau_ext;
     let limits = Limits::new(p, u);
-    let g_rows = rows(p);
-    let uvec = [w1, w2, w3, v];
-    let mut g = [0.0; 4];
-    for e in 0..4 {
-        g[e] = (0..4).map(|j| g_rows[e][j] * uvec[j]).sum();
-    }
-    // Applied forces: motor and branch moments, plus the sliding elements' forces.
-    let mut q = [m_motor - m12 - m13, m12, m13, 0.0];
-    let mut lam = [0.0; 4];
-    for e in 0..4 {
-        let d = sys.modes[e].dir();
-        if d != 0.0 {
-            lam[e] = -limits.kin[e] * d;
-            for j in 0..4 {
-                q[j] += g_rows[e][j] * lam[e];
-            }
-        }
-    }
+    let g = [v - p.r2 * w2, v - p.r3 * w3, w2, w3];
+    // Applied forces: motor and branch moments, plus the sliding elements' forces λ_e G_eᵀ
+    // (the rows of `rows`: contact i acts on w_i with -r_i and on v with 1).
+    let d = &sys.dir;
+    let k = &limits.kin;
+    let mut lam = [-k[0] * d[0], -k[1] * d[1], -k[2] * d[2], -k[3] * d[3]];
+    let q = [
+        m_motor - m12 - m13,
+        m12 - p.r2 * lam[C2] + lam[R2],
+        m13 - p.r3 * lam[C3] + lam[R3],
+        lam[C2] + lam[C3],
+    ];
     let mut a = [0.0; 4];
     if sys.rest {
         a[0] = sys.acc[0][0] * q[0];
         lam = rest_forces(p, u, q[1], q[2]);
     } else {
         for i in 0..4 {
-            a[i] = (0..4).map(|j| sys.acc[i][j] * q[j]).sum();
-            if sys.modes[i] == Mode::Stuck {
-                lam[i] = (0..4).map(|j| sys.lam[i][j] * q[j]).sum();
+            a[i] = dot4(&sys.acc[i], &q);
+            if d[i] == 0.0 {
+                lam[i] = dot4(&sys.lam[i], &q);
             }
         }
     }

@@ -118,7 +118,6 @@ impl InputFunction {
     /// integration can go on without a restart.
     pub fn continues(&self, t: f64, ramp: &InputRamp) -> bool {
         ramp.slope == self.ramp.slope
-            && (ramp.value == self.ramp.value.axpy(t - self.t0, &self.ramp.slope)
-                || (ramp.value == self.ramp.value && ramp.slope == Inputs::ZERO))
+            && ramp.value == self.ramp.value.axpy(t - self.t0, &self.ramp.slope)
     }
 }
