@@ -117,7 +117,6 @@ def main(argv):
         prec = write_case(name, case, res)
         s = res.summary()
         s["description"] = case["description"]
-        s["simulation_seconds"] = round(t_sim, 2)
         s["csv_precision_digits"] = prec
         summary[name] = s
         first = ("%.6f s, wheel %d (%s)" % (s["first_slip_time"], s["first_slip_wheel"],
