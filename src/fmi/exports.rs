@@ -1,0 +1,587 @@
+//! The 34 functions of the FMI 2.0 co-simulation API.
+//!
+//! Every function that takes an instance goes through [`guarded`]: the instance pointer must
+//! be one this binary handed out and has not freed; the instance's phase must be one the
+//! function is allowed in (else "illegal call sequence"); the body runs with panics caught; an
+//! error is logged with the function's name. A panic is a bug in the FMU: it is logged and the
+//! instance enters the `Error` phase (see `phase`), from which `fmi2SetFMUstate` or
+//! `fmi2Reset` recover it; it never crosses the C boundary.
+//!
+//! Array arguments may be null only when their length is zero; every other null pointer is an
+//! `fmi2Error`. Unsupported functions (directional derivatives, `fmi2CancelStep`) return
+//! `fmi2Error` with a message; status kinds the FMU cannot report return `fmi2Discard`, as
+//! FMI 2.0 (4.2.3) says.
+
+#![allow(non_snake_case, non_upper_case_globals)] // the C API's own names
+
+use super::fmu_state::FmuState;
+use super::logger::{Category, Logger};
+use super::phase::{
+    ANY, ANY_BUT_ERROR, INITIALIZATION, INSTANTIATED, Phase, READABLE, SETTABLE, SIMULATED, STATUS,
+    STEP_COMPLETE, STEPPING,
+};
+use super::registry::{INSTANCES, STATES};
+use super::types::*;
+use super::{Error, GUID, Instance, Outcome, Result, snapshot};
+use std::any::Any;
+use std::ffi::{CStr, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ptr;
+
+/// The message of a caught panic.
+fn panic_message(payload: &(dyn Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("(no message)")
+}
+
+/// Runs `body` on the instance `c` if `c` is a live instance in one of the `allowed` phases.
+fn guarded(
+    c: fmi2Component,
+    function: &str,
+    allowed: &[Phase],
+    body: impl FnOnce(&mut Instance) -> Result<Outcome>,
+) -> fmi2Status {
+    if !INSTANCES.contains(c) {
+        // Not an instance of this binary (null, freed or foreign): there is no logger to use.
+        return fmi2Error;
+    }
+    // SAFETY: registered pointers come from `Box::into_raw` in fmi2Instantiate and are removed
+    // before the box is freed; FMI 2.0 lets an importer call one instance from one thread at
+    // a time, so this is the only reference.
+    let instance = unsafe { &mut *c.cast::<Instance>() };
+    let phase = instance.state.phase;
+    if !allowed.contains(&phase) {
+        let message = format!(
+            "{function}: illegal call sequence: not allowed in the {} state",
+            phase.name()
+        );
+        instance.logger.log(Category::StatusError, &message);
+        return fmi2Error;
+    }
+    // The body gets the instance by `&mut`; after a panic the instance is put in the Error
+    // phase, where only reads and the wholesale replacements (set state, reset) are allowed.
+    match catch_unwind(AssertUnwindSafe(|| body(instance))) {
+        Ok(Ok(Outcome::Ok)) => fmi2OK,
+        Ok(Ok(Outcome::Discard(message))) => {
+            instance
+                .logger
+                .log(Category::StatusDiscard, &format!("{function}: {message}"));
+            fmi2Discard
+        }
+        Ok(Err(Error(message))) => {
+            instance
+                .logger
+                .log(Category::StatusError, &format!("{function}: {message}"));
+            fmi2Error
+        }
+        Err(payload) => {
+            instance.state.phase = Phase::Error;
+            let message = format!(
+                "{function}: internal error: {}; the instance is in the error state: restore an \
+                 FMU state (fmi2SetFMUstate), reset it (fmi2Reset) or free it",
+                panic_message(payload.as_ref())
+            );
+            instance.logger.log(Category::StatusError, &message);
+            fmi2Error
+        }
+    }
+}
+
+/// Checks an array argument of `n` elements.
+fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<()> {
+    if p.is_null() {
+        Err(Error(format!("{what} is a null pointer")))
+    } else if !p.is_aligned() {
+        Err(Error(format!("{what} is not aligned for its type")))
+    } else if n > isize::MAX as usize / size_of::<T>().max(1) {
+        Err(Error(format!("{what} cannot have {n} elements")))
+    } else {
+        Ok(())
+    }
+}
+
+/// The array `p[0..n]`; `p` may be null if `n` is 0.
+///
+/// # Safety
+/// A non-null `p` points to `n` initialized elements that outlive the call.
+unsafe fn array<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    check_array(p, n, what)?;
+    // SAFETY: checked non-null and aligned; the caller guarantees the elements.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// The output array `p[0..n]`; `p` may be null if `n` is 0.
+///
+/// # Safety
+/// A non-null `p` points to `n` writable elements that outlive the call.
+unsafe fn array_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    check_array(p, n, what)?;
+    // SAFETY: checked non-null and aligned; the caller guarantees the elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// The output argument `*p`.
+///
+/// # Safety
+/// A non-null `p` points to a writable `T` that outlives the call.
+unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T> {
+    check_array(p, 1, what)?;
+    // SAFETY: checked non-null and aligned; the caller guarantees the target.
+    Ok(unsafe { &mut *p })
+}
+
+/// A NUL-terminated UTF-8 string argument.
+///
+/// # Safety
+/// A non-null `p` points to a NUL-terminated string that outlives the call.
+unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
+    if p.is_null() {
+        return Err(Error(format!("{what} is a null pointer")));
+    }
+    // SAFETY: non-null; the caller guarantees the NUL terminator.
+    let s = unsafe { CStr::from_ptr(p) };
+    s.to_str()
+        .map_err(|_| Error(format!("{what} = {s:?} is not UTF-8")))
+}
+
+/// The FMU state behind a pointer this binary handed out.
+///
+/// # Safety
+/// None beyond the registry: the pointer is dereferenced only if it is registered.
+unsafe fn fmu_state<'a>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState> {
+    if p.is_null() {
+        return Err(Error(format!("{what} is a null pointer")));
+    }
+    if !STATES.contains(p) {
+        return Err(Error(format!(
+            "{what} = {p:?} is not an FMU state of this FMU, or was freed"
+        )));
+    }
+    // SAFETY: registered pointers come from `Box::into_raw` of an FmuState and are removed
+    // before the box is freed.
+    Ok(unsafe { &mut *p.cast::<FmuState>() })
+}
+
+/// Stores `state` in `*slot`: in place if `*slot` is an FMU state already (as FMI 2.0 says for
+/// fmi2GetFMUstate and fmi2DeSerializeFMUstate), else in a new allocation.
+///
+/// # Safety
+/// `slot` as for [`out`].
+unsafe fn store_state(slot: *mut fmi2FMUstate, state: FmuState) -> Result<()> {
+    // SAFETY: forwarded.
+    let slot = unsafe { out(slot, "FMUstate") }?;
+    if slot.is_null() {
+        let p = Box::into_raw(Box::new(state)).cast::<c_void>();
+        STATES.insert(p);
+        *slot = p;
+    } else {
+        // SAFETY: only a registered pointer is dereferenced.
+        *unsafe { fmu_state(*slot, "*FMUstate (pass NULL for a new state)") }? = state;
+    }
+    Ok(())
+}
+
+fn boolean(b: fmi2Boolean) -> bool {
+    b != fmi2False
+}
+
+fn status_kind_name(s: fmi2StatusKind) -> Result<&'static str> {
+    match s {
+        fmi2DoStepStatus => Ok("fmi2DoStepStatus"),
+        fmi2PendingStatus => Ok("fmi2PendingStatus"),
+        fmi2LastSuccessfulTime => Ok("fmi2LastSuccessfulTime"),
+        fmi2Terminated => Ok("fmi2Terminated"),
+        other => Err(Error(format!("unknown status kind {other}"))),
+    }
+}
+
+/// The answer to a status kind the FMU does not report.
+fn status_unavailable(s: fmi2StatusKind) -> Result<Outcome> {
+    Ok(Outcome::Discard(format!(
+        "{} is not available: fmi2DoStep is synchronous (it never returns fmi2Pending); the FMU \
+         reports fmi2LastSuccessfulTime (Real) and fmi2Terminated (Boolean)",
+        status_kind_name(s)?
+    )))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// The arguments as FMI 2.0 defines them; `functions` is only read during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    _fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let instantiate = || -> Option<fmi2Component> {
+        if check_array(functions, 1, "functions").is_err() {
+            return None; // no logger to tell
+        }
+        // SAFETY: checked non-null and aligned; copied, since it may live on the caller's stack.
+        let callbacks = unsafe { *functions };
+        // SAFETY: a non-null instanceName is a NUL-terminated string.
+        let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        let logger = Logger::new(
+            &callbacks,
+            name.unwrap_or_default().to_owned(),
+            boolean(loggingOn),
+        );
+        let refuse = |why: String| {
+            logger.log(Category::StatusError, &format!("fmi2Instantiate: {why}"));
+            None
+        };
+        if name.is_none_or(CStr::is_empty) {
+            return refuse("instanceName must be a non-empty string".into());
+        }
+        if fmuType != fmi2CoSimulation {
+            return refuse(format!(
+                "fmuType = {fmuType} is not supported: RailDrive is a co-simulation FMU \
+                 (fmuType {fmi2CoSimulation})"
+            ));
+        }
+        // SAFETY: a non-null fmuGUID is a NUL-terminated string.
+        match unsafe { string(fmuGUID, "fmuGUID") } {
+            Err(Error(why)) => return refuse(why),
+            Ok(guid) if guid != GUID => {
+                return refuse(format!(
+                    "fmuGUID {guid} does not match the GUID {GUID} of this binary's model \
+                     description: modelDescription.xml and binary come from different builds"
+                ));
+            }
+            Ok(_) => {}
+        }
+        let instance = Box::new(Instance {
+            logger,
+            state: FmuState::default(),
+        });
+        let c = Box::into_raw(instance).cast::<c_void>();
+        INSTANCES.insert(c);
+        Some(c)
+    };
+    catch_unwind(instantiate)
+        .ok()
+        .flatten()
+        .unwrap_or(ptr::null_mut())
+}
+
+/// # Safety
+/// `c` as FMI 2.0 defines it; a pointer that is not a live instance is ignored.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if INSTANCES.remove(c) {
+        // SAFETY: it was registered, so it is a live Box<Instance>, and it no longer is.
+        let instance = unsafe { Box::from_raw(c.cast::<Instance>()) };
+        // Dropping plain data cannot panic in practice; if it did, it must not unwind into C.
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(instance)));
+    }
+}
+
+/// Declares exported functions that take an instance: the function's phases, then its body,
+/// which runs inside [`guarded`] with `c` resolved to the instance.
+macro_rules! with_instance {
+    ($(
+        $(#[doc = $doc:literal])*
+        fn $name:ident($($arg:ident: $ty:ty),* $(,)?) in $allowed:expr => |$inst:ident| $body:block
+    )*) => {$(
+        $(#[doc = $doc])*
+        ///
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them; null pointers are checked.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
+            guarded(c, stringify!($name), $allowed, |$inst: &mut Instance| $body)
+        }
+    )*};
+}
+
+with_instance! {
+    /// Switches log categories; see `logger` for what is on by default.
+    fn fmi2SetDebugLogging(
+        loggingOn: fmi2Boolean,
+        nCategories: usize,
+        categories: *const fmi2String,
+    ) in ANY => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let pointers = unsafe { array(categories, nCategories, "categories[]") }?;
+        let names = pointers
+            .iter()
+            .enumerate()
+            // SAFETY: each entry is a NUL-terminated string.
+            .map(|(i, p)| unsafe { string(*p, &format!("categories[{i}]")) })
+            .collect::<Result<Vec<&str>>>()?;
+        inst.logger.set_categories(boolean(loggingOn), &names).map_err(Error)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// Tolerance, start and stop time of the experiment. A tolerance not defined is the
+    /// DefaultExperiment's.
+    fn fmi2SetupExperiment(
+        toleranceDefined: fmi2Boolean,
+        tolerance: fmi2Real,
+        startTime: fmi2Real,
+        stopTimeDefined: fmi2Boolean,
+        stopTime: fmi2Real,
+    ) in INSTANTIATED => |inst| {
+        let tolerance = boolean(toleranceDefined).then_some(tolerance);
+        let stop = boolean(stopTimeDefined).then_some(stopTime);
+        inst.state.setup_experiment(tolerance, startTime, stop)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2EnterInitializationMode() in INSTANTIATED => |inst| {
+        inst.state.enter_initialization_mode();
+        Ok(Outcome::Ok)
+    }
+
+    /// Validates the parameters and starts the drive.
+    fn fmi2ExitInitializationMode() in INITIALIZATION => |inst| {
+        inst.state.exit_initialization_mode()?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2Terminate() in STEPPING => |inst| {
+        inst.state.terminate();
+        Ok(Outcome::Ok)
+    }
+
+    /// Back to the state after fmi2Instantiate; the log settings stay.
+    fn fmi2Reset() in ANY => |inst| {
+        inst.state = FmuState::default();
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetReal(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) in READABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
+        inst.state.get_reals(vr, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetInteger(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) in READABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
+        inst.state.get_integers(vr, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetBoolean(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) in READABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
+        let mut flags = vec![false; nvr];
+        inst.state.get_booleans(vr, &mut flags)?;
+        for (v, f) in value.iter_mut().zip(flags) {
+            *v = if f { fmi2True } else { fmi2False };
+        }
+        Ok(Outcome::Ok)
+    }
+
+    /// There are no String variables.
+    fn fmi2GetString(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) in READABLE => |_inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
+        FmuState::check_strings(vr)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetReal(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) in SETTABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
+        inst.state.set_reals(vr, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetInteger(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) in SETTABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
+        inst.state.set_integers(vr, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetBoolean(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) in SETTABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
+        let flags: Vec<bool> = value.iter().copied().map(boolean).collect();
+        inst.state.set_booleans(vr, &flags)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// There are no String variables.
+    fn fmi2SetString(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) in SETTABLE => |_inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
+        FmuState::check_strings(vr)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// A copy of everything the instance simulates (not of its log settings).
+    fn fmi2GetFMUstate(FMUstate: *mut fmi2FMUstate) in ANY_BUT_ERROR => |inst| {
+        // SAFETY: FMI 2.0 argument.
+        unsafe { store_state(FMUstate, inst.state.clone()) }?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetFMUstate(FMUstate: fmi2FMUstate) in ANY => |inst| {
+        // SAFETY: checked against the registry.
+        inst.state = unsafe { fmu_state(FMUstate, "FMUstate") }?.clone();
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2FreeFMUstate(FMUstate: *mut fmi2FMUstate) in ANY => |_inst| {
+        // SAFETY: FMI 2.0 argument.
+        let slot = unsafe { out(FMUstate, "FMUstate") }?;
+        let state = *slot;
+        if !state.is_null() {
+            // SAFETY: checked against the registry, then unregistered before it is freed.
+            unsafe { fmu_state(state, "*FMUstate") }?;
+            STATES.remove(state);
+            // SAFETY: it was registered, so it is a live Box<FmuState>.
+            drop(unsafe { Box::from_raw(state.cast::<FmuState>()) });
+            *slot = ptr::null_mut();
+        }
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SerializedFMUstateSize(FMUstate: fmi2FMUstate, size: *mut usize) in ANY => |_inst| {
+        // SAFETY: FMI 2.0 arguments; the state is checked against the registry.
+        let (state, size) = unsafe { (fmu_state(FMUstate, "FMUstate")?, out(size, "size")?) };
+        *size = snapshot::encoded_len(state)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SerializeFMUstate(FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) in ANY => |_inst| {
+        // SAFETY: FMI 2.0 arguments; the state is checked against the registry.
+        let state = unsafe { fmu_state(FMUstate, "FMUstate") }?;
+        let blob = snapshot::encode(state)?;
+        if size != blob.len() {
+            return Err(Error(format!(
+                "size = {size} is not the serialized size {} (fmi2SerializedFMUstateSize)",
+                blob.len()
+            )));
+        }
+        // SAFETY: FMI 2.0 arguments.
+        let target = unsafe { array_mut(serializedState.cast::<u8>(), size, "serializedState[]") }?;
+        target.copy_from_slice(&blob);
+        Ok(Outcome::Ok)
+    }
+
+    /// Decodes and checks a serialized state; a refused one changes nothing.
+    fn fmi2DeSerializeFMUstate(serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) in ANY => |_inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let blob = unsafe { array(serializedState.cast::<u8>(), size, "serializedState[]") }?;
+        let state = snapshot::decode(blob)?;
+        // SAFETY: FMI 2.0 argument.
+        unsafe { store_state(FMUstate, state) }?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetDirectionalDerivative(
+        _vUnknown_ref: *const fmi2ValueReference,
+        _nUnknown: usize,
+        _vKnown_ref: *const fmi2ValueReference,
+        _nKnown: usize,
+        _dvKnown: *const fmi2Real,
+        _dvUnknown: *mut fmi2Real,
+    ) in ANY => |_inst| {
+        Err(Error("directional derivatives are not supported (providesDirectionalDerivative = false)".into()))
+    }
+
+    /// First-order input derivatives: the inputs are linear within the next steps.
+    fn fmi2SetRealInputDerivatives(
+        vr: *const fmi2ValueReference,
+        nvr: usize,
+        order: *const fmi2Integer,
+        value: *const fmi2Real,
+    ) in SETTABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, order, value) = unsafe {
+            (array(vr, nvr, "vr[]")?, array(order, nvr, "order[]")?, array(value, nvr, "value[]")?)
+        };
+        inst.state.set_input_derivatives(vr, order, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetRealOutputDerivatives(
+        vr: *const fmi2ValueReference,
+        nvr: usize,
+        order: *const fmi2Integer,
+        value: *mut fmi2Real,
+    ) in SIMULATED => |inst| {
+        // SAFETY: FMI 2.0 arguments.
+        let (vr, order, value) = unsafe {
+            (array(vr, nvr, "vr[]")?, array(order, nvr, "order[]")?, array_mut(value, nvr, "value[]")?)
+        };
+        inst.state.get_output_derivatives(vr, order, value)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// Advances to currentCommunicationPoint + communicationStepSize, every event located
+    /// inside. noSetFMUStatePriorToCurrentPoint changes nothing: states are plain copies.
+    fn fmi2DoStep(
+        currentCommunicationPoint: fmi2Real,
+        communicationStepSize: fmi2Real,
+        _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    ) in STEP_COMPLETE => |inst| {
+        let Instance { logger, state } = inst;
+        state.do_step(currentCommunicationPoint, communicationStepSize, &mut |e| logger.event(e))
+    }
+
+    fn fmi2CancelStep() in ANY => |_inst| {
+        Err(Error("fmi2DoStep is synchronous: there is no step in progress to cancel".into()))
+    }
+
+    fn fmi2GetStatus(s: fmi2StatusKind, _value: *mut fmi2Status) in STATUS => |_inst| {
+        status_unavailable(s)
+    }
+
+    /// fmi2LastSuccessfulTime: the time the instance reached (after a discard, where it
+    /// stopped).
+    fn fmi2GetRealStatus(s: fmi2StatusKind, value: *mut fmi2Real) in STATUS => |inst| {
+        if s != fmi2LastSuccessfulTime {
+            return status_unavailable(s);
+        }
+        // SAFETY: FMI 2.0 argument.
+        *unsafe { out(value, "value") }? = inst.state.time();
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetIntegerStatus(s: fmi2StatusKind, _value: *mut fmi2Integer) in STATUS => |_inst| {
+        status_unavailable(s)
+    }
+
+    /// fmi2Terminated: true after a discard the simulation cannot go on from, and after
+    /// fmi2Terminate.
+    fn fmi2GetBooleanStatus(s: fmi2StatusKind, value: *mut fmi2Boolean) in STATUS => |inst| {
+        if s != fmi2Terminated {
+            return status_unavailable(s);
+        }
+        // SAFETY: FMI 2.0 argument.
+        *unsafe { out(value, "value") }? = if inst.state.terminated() { fmi2True } else { fmi2False };
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetStringStatus(s: fmi2StatusKind, _value: *mut fmi2String) in STATUS => |_inst| {
+        status_unavailable(s)
+    }
+}

@@ -1,0 +1,334 @@
+//! [`FmuState`]: everything an instance simulates, in one plain-data value that is also what
+//! `fmi2GetFMUstate` copies and `fmi2SerializeFMUstate` writes; and its life cycle (set-up,
+//! initialization, steps, termination) as safe Rust.
+
+use super::phase::Phase;
+use super::{Error, Outcome, Result};
+use crate::model::{AdvanceError, Drive, InputRamp, Inputs, ModeEvent, Params, Settings};
+use crate::variables::DEFAULT_EXPERIMENT;
+use serde::{Deserialize, Serialize};
+
+/// Two times closer than this, relative to max(1, |t|), are the same communication point.
+/// Masters compute communication points as `start + n*h` while the FMU adds up the steps, so
+/// the two differ by a few rounding errors; anything more is a master error.
+pub const TIME_RESOLUTION: f64 = 1e-12;
+
+pub fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_RESOLUTION * a.abs().max(b.abs()).max(1.0)
+}
+
+/// What `fmi2SetupExperiment` said (or the defaults, if it was not called).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    /// Relative tolerance of the internal solver.
+    pub tolerance: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+/// Why the last `fmi2DoStep` returned `fmi2Discard`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Failure {
+    /// The simulation cannot go on from where it stopped (`fmi2Terminated` is true); a step
+    /// limit, in contrast, can be retried with a shorter communication step.
+    pub terminal: bool,
+}
+
+/// The state of one simulation: FMI phase, experiment, parameters, inputs, drive.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FmuState {
+    pub phase: Phase,
+    pub experiment: Experiment,
+    /// Set before initialization; after it, equal to the drive's.
+    pub params: Params,
+    /// The inputs at the current time and their first derivatives: the ramp every step uses.
+    pub ramp: InputRamp,
+    /// The simulated drive, from `fmi2ExitInitializationMode` on.
+    pub drive: Option<Drive>,
+    pub failure: Option<Failure>,
+}
+
+impl Default for FmuState {
+    /// The state after `fmi2Instantiate` or `fmi2Reset`: the paper case, not yet initialized.
+    fn default() -> Self {
+        FmuState {
+            phase: Phase::Instantiated,
+            experiment: Experiment {
+                tolerance: DEFAULT_EXPERIMENT.tolerance,
+                start_time: DEFAULT_EXPERIMENT.start_time,
+                stop_time: None,
+            },
+            params: Params::default(),
+            ramp: InputRamp::constant(Inputs::default()),
+            drive: None,
+            failure: None,
+        }
+    }
+}
+
+impl FmuState {
+    /// The solver settings of this experiment.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            rel_tol: self.experiment.tolerance,
+            ..Settings::default()
+        }
+    }
+
+    /// The current simulation time.
+    pub fn time(&self) -> f64 {
+        self.drive
+            .as_ref()
+            .map_or(self.experiment.start_time, Drive::time)
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<()> {
+        if !start_time.is_finite() {
+            return Err(Error(format!(
+                "startTime = {start_time} must be a finite number"
+            )));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return Err(Error(format!(
+                    "stopTime = {stop} must be a finite number >= startTime = {start_time}"
+                )));
+            }
+        }
+        let tolerance = tolerance.unwrap_or(DEFAULT_EXPERIMENT.tolerance);
+        let settings = Settings {
+            rel_tol: tolerance,
+            ..self.settings()
+        };
+        settings.validate().map_err(|e| Error(format!("{e}")))?;
+        self.experiment = Experiment {
+            tolerance,
+            start_time,
+            stop_time,
+        };
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) {
+        self.phase = Phase::InitializationMode;
+    }
+
+    /// A drive at the start of the experiment with the parameters and inputs set so far.
+    pub fn initial_drive(&self) -> Result<Drive> {
+        self.params
+            .validate()
+            .map_err(|e| Error(format!("parameter {e}")))?;
+        let e = &self.experiment;
+        Drive::new(
+            self.params.clone(),
+            self.ramp.value,
+            self.settings(),
+            e.start_time,
+            e.stop_time,
+        )
+        .map_err(|e| Error(format!("{e}")))
+    }
+
+    /// Validates the parameters and starts the drive; on an error the instance stays in
+    /// initialization mode, so the importer can correct the values.
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        let drive = self
+            .initial_drive()
+            .map_err(|Error(e)| Error(format!("{e}; the instance stays in initialization mode")))?;
+        self.drive = Some(drive);
+        self.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) {
+        self.phase = Phase::Terminated;
+    }
+
+    /// `fmi2DoStep`: advances from the current time to `t + h` with the current input ramp,
+    /// passing every mode change to `on_event`.
+    pub fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<Outcome> {
+        let Some(drive) = self.drive.as_mut() else {
+            return Err(Error(
+                "the instance has no drive; initialize it first".into(),
+            ));
+        };
+        let now = drive.time();
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Error(format!(
+                "communicationStepSize = {h} must be a finite number > 0"
+            )));
+        }
+        if !same_time(t, now) {
+            return Err(Error(format!(
+                "currentCommunicationPoint = {t} is not the instance's current time {now}"
+            )));
+        }
+        let mut target = t + h;
+        if let Some(stop) = self.experiment.stop_time {
+            if target > stop && !same_time(target, stop) {
+                return Err(Error(format!(
+                    "the step from {t} by {h} to {target} would pass stopTime = {stop}"
+                )));
+            }
+            // A target a rounding error past the stop time is the stop time.
+            target = target.min(stop);
+        }
+        if target <= now {
+            return Err(Error(format!(
+                "communicationStepSize = {h} is below the time resolution at t = {now}"
+            )));
+        }
+        let result = drive.advance_to(target, &self.ramp, on_event);
+        // Wherever the drive stopped, the ramp's value is now the input there.
+        self.ramp.value = drive.inputs();
+        match result {
+            Ok(()) => Ok(Outcome::Ok),
+            Err(e @ (AdvanceError::BadTarget { .. } | AdvanceError::BadInput(_))) => {
+                Err(Error(format!("{e}")))
+            }
+            Err(e) => {
+                let terminal = !matches!(e, AdvanceError::StepLimit { .. });
+                self.failure = Some(Failure { terminal });
+                self.phase = Phase::StepFailed;
+                let next = if terminal {
+                    "the simulation cannot go on (fmi2Terminated is true)"
+                } else {
+                    "restore an earlier FMU state and retry with a shorter communication step"
+                };
+                Ok(Outcome::Discard(format!(
+                    "the step to {target} stopped at t = {}: {e}; {next}",
+                    drive.time()
+                )))
+            }
+        }
+    }
+
+    /// `fmi2Terminated`: the simulation cannot go on.
+    pub fn terminated(&self) -> bool {
+        self.phase == Phase::Terminated || self.failure.is_some_and(|f| f.terminal)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stepping() -> FmuState {
+        let mut s = FmuState::default();
+        s.setup_experiment(None, 0.0, Some(1.0)).unwrap();
+        s.enter_initialization_mode();
+        s.exit_initialization_mode().unwrap();
+        s
+    }
+
+    fn step(s: &mut FmuState, t: f64, h: f64) -> Result<Outcome> {
+        s.do_step(t, h, &mut |_| {})
+    }
+
+    #[test]
+    fn setup_experiment_checks_its_arguments() {
+        let mut s = FmuState::default();
+        assert!(s.setup_experiment(None, f64::NAN, None).is_err());
+        assert!(s.setup_experiment(None, 1.0, Some(0.5)).is_err());
+        assert!(s.setup_experiment(Some(-1e-6), 0.0, None).is_err());
+        assert!(s.setup_experiment(Some(f64::NAN), 0.0, None).is_err());
+        assert_eq!(
+            s.experiment.tolerance, DEFAULT_EXPERIMENT.tolerance,
+            "nothing was changed"
+        );
+        s.setup_experiment(Some(1e-8), 2.0, Some(3.0)).unwrap();
+        assert_eq!(
+            s.experiment,
+            Experiment {
+                tolerance: 1e-8,
+                start_time: 2.0,
+                stop_time: Some(3.0)
+            }
+        );
+        assert_eq!(s.settings().rel_tol, 1e-8);
+    }
+
+    #[test]
+    fn invalid_parameters_keep_initialization_mode() {
+        let mut s = FmuState::default();
+        s.enter_initialization_mode();
+        s.params.fk_ratio = 1.5;
+        let Error(e) = s.exit_initialization_mode().unwrap_err();
+        assert!(e.contains("fk_ratio = 1.5") && e.contains("(0, 1]"), "{e}");
+        assert_eq!(s.phase, Phase::InitializationMode);
+        assert!(s.drive.is_none());
+        s.params.fk_ratio = 0.6;
+        s.exit_initialization_mode().unwrap();
+        assert_eq!(s.phase, Phase::StepComplete);
+    }
+
+    #[test]
+    fn do_step_checks_its_arguments_and_changes_nothing_when_refusing() {
+        let mut s = stepping();
+        for (t, h, why) in [
+            (0.0, 0.0, "communicationStepSize"),
+            (0.0, -0.1, "communicationStepSize"),
+            (0.0, f64::NAN, "communicationStepSize"),
+            (0.1, 0.1, "current time"),
+            (0.0, 1.5, "stopTime"),
+        ] {
+            let Error(e) = step(&mut s, t, h).unwrap_err();
+            assert!(e.contains(why), "{e}");
+            assert_eq!(s.time(), 0.0);
+            assert_eq!(s.phase, Phase::StepComplete);
+        }
+        assert_eq!(step(&mut s, 0.0, 0.25).unwrap(), Outcome::Ok);
+        assert_eq!(s.time(), 0.25);
+    }
+
+    #[test]
+    fn communication_points_may_differ_by_rounding_only() {
+        let mut s = stepping();
+        let mut t = 0.0;
+        // 0.1 + 0.2 != 0.3: a master that computes n*h meets an FMU that added the steps.
+        for n in 1..=10 {
+            let next = n as f64 * 0.1;
+            step(&mut s, t, next - t).unwrap();
+            t = next;
+        }
+        assert!(same_time(s.time(), 1.0));
+        assert!(
+            step(&mut s, 1.0 - 1e-9, 1e-9).is_err(),
+            "1e-9 off is not a rounding error"
+        );
+        assert!(!same_time(1.0, 1.0 + 1e-10));
+    }
+
+    #[test]
+    fn a_step_to_the_stop_time_within_rounding_ends_on_it() {
+        let mut s = stepping();
+        step(&mut s, 0.0, 0.7).unwrap();
+        step(&mut s, 0.7, 0.30000000000000004).unwrap();
+        assert_eq!(s.time(), 1.0);
+    }
+
+    #[test]
+    fn a_step_the_solver_cannot_finish_is_discarded_where_it_stopped() {
+        let mut s = FmuState::default();
+        s.enter_initialization_mode();
+        s.ramp.value.tau_ext = 1e300; // the solution overflows
+        s.exit_initialization_mode().unwrap();
+        let Outcome::Discard(why) = step(&mut s, 0.0, 1.0).unwrap() else {
+            panic!("not discarded")
+        };
+        assert!(why.contains("stopped at"), "{why}");
+        assert_eq!(s.phase, Phase::StepFailed);
+        assert!(s.terminated());
+        assert!(s.time() < 1.0);
+    }
+}

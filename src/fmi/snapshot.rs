@@ -1,0 +1,208 @@
+//! The serialized form of an [`FmuState`]: self-contained, versioned and checked on load.
+//!
+//! ```text
+//! offset  size  field
+//!      0     8  magic "RDFMUST\0"
+//!      8     4  format version (u32, little endian)
+//!     12    16  FNV-1a 128 of the model description's GUID (u128 LE): the interface it belongs to
+//!     28     8  payload length (u64 LE)
+//!     36    16  FNV-1a 128 of the payload (u128 LE)
+//!     52     -  payload: the FmuState in bincode 1.3 (serde; every f64 bit-exact)
+//! ```
+//!
+//! A blob that fails any check (or whose decoded state is inconsistent) is refused with a
+//! message; nothing is ever taken from it half-way.
+
+use super::fmu_state::FmuState;
+use super::phase::Phase;
+use super::{Error, Result};
+use crate::fnv::fnv1a_128;
+use bincode::Options;
+
+const MAGIC: &[u8; 8] = b"RDFMUST\0";
+/// Bump when the layout of [`FmuState`] (or of the model's `Drive`) changes.
+const FORMAT_VERSION: u32 = 1;
+const HEADER_LEN: usize = 52;
+
+fn interface_hash() -> u128 {
+    fnv1a_128(super::GUID.as_bytes())
+}
+
+fn options() -> impl Options {
+    bincode::DefaultOptions::new()
+}
+
+/// The serialized size of `state`.
+pub fn encoded_len(state: &FmuState) -> Result<usize> {
+    let payload = options()
+        .serialized_size(state)
+        .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
+    Ok(HEADER_LEN + payload as usize)
+}
+
+pub fn encode(state: &FmuState) -> Result<Vec<u8>> {
+    let payload = options()
+        .serialize(state)
+        .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
+    let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&interface_hash().to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&fnv1a_128(&payload).to_le_bytes());
+    out.extend_from_slice(&payload);
+    Ok(out)
+}
+
+/// Reads `N` bytes at `at` of a blob at least [`HEADER_LEN`] long.
+fn field<const N: usize>(blob: &[u8], at: usize) -> [u8; N] {
+    blob[at..at + N]
+        .try_into()
+        .expect("the header is long enough")
+}
+
+pub fn decode(blob: &[u8]) -> Result<FmuState> {
+    let refuse = |why: String| Err(Error(format!("refused the serialized FMU state: {why}")));
+    if blob.len() < HEADER_LEN {
+        return refuse(format!(
+            "{} bytes are fewer than the {HEADER_LEN}-byte header",
+            blob.len()
+        ));
+    }
+    if &field::<8>(blob, 0) != MAGIC {
+        return refuse("it is not a RailDrive FMU state (wrong magic bytes)".into());
+    }
+    let version = u32::from_le_bytes(field(blob, 8));
+    if version != FORMAT_VERSION {
+        return refuse(format!(
+            "format version {version} is not supported (this binary reads version {FORMAT_VERSION})"
+        ));
+    }
+    if u128::from_le_bytes(field(blob, 12)) != interface_hash() {
+        return refuse("it belongs to another version of the RailDrive interface (GUID)".into());
+    }
+    let payload = &blob[HEADER_LEN..];
+    let declared = u64::from_le_bytes(field(blob, 28));
+    if declared != payload.len() as u64 {
+        return refuse(format!(
+            "the header declares {declared} payload bytes but {} follow it",
+            payload.len()
+        ));
+    }
+    if u128::from_le_bytes(field(blob, 36)) != fnv1a_128(payload) {
+        return refuse("checksum mismatch: the serialized state is corrupt".into());
+    }
+    let state: FmuState = match options().with_limit(declared).deserialize(payload) {
+        Ok(state) => state,
+        Err(e) => return refuse(format!("the payload does not decode: {e}")),
+    };
+    match validate(&state) {
+        Ok(()) => Ok(state),
+        Err(why) => refuse(format!("the decoded state is inconsistent: {why}")),
+    }
+}
+
+/// The invariants of every state `fmi2GetFMUstate` can produce.
+fn validate(s: &FmuState) -> std::result::Result<(), String> {
+    let e = &s.experiment;
+    let finite = e.tolerance.is_finite()
+        && e.start_time.is_finite()
+        && e.stop_time
+            .is_none_or(|t| t.is_finite() && t >= e.start_time);
+    if !finite {
+        return Err(format!("experiment {e:?}"));
+    }
+    s.ramp.validate().map_err(|e| format!("input {e}"))?;
+    let initialized = matches!(
+        s.phase,
+        Phase::StepComplete | Phase::StepFailed | Phase::Terminated
+    );
+    match &s.drive {
+        Some(drive) if initialized => {
+            s.params.validate().map_err(|e| format!("parameter {e}"))?;
+            drive.validate().map_err(|e| format!("drive: {e}"))?;
+            if drive.params() != &s.params {
+                return Err("the drive's parameters differ from the instance's".into());
+            }
+        }
+        None if matches!(s.phase, Phase::Instantiated | Phase::InitializationMode) => {
+            if let Some(bad) = s.params_not_finite() {
+                return Err(format!("parameter {bad} is not finite"));
+            }
+        }
+        _ => {
+            return Err(format!(
+                "phase {:?} with drive {}",
+                s.phase,
+                s.drive.is_some()
+            ));
+        }
+    }
+    if s.failure.is_some() != (s.phase == Phase::StepFailed) {
+        return Err(format!("phase {:?} with failure {:?}", s.phase, s.failure));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn blob() -> Vec<u8> {
+        let mut s = FmuState::default();
+        s.params.j1 = 1234.5;
+        encode(&s).unwrap()
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let s = decode(&blob()).unwrap();
+        assert_eq!(s.params.j1, 1234.5);
+        assert_eq!(encode(&s).unwrap(), blob());
+        assert_eq!(encoded_len(&s).unwrap(), blob().len());
+    }
+
+    fn refused(b: &[u8], why: &str) {
+        let Error(msg) = decode(b).unwrap_err();
+        assert!(msg.contains(why), "{msg:?} should say {why:?}");
+    }
+
+    #[test]
+    fn every_check_refuses_a_bad_blob() {
+        let good = blob();
+        refused(&good[..10], "header");
+        let mut b = good.clone();
+        b[0] ^= 1;
+        refused(&b, "magic");
+        let mut b = good.clone();
+        b[8] = 9;
+        refused(&b, "version");
+        let mut b = good.clone();
+        b[12] ^= 1;
+        refused(&b, "interface");
+        refused(&good[..good.len() - 1], "payload bytes");
+        let mut b = good.clone();
+        *b.last_mut().unwrap() ^= 0x40;
+        refused(&b, "checksum");
+    }
+
+    #[test]
+    fn a_well_framed_but_inconsistent_state_is_refused() {
+        let mut s = FmuState::default();
+        s.phase = Phase::StepComplete; // but no drive
+        refused(&encode(&s).unwrap(), "inconsistent");
+        let mut s = FmuState::default();
+        s.ramp.value.p2 = -1.0;
+        refused(&encode(&s).unwrap(), "P2");
+    }
+
+    #[test]
+    fn undecodable_payload_with_a_valid_frame_is_refused() {
+        let payload = [0xffu8; 7];
+        let mut b = blob()[..HEADER_LEN].to_vec();
+        b[28..36].copy_from_slice(&(payload.len() as u64).to_le_bytes());
+        b[36..52].copy_from_slice(&fnv1a_128(&payload).to_le_bytes());
+        b.extend_from_slice(&payload);
+        refused(&b, "does not decode");
+    }
+}

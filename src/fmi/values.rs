@@ -1,0 +1,489 @@
+//! Getting and setting variables by value reference, with FMI 2.0's type and causality rules,
+//! and the mapping of the variable table's bindings onto the model.
+//!
+//! Sets are all-or-nothing: every value of a call is checked on a copy before any is applied.
+//! A set of an input resets that input's derivative to zero: a master that interpolates calls
+//! `fmi2SetRealInputDerivatives` after `fmi2SetReal`, and one that does not gets inputs that
+//! are constant over the step, rather than a slope left over from an earlier step.
+
+use super::fmu_state::FmuState;
+use super::phase::Phase;
+use super::{Error, Result};
+use crate::description::type_name;
+use crate::model::{Drive, Inputs, Mechanism, Params, Signal, Wheel as ModelWheel};
+use crate::variables::{
+    Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
+};
+use std::borrow::Cow;
+
+/// Generates, for a struct of f64 fields and an enum naming them, a getter and a `&mut` slot;
+/// variants listed after `;` have no f64 field.
+macro_rules! real_fields {
+    ($get:ident, $slot:ident, $S:ty, $E:ident { $($v:ident => $f:ident),* $(,)? } $(; $($other:ident),*)?) => {
+        fn $get(s: &$S, e: $E) -> Option<f64> {
+            match e {
+                $($E::$v => Some(s.$f),)*
+                $($($E::$other)|* => None,)?
+            }
+        }
+        fn $slot(s: &mut $S, e: $E) -> Option<&mut f64> {
+            match e {
+                $($E::$v => Some(&mut s.$f),)*
+                $($($E::$other)|* => None,)?
+            }
+        }
+    };
+}
+
+real_fields!(param_value, param_slot, Params, Param {
+    J1 => j1, J2 => j2, J3 => j3, C12 => c12, C13 => c13, B12 => b12, B13 => b13,
+    MotorA => motor_a, MotorB => motor_b, R2 => r2, R3 => r3, K => k, FkRatio => fk_ratio, M => m,
+}; Mechanism);
+
+real_fields!(input_value, input_slot, Inputs, Input {
+    TauExt => tau_ext, F0_2 => f0_2, F0_3 => f0_3, P2 => p2, P3 => p3,
+});
+
+fn signal(r: Real) -> Signal {
+    match r {
+        Real::M12 => Signal::M12,
+        Real::M13 => Signal::M13,
+        Real::V20 => Signal::V20,
+        Real::V30 => Signal::V30,
+        Real::W1 => Signal::W1,
+        Real::W2 => Signal::W2,
+        Real::W3 => Signal::W3,
+        Real::V => Signal::V,
+        Real::X => Signal::X,
+        Real::F2 => Signal::F2,
+        Real::F3 => Signal::F3,
+        Real::MMotor => Signal::MMotor,
+        Real::M12Peak => Signal::M12Peak,
+        Real::M13Peak => Signal::M13Peak,
+        Real::WSlip2 => Signal::WSlip2,
+        Real::WSlip3 => Signal::WSlip3,
+        Real::EMotor => Signal::EMotor,
+        Real::EKinetic => Signal::EKinetic,
+        Real::EElastic => Signal::EElastic,
+        Real::EDamping => Signal::EDamping,
+        Real::ERolling => Signal::ERolling,
+        Real::Phi1 => Signal::Phi1,
+        Real::Phi2 => Signal::Phi2,
+        Real::Phi3 => Signal::Phi3,
+        Real::Delta => Signal::Delta,
+    }
+}
+
+fn wheel(w: Wheel) -> ModelWheel {
+    match w {
+        Wheel::Left => ModelWheel::Left,
+        Wheel::Right => ModelWheel::Right,
+    }
+}
+
+/// The variable behind `vr`, which must have type `ty` (Integer accepts Enumeration).
+fn variable(vr: u32, ty: FmiType) -> Result<&'static Variable> {
+    let v = by_reference(vr).ok_or_else(|| Error(format!("unknown value reference {vr}")))?;
+    let found = v.fmi_type();
+    if found == ty || (ty == FmiType::Integer && found == FmiType::Enumeration) {
+        Ok(v)
+    } else {
+        Err(Error(format!(
+            "{} (value reference {vr}) is of type {}, not {}",
+            v.name,
+            type_name(found),
+            type_name(ty)
+        )))
+    }
+}
+
+/// The drive `get` computed because a computed variable was asked for.
+fn computed(drive: Option<&Drive>) -> &Drive {
+    drive.expect("get() computes the drive for outputs and locals")
+}
+
+fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (u32, T)> + 'a {
+    vrs.iter().copied().zip(values.iter().copied())
+}
+
+impl FmuState {
+    /// The drive as outputs see it now. In initialization mode a drive is made on demand from
+    /// the values set so far (and not kept); after it, the drive, brought up to inputs set since
+    /// the last step so that outputs with direct feedthrough see them.
+    fn current_drive(&self) -> Result<Cow<'_, Drive>> {
+        let Some(drive) = &self.drive else {
+            return self
+                .initial_drive()
+                .map(Cow::Owned)
+                .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")));
+        };
+        if drive.inputs() == self.ramp.value || self.phase != Phase::StepComplete {
+            return Ok(Cow::Borrowed(drive));
+        }
+        let mut updated = drive.clone();
+        updated
+            .advance_to(drive.time(), &self.ramp, &mut |_| {})
+            .map_err(|e| {
+                Error(format!(
+                    "cannot apply the inputs at t = {}: {e}",
+                    drive.time()
+                ))
+            })?;
+        Ok(Cow::Owned(updated))
+    }
+
+    /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`; the drive is
+    /// computed only if a computed variable is asked for.
+    fn get<T>(
+        &self,
+        vrs: &[u32],
+        out: &mut [T],
+        ty: FmiType,
+        read: impl Fn(&FmuState, Binding, Option<&Drive>) -> T,
+    ) -> Result<()> {
+        let computed = |vr: &u32| {
+            by_reference(*vr)
+                .is_some_and(|v| matches!(v.causality(), Causality::Output | Causality::Local))
+        };
+        let drive = if vrs.iter().any(computed) {
+            Some(self.current_drive()?)
+        } else {
+            None
+        };
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            *slot = read(self, variable(*vr, ty)?.binding, drive.as_deref());
+        }
+        Ok(())
+    }
+
+    pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.get(vrs, out, FmiType::Real, |s, binding, drive| match binding {
+            Binding::Param(p) => param_value(&s.params, p).expect("a Real parameter"),
+            Binding::Input(i) => input_value(&s.ramp.value, i).expect("every input is Real"),
+            Binding::Output(r) | Binding::Local(r) => computed(drive).real(signal(r)),
+            _ => unreachable!("only the bindings above are of type Real"),
+        })
+    }
+
+    pub fn get_integers(&self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.get(
+            vrs,
+            out,
+            FmiType::Integer,
+            |s, binding, drive| match binding {
+                Binding::Param(Param::Mechanism) => s.params.mechanism as i32,
+                Binding::Mode(w) => computed(drive).mode(wheel(w)),
+                Binding::Slips(w) => computed(drive).slips(wheel(w)) as i32,
+                _ => unreachable!("only the bindings above are of type Integer"),
+            },
+        )
+    }
+
+    pub fn get_booleans(&self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        self.get(
+            vrs,
+            out,
+            FmiType::Boolean,
+            |_, binding, drive| match binding {
+                Binding::AtRest => computed(drive).at_rest(),
+                _ => unreachable!("only at_rest is of type Boolean"),
+            },
+        )
+    }
+
+    /// Checks that `v` may be set in the current phase.
+    fn settable(&self, v: &Variable) -> Result<()> {
+        match (v.causality(), self.phase) {
+            (Causality::Parameter, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
+            (Causality::Parameter, _) => Err(Error(format!(
+                "parameter {} has variability fixed: it cannot be set after \
+                 fmi2ExitInitializationMode",
+                v.name
+            ))),
+            (Causality::Input, _) => Ok(()),
+            (Causality::Output | Causality::Local, _) => Err(Error(format!(
+                "{} is computed by the FMU (causality {}): only parameters and inputs can be set",
+                v.name,
+                crate::description::causality_name(v.causality())
+            ))),
+        }
+    }
+
+    /// Applies `values` to copies of the parameters and inputs; commits only if all are valid.
+    fn set<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        ty: FmiType,
+        mut write: impl FnMut(&Variable, T, &mut Params, &mut Inputs, &mut Inputs) -> Result<()>,
+    ) -> Result<()> {
+        let mut params = self.params.clone();
+        let (mut value, mut slope) = (self.ramp.value, self.ramp.slope);
+        for (vr, x) in pairs(vrs, values) {
+            let v = variable(vr, ty)?;
+            self.settable(v)?;
+            write(v, x, &mut params, &mut value, &mut slope)?;
+        }
+        value.validate().map_err(|e| Error(format!("input {e}")))?;
+        self.params = params;
+        self.ramp.value = value;
+        self.ramp.slope = slope;
+        Ok(())
+    }
+
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        self.set(vrs, values, FmiType::Real, |v, x, params, value, slope| {
+            if !x.is_finite() {
+                return Err(Error(format!(
+                    "{} = {x} is invalid: must be a finite number",
+                    v.name
+                )));
+            }
+            match v.binding {
+                Binding::Param(p) => *param_slot(params, p).expect("a Real parameter") = x,
+                Binding::Input(i) => {
+                    *input_slot(value, i).expect("every input is Real") = x;
+                    *input_slot(slope, i).expect("every input is Real") = 0.0;
+                }
+                _ => unreachable!("settable() admits only parameters and inputs"),
+            }
+            Ok(())
+        })
+    }
+
+    pub fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        self.set(vrs, values, FmiType::Integer, |v, x, params, _, _| {
+            params.mechanism = Mechanism::from_index(x).ok_or_else(|| {
+                Error(format!(
+                    "{} = {x} is invalid: must be 1 (rigid_axle) or 2 (differential)",
+                    v.name
+                ))
+            })?;
+            Ok(())
+        })
+    }
+
+    /// There is no settable Boolean: this only reports why a set is refused.
+    pub fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        self.set(vrs, values, FmiType::Boolean, |_, _, _, _, _| {
+            unreachable!("no settable Boolean")
+        })
+    }
+
+    /// `fmi2SetRealInputDerivatives`: first-order derivatives of inputs.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<()> {
+        let mut slope = self.ramp.slope;
+        for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
+            let v = variable(*vr, FmiType::Real)?;
+            let Binding::Input(i) = v.binding else {
+                return Err(Error(format!("{} is not an input", v.name)));
+            };
+            if *order != 1 {
+                return Err(Error(format!(
+                    "order {order} of der({}) is not supported: inputs are linear within a step \
+                     (order 1 only)",
+                    v.name
+                )));
+            }
+            if !x.is_finite() {
+                return Err(Error(format!(
+                    "der({}) = {x} is invalid: must be a finite number",
+                    v.name
+                )));
+            }
+            *input_slot(&mut slope, i).expect("every input is Real") = *x;
+        }
+        self.ramp.slope = slope;
+        Ok(())
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: first-order derivatives of outputs, where defined.
+    pub fn get_output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<()> {
+        let drive = self.current_drive()?;
+        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let v = variable(*vr, FmiType::Real)?;
+            let Binding::Output(r) = v.binding else {
+                return Err(Error(format!("{} is not a Real output", v.name)));
+            };
+            if *order != 1 {
+                return Err(Error(format!(
+                    "order {order} of der({}) is not supported (maxOutputDerivativeOrder = 1)",
+                    v.name
+                )));
+            }
+            *slot = drive.derivative(signal(r)).ok_or_else(|| {
+                Error(format!(
+                    "der({}) is not defined at t = {}",
+                    v.name,
+                    drive.time()
+                ))
+            })?;
+        }
+        Ok(())
+    }
+
+    /// The first parameter whose value is not finite (a set never lets one in; a decoded state
+    /// might).
+    pub fn params_not_finite(&self) -> Option<&'static str> {
+        VARIABLES.iter().find_map(|v| match v.binding {
+            Binding::Param(p) => param_value(&self.params, p)
+                .filter(|x| !x.is_finite())
+                .map(|_| v.name),
+            _ => None,
+        })
+    }
+
+    /// `fmi2GetString` / `fmi2SetString`: there are no String variables, so any value
+    /// reference is an error.
+    pub fn check_strings(vrs: &[u32]) -> Result<()> {
+        let Some(&vr) = vrs.first() else {
+            return Ok(());
+        };
+        Err(Error(match by_reference(vr) {
+            None => format!("unknown value reference {vr}"),
+            Some(v) => format!("{} (value reference {vr}) is not of type String", v.name),
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::by_name;
+
+    fn vr(name: &str) -> u32 {
+        by_name(name).unwrap().0
+    }
+
+    fn initializing() -> FmuState {
+        FmuState {
+            phase: Phase::InitializationMode,
+            ..FmuState::default()
+        }
+    }
+
+    #[test]
+    fn start_values_are_the_model_defaults() {
+        let s = FmuState::default();
+        for (i, v) in VARIABLES.iter().enumerate() {
+            let Some(start) = v.start else { continue };
+            let got = match v.fmi_type() {
+                FmiType::Real => {
+                    let mut x = [0.0];
+                    s.get_reals(&[i as u32], &mut x).unwrap();
+                    x[0]
+                }
+                _ => {
+                    let mut x = [0];
+                    s.get_integers(&[i as u32], &mut x).unwrap();
+                    f64::from(x[0])
+                }
+            };
+            assert_eq!(got, start, "{}", v.name);
+        }
+    }
+
+    #[test]
+    fn every_signal_is_exposed_once() {
+        let exposed: Vec<Signal> = VARIABLES
+            .iter()
+            .filter_map(|v| match v.binding {
+                Binding::Output(r) | Binding::Local(r) => Some(signal(r)),
+                _ => None,
+            })
+            .collect();
+        for s in Signal::ALL {
+            assert_eq!(exposed.iter().filter(|e| **e == s).count(), 1, "{s:?}");
+        }
+        assert_eq!(exposed.len(), Signal::ALL.len());
+    }
+
+    #[test]
+    fn a_set_is_all_or_nothing() {
+        let mut s = initializing();
+        let Error(e) = s
+            .set_reals(&[vr("J1"), vr("P2")], &[1.0, -5.0])
+            .unwrap_err();
+        assert!(e.contains("P2") && e.contains("-5"), "{e}");
+        assert_eq!(s.params.j1, 850.0, "J1 was not set either");
+        let Error(e) = s
+            .set_reals(&[vr("c12"), vr("m")], &[2.0, f64::NAN])
+            .unwrap_err();
+        assert!(e.contains("m = NaN"), "{e}");
+        assert_eq!(s.params.c12, 4e6);
+        s.set_reals(&[vr("J1"), vr("P2")], &[900.0, 1000.0])
+            .unwrap();
+        assert_eq!((s.params.j1, s.ramp.value.p2), (900.0, 1000.0));
+    }
+
+    #[test]
+    fn types_causalities_and_references_are_checked() {
+        let mut s = initializing();
+        let Error(e) = s.set_integers(&[vr("J1")], &[1]).unwrap_err();
+        assert!(e.contains("J1") && e.contains("Real"), "{e}");
+        let Error(e) = s.set_reals(&[vr("M12")], &[1.0]).unwrap_err();
+        assert!(e.contains("M12") && e.contains("output"), "{e}");
+        let Error(e) = s.set_reals(&[vr("phi1")], &[1.0]).unwrap_err();
+        assert!(e.contains("local"), "{e}");
+        let Error(e) = s.set_reals(&[9999], &[1.0]).unwrap_err();
+        assert!(e.contains("9999"), "{e}");
+        let Error(e) = s.set_booleans(&[vr("at_rest")], &[true]).unwrap_err();
+        assert!(e.contains("at_rest"), "{e}");
+        let Error(e) = s.set_integers(&[vr("mechanism")], &[3]).unwrap_err();
+        assert!(e.contains("mechanism = 3"), "{e}");
+        s.set_integers(&[vr("mechanism")], &[2]).unwrap();
+        assert_eq!(s.params.mechanism, Mechanism::Differential);
+        let Error(e) = FmuState::check_strings(&[vr("J1")]).unwrap_err();
+        assert!(e.contains("String"), "{e}");
+    }
+
+    #[test]
+    fn parameters_are_fixed_after_initialization() {
+        let mut s = initializing();
+        s.exit_initialization_mode().unwrap();
+        let Error(e) = s.set_reals(&[vr("J1")], &[900.0]).unwrap_err();
+        assert!(e.contains("fixed"), "{e}");
+        s.set_reals(&[vr("tau_ext")], &[100.0]).unwrap();
+    }
+
+    #[test]
+    fn a_set_of_an_input_resets_its_derivative() {
+        let mut s = initializing();
+        s.set_input_derivatives(&[vr("P2"), vr("tau_ext")], &[1, 1], &[-10.0, 5.0])
+            .unwrap();
+        assert_eq!((s.ramp.slope.p2, s.ramp.slope.tau_ext), (-10.0, 5.0));
+        s.set_reals(&[vr("P2")], &[400000.0]).unwrap();
+        assert_eq!((s.ramp.slope.p2, s.ramp.slope.tau_ext), (0.0, 5.0));
+        let Error(e) = s
+            .set_input_derivatives(&[vr("P2")], &[2], &[1.0])
+            .unwrap_err();
+        assert!(e.contains("order 2"), "{e}");
+        let Error(e) = s
+            .set_input_derivatives(&[vr("J1")], &[1], &[1.0])
+            .unwrap_err();
+        assert!(e.contains("not an input"), "{e}");
+    }
+
+    #[test]
+    fn outputs_in_initialization_mode_need_valid_parameters() {
+        let mut s = initializing();
+        let mut x = [0.0];
+        s.get_reals(&[vr("M_motor")], &mut x).unwrap();
+        assert_eq!(x[0], 7200.0, "a - b*0 + 0 at rest");
+        s.set_reals(&[vr("J1")], &[-1.0]).unwrap();
+        let Error(e) = s.get_reals(&[vr("M12")], &mut x).unwrap_err();
+        assert!(e.contains("J1 = -1"), "{e}");
+        s.get_reals(&[vr("J1")], &mut x).unwrap();
+        assert_eq!(x[0], -1.0, "parameters themselves can always be read");
+    }
+}
