@@ -93,12 +93,12 @@ impl FmuState {
                 "startTime = {start_time} must be a finite number"
             )));
         }
-        if let Some(stop) = stop_time {
-            if !stop.is_finite() || stop < start_time {
-                return Err(Error(format!(
-                    "stopTime = {stop} must be a finite number >= startTime = {start_time}"
-                )));
-            }
+        if let Some(stop) = stop_time
+            && (!stop.is_finite() || stop < start_time)
+        {
+            return Err(Error(format!(
+                "stopTime = {stop} must be a finite number >= startTime = {start_time}"
+            )));
         }
         let tolerance = tolerance.unwrap_or(DEFAULT_EXPERIMENT.tolerance);
         let settings = Settings {

@@ -188,8 +188,10 @@ mod tests {
 
     #[test]
     fn a_well_framed_but_inconsistent_state_is_refused() {
-        let mut s = FmuState::default();
-        s.phase = Phase::StepComplete; // but no drive
+        let s = FmuState {
+            phase: Phase::StepComplete,
+            ..FmuState::default()
+        }; // but no drive
         refused(&encode(&s).unwrap(), "inconsistent");
         let mut s = FmuState::default();
         s.ramp.value.p2 = -1.0;

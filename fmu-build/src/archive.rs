@@ -1,0 +1,175 @@
+//! Writing the `.fmu` archive and checking it: layout, model description, exported symbols.
+
+use crate::Result;
+use fmi_rs::model_description::fmi2::ModelDescription;
+use object::{Object, ObjectSymbol};
+use std::collections::BTreeSet;
+use std::io::{Read, Write};
+use std::path::Path;
+use zip::write::SimpleFileOptions;
+
+/// The binary's path in the archive: FMI 2.0 wants `<modelIdentifier>.so`, no `lib` prefix.
+pub const BINARY: &str = "binaries/linux64/RailDrive.so";
+const REQUIRED: [&str; 4] = [
+    "modelDescription.xml",
+    BINARY,
+    "documentation/index.html",
+    "model.png",
+];
+
+/// The 34 functions of the FMI 2.0 co-simulation API: the binary exports these and no others.
+const FMI2_CO_SIMULATION: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// What goes into the archive.
+pub struct Contents {
+    pub model_description: String,
+    pub binary: Vec<u8>,
+    pub icon: Vec<u8>,
+    /// Files under `documentation/`, by name.
+    pub documentation: Vec<(String, Vec<u8>)>,
+}
+
+/// Writes the archive next to `path` and renames it into place, so that a reader never sees a
+/// half-written FMU.
+pub fn write(path: &Path, c: &Contents) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    let partial = path.with_extension("fmu.partial");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&partial)?);
+    // A fixed time stamp: the same inputs give the same archive.
+    let file = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default())
+        .unix_permissions(0o644);
+    let mut entries: Vec<(String, &[u8], SimpleFileOptions)> = vec![
+        (
+            "modelDescription.xml".into(),
+            c.model_description.as_bytes(),
+            file,
+        ),
+        (BINARY.into(), &c.binary, file.unix_permissions(0o755)),
+        ("model.png".into(), &c.icon, file),
+    ];
+    for (name, bytes) in &c.documentation {
+        entries.push((format!("documentation/{name}"), bytes, file));
+    }
+    for (name, bytes, options) in entries {
+        zip.start_file(name, options)?;
+        zip.write_all(bytes)?;
+    }
+    zip.finish()?;
+    std::fs::rename(&partial, path)?;
+    Ok(())
+}
+
+/// Everything wrong with the archive at `path` (empty: nothing).
+pub fn check(path: &Path) -> Result<Vec<String>> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
+    let names = zip
+        .file_names()
+        .map(|n| n.map(|n| n.into_owned()))
+        .collect::<zip::result::ZipResult<BTreeSet<String>>>()?;
+    let mut problems: Vec<String> = names
+        .iter()
+        .filter(|n| n.contains('\\'))
+        .map(|n| format!("entry {n:?} has a backslash (FMI wants forward slashes)"))
+        .collect();
+    for need in REQUIRED.iter().filter(|n| !names.contains(**n)) {
+        problems.push(format!("the archive lacks {need}"));
+    }
+    if !problems.is_empty() {
+        return Ok(problems);
+    }
+    let mut read = |name: &str| -> Result<Vec<u8>> {
+        let mut bytes = Vec::new();
+        zip.by_name(name)?.read_to_end(&mut bytes)?;
+        Ok(bytes)
+    };
+    let xml = String::from_utf8(read("modelDescription.xml")?)?;
+    problems.extend(check_model_description(&xml));
+    problems.extend(check_exports(&read(BINARY)?));
+    if !read("model.png")?.starts_with(b"\x89PNG\r\n\x1a\n") {
+        problems.push("model.png is not a PNG file".into());
+    }
+    Ok(problems)
+}
+
+fn check_model_description(xml: &str) -> Vec<String> {
+    let md = match ModelDescription::from_string(xml) {
+        Ok(md) => md,
+        Err(e) => return vec![format!("modelDescription.xml does not parse: {e}")],
+    };
+    let mut problems: Vec<String> = md
+        .validate()
+        .into_iter()
+        .map(|p| format!("modelDescription.xml: {}", p.message))
+        .collect();
+    match &md.coSimulation {
+        Some(cs) if cs.modelIdentifier == "RailDrive" => {}
+        Some(cs) => problems.push(format!("modelIdentifier is {:?}", cs.modelIdentifier)),
+        None => problems.push("modelDescription.xml has no CoSimulation element".into()),
+    }
+    problems
+}
+
+/// The binary's dynamic symbol table, read from the ELF file itself (no binutils needed):
+/// all 34 functions defined, nothing else exported.
+fn check_exports(binary: &[u8]) -> Vec<String> {
+    let file = match object::File::parse(binary) {
+        Ok(f) => f,
+        Err(e) => return vec![format!("{BINARY} is not an object file: {e}")],
+    };
+    let exported: BTreeSet<&str> = file
+        .dynamic_symbols()
+        .filter(|s| s.is_definition() && s.is_global())
+        .filter_map(|s| s.name().ok())
+        .filter(|n| !n.is_empty())
+        .collect();
+    let expected: BTreeSet<&str> = FMI2_CO_SIMULATION.into_iter().collect();
+    let mut problems = Vec::new();
+    let missing: Vec<&str> = expected.difference(&exported).copied().collect();
+    if !missing.is_empty() {
+        problems.push(format!("{BINARY} lacks {}", missing.join(", ")));
+    }
+    let extra: Vec<&str> = exported.difference(&expected).copied().collect();
+    if !extra.is_empty() {
+        problems.push(format!("{BINARY} also exports {}", extra.join(", ")));
+    }
+    problems
+}

@@ -1,0 +1,156 @@
+//! The FMU's `documentation/` (the hand-written `docs/model.html` with the variable table and
+//! the figure of the paper case filled in), and the committed files generated from the
+//! variable table: `modelDescription/modelDescription.xml` and README.md's variable table.
+
+use crate::Result;
+use crate::description::{self, causality_name, format_start, type_name, variability_name};
+use crate::experiment::Results;
+use crate::plot::{self, Series};
+use crate::variables::{FmiType, MECHANISM_TYPE, VARIABLES};
+use std::fmt::Write;
+use std::path::Path;
+
+/// The figure another part of the project produces from the validation runs, if it is there.
+const PAPER_FIGURE: &str = "validation/figures/figure3.png";
+const COMMITTED_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
+const README: &str = "README.md";
+const TABLE_BEGIN: &str = "<!-- variables:begin (generated from src/variables.rs) -->\n";
+const TABLE_END: &str = "<!-- variables:end -->";
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn variable_table() -> String {
+    let mut t = String::from(
+        "<table>\n<tr><th>name</th><th>causality</th><th>variability</th><th>type</th>\
+         <th>unit</th><th>start</th><th>description</th></tr>\n",
+    );
+    for v in VARIABLES {
+        let ty = match v.fmi_type() {
+            FmiType::Enumeration => MECHANISM_TYPE,
+            other => type_name(other),
+        };
+        let _ = writeln!(
+            t,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{ty}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            v.name,
+            causality_name(v.causality()),
+            variability_name(v),
+            v.unit.unwrap_or(""),
+            format_start(v).unwrap_or_default(),
+            html_escape(v.description)
+        );
+    }
+    t.push_str("</table>\n");
+    t
+}
+
+/// The figure section: the project's figure if it exists, else a plot of the run, else a note.
+fn figure(root: &Path, results: Option<&Results>) -> Result<(String, Option<Vec<u8>>)> {
+    let caption = "Branch moments M12, M13 of the rigid axle in the paper case (default \
+                   experiment): wind-up while both wheels roll, a slip, and again.";
+    let png = root.join(PAPER_FIGURE);
+    if png.is_file() {
+        let html = format!(
+            "<figure><img src=\"figure3.png\" alt=\"paper case\" style=\"max-width:100%\">\
+             <figcaption>{caption}</figcaption></figure>"
+        );
+        return Ok((html, Some(std::fs::read(png)?)));
+    }
+    let Some(r) = results else {
+        let note = "<p>(The figure is drawn from the default experiment by \
+                    <code>cargo run --release -p fmu-build</code>.)</p>";
+        return Ok((note.into(), None));
+    };
+    let kilo = |v: &[f64]| v.iter().map(|x| x / 1e3).collect::<Vec<_>>();
+    let (m12, m13) = (kilo(&r.m12), kilo(&r.m13));
+    let svg = plot::svg(
+        &r.time,
+        &[
+            Series {
+                label: "M12",
+                color: "#1f77b4",
+                values: &m12,
+            },
+            Series {
+                label: "M13",
+                color: "#d62728",
+                values: &m13,
+            },
+        ],
+        "t / s",
+        "moment / kN.m",
+    );
+    let summary = html_escape(&r.summary());
+    Ok((
+        format!("<figure>{svg}<figcaption>{caption}</figcaption></figure>\n<pre>{summary}</pre>"),
+        None,
+    ))
+}
+
+/// The files of `documentation/`.
+pub fn documentation(root: &Path, results: Option<&Results>) -> Result<Vec<(String, Vec<u8>)>> {
+    let template = std::fs::read_to_string(root.join("docs/model.html"))?;
+    let (figure, png) = figure(root, results)?;
+    let html = template
+        .replace("<!-- figure -->", &figure)
+        .replace("<!-- variables -->", &variable_table());
+    let mut files = vec![("index.html".to_owned(), html.into_bytes())];
+    files.extend(png.map(|p| ("figure3.png".to_owned(), p)));
+    Ok(files)
+}
+
+/// README.md with its variable table replaced by the generated one.
+fn readme_with_table(readme: &str) -> Result<String> {
+    let begin = readme
+        .find(TABLE_BEGIN)
+        .ok_or(format!("{README} has no {TABLE_BEGIN:?} marker"))?;
+    let end = readme
+        .find(TABLE_END)
+        .ok_or(format!("{README} has no {TABLE_END:?} marker"))?;
+    let body = begin + TABLE_BEGIN.len();
+    Ok(format!(
+        "{}{}{}",
+        &readme[..body],
+        description::markdown_table(),
+        &readme[end..]
+    ))
+}
+
+/// The committed files generated from the table, as they should be: (path, content).
+fn committed(root: &Path) -> Result<[(&'static str, String); 2]> {
+    let readme = readme_with_table(&std::fs::read_to_string(root.join(README))?)?;
+    Ok([
+        (COMMITTED_DESCRIPTION, description::generate().xml),
+        (README, readme),
+    ])
+}
+
+pub fn write_committed(root: &Path) -> Result<()> {
+    for (path, content) in committed(root)? {
+        let path = root.join(path);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(&path, content)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+pub fn check_committed(root: &Path) -> Result<()> {
+    for (path, content) in committed(root)? {
+        if std::fs::read_to_string(root.join(path)).ok().as_deref() != Some(content.as_str()) {
+            return Err(format!(
+                "{path} is out of date with src/variables.rs; regenerate it with \
+                 `cargo run -p fmu-build -- --write-model-description`"
+            )
+            .into());
+        }
+    }
+    println!("{COMMITTED_DESCRIPTION} and {README}'s variable table are up to date");
+    Ok(())
+}

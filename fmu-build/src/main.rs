@@ -1,0 +1,140 @@
+//! `cargo run --release -p fmu-build`: builds the RailDrive FMU binary, packages
+//! `RailDrive.fmu`, checks the archive and its exported symbols, then runs the paper case (the
+//! default experiment) through the packaged FMU and prints a summary.
+//!
+//! Needs nothing but the Rust toolchain (and the C compiler some crates use).
+
+// The interface table and the model-description generator of the FMU crate itself: the same
+// files its build script uses, so the packaged XML is the one the binary was built with.
+#[path = "../../src/description.rs"]
+mod description;
+#[path = "../../src/fnv.rs"]
+#[allow(dead_code)] // only the GUID hash is used here, not its tests
+mod fnv;
+#[path = "../../src/variables.rs"]
+#[allow(dead_code)] // the C API's look-ups are not used here
+mod variables;
+
+mod archive;
+mod cargo;
+mod docs;
+mod experiment;
+mod icon;
+mod plot;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+const USAGE: &str = "\
+usage: cargo run --release -p fmu-build [-- OPTIONS]
+
+  (no options)                build, package, check, run the default experiment
+  --no-experiment             build, package and check only
+  --output PATH               write the FMU to PATH (default: <target dir>/fmu/RailDrive.fmu)
+  --write-model-description   regenerate modelDescription/modelDescription.xml and the
+                              variable table of README.md from src/variables.rs, then exit
+  --check-model-description   fail if those two committed files are out of date, then exit";
+
+struct Options {
+    experiment: bool,
+    output: Option<PathBuf>,
+    description: Option<DescriptionAction>,
+}
+
+enum DescriptionAction {
+    Write,
+    Check,
+}
+
+fn parse_args() -> std::result::Result<Options, String> {
+    let mut o = Options {
+        experiment: true,
+        output: None,
+        description: None,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--no-experiment" => o.experiment = false,
+            "--output" => o.output = Some(args.next().ok_or("--output needs a path")?.into()),
+            "--write-model-description" => o.description = Some(DescriptionAction::Write),
+            "--check-model-description" => o.description = Some(DescriptionAction::Check),
+            "-h" | "--help" => return Err(String::new()),
+            other => return Err(format!("unknown argument {other:?}")),
+        }
+    }
+    Ok(o)
+}
+
+fn main() -> ExitCode {
+    let options = match parse_args() {
+        Ok(o) => o,
+        Err(why) => {
+            if !why.is_empty() {
+                eprintln!("fmu-build: {why}");
+            }
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(&options) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(options: &Options) -> Result<()> {
+    let ws = cargo::Workspace::locate()?;
+    match options.description {
+        Some(DescriptionAction::Write) => return docs::write_committed(&ws.root),
+        Some(DescriptionAction::Check) => return docs::check_committed(&ws.root),
+        None => {}
+    }
+    let fmu = options
+        .output
+        .clone()
+        .unwrap_or_else(|| ws.target.join("fmu/RailDrive.fmu"));
+    let generated = description::generate();
+    println!("building the FMU binary (cargo build --release --lib -p raildrive)");
+    let so = std::fs::read(ws.build_cdylib()?)?;
+    let mut contents = archive::Contents {
+        model_description: generated.xml.clone(),
+        binary: so,
+        icon: icon::png(),
+        documentation: docs::documentation(&ws.root, None)?,
+    };
+    archive::write(&fmu, &contents)?;
+    let results = if options.experiment {
+        // Run through the packaged FMU, then package it again with the documentation that
+        // shows the results: the binary and the description stay the same bytes.
+        let r = experiment::run_default(&fmu)?;
+        contents.documentation = docs::documentation(&ws.root, Some(&r))?;
+        archive::write(&fmu, &contents)?;
+        Some(r)
+    } else {
+        None
+    };
+    let problems = archive::check(&fmu)?;
+    if !problems.is_empty() {
+        return Err(format!(
+            "{} is not right:\n  {}",
+            fmu.display(),
+            problems.join("\n  ")
+        )
+        .into());
+    }
+    println!(
+        "wrote {} (GUID {}; archive layout and exported symbols checked)",
+        fmu.display(),
+        generated.guid
+    );
+    if let Some(r) = results {
+        print!("{}", r.summary());
+    }
+    Ok(())
+}
