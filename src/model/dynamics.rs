@@ -315,33 +315,23 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
 
 /// Forces of the vehicle at rest on both wheels (w2 = w3 = v = 0 held). The wheel equations
 /// 0 = M1i - r_i F_i - R_i and the vehicle's 0 = F2 + F3 leave one force undetermined (the
-/// redundant constraint). The rest condition of MODEL.md §4 is
-/// |M12/r2 + M13/r3| <= k (P2/r2 + P3/r3); we take the resolution in which both wheels use
-/// the same fraction s of their rolling resistance, R_i = s k P_i with
-/// s = (M12/r2 + M13/r3) / (k (P2/r2 + P3/r3)), so |s| <= 1 is exactly that condition, and
-/// F_i = (M1i - R_i) / r_i. Returns λ = (F2, F3, -R2, -R3).
+/// redundant constraint): they fix only the total R2/r2 + R3/r3 = M12/r2 + M13/r3 (the drive,
+/// in force units). The rest condition of MODEL.md §4 is |drive| <= k (P2/r2 + P3/r3); we
+/// take the resolution in which both wheels use the same fraction s = drive / capacity of
+/// their rolling resistance, R_i = s k P_i, so |s| <= 1 is exactly that condition, and
+/// F_i = (M1i - R_i) / r_i. Without rolling capacity (k = 0 or both wheels lifted) the drive
+/// is split equally, R_i = drive r_i / 2, which violates the zero limits as soon as the drive
+/// is not zero. Returns λ = (F2, F3, -R2, -R3).
 fn rest_forces(p: &Params, u: &Inputs, m12: f64, m13: f64) -> [f64; 4] {
     let drive = m12 / p.r2 + m13 / p.r3;
     let capacity = p.k * (u.p2 / p.r2 + u.p3 / p.r3);
-    let s = if capacity > 0.0 {
-        drive / capacity
-    } else if drive == 0.0 {
-        0.0
+    let (rr2, rr3) = if capacity > 0.0 {
+        let s = drive / capacity;
+        (s * p.k * u.p2, s * p.k * u.p3)
     } else {
-        drive.signum() * f64::INFINITY
+        (0.5 * drive * p.r2, 0.5 * drive * p.r3)
     };
-    let (rr2, rr3) = (s * p.k * u.p2, s * p.k * u.p3);
-    let f2 = if rr2.is_finite() {
-        (m12 - rr2) / p.r2
-    } else {
-        0.0
-    };
-    let f3 = if rr3.is_finite() {
-        (m13 - rr3) / p.r3
-    } else {
-        0.0
-    };
-    [f2, f3, -rr2, -rr3]
+    [(m12 - rr2) / p.r2, (m13 - rr3) / p.r3, -rr2, -rr3]
 }
 
 /// The right-hand side for the integrator: a mode set with its inputs as a function of time.

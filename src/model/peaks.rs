@@ -36,6 +36,11 @@ impl Quartic {
         c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * 4.0 * c[4]))
     }
 
+    fn curvature(&self, t: f64) -> f64 {
+        let c = &self.0;
+        2.0 * c[2] + t * (6.0 * c[3] + t * 12.0 * c[4])
+    }
+
     /// An upper bound of |M| on [0, 1] (sum of the absolute monomial coefficients).
     pub fn bound(&self) -> f64 {
         self.0.iter().map(|c| c.abs()).sum()
@@ -78,15 +83,27 @@ impl Quartic {
             if s_lo == 0.0 || s_hi == 0.0 || (s_lo > 0.0) == (s_hi > 0.0) {
                 continue;
             }
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if (self.slope(mid) > 0.0) == (s_lo > 0.0) {
-                    lo = mid;
+            // Newton on M', kept inside the bracket by bisection when it would leave it.
+            let mut t = 0.5 * (lo + hi);
+            for _ in 0..100 {
+                let st = self.slope(t);
+                if (st > 0.0) == (s_lo > 0.0) {
+                    lo = t;
                 } else {
-                    hi = mid;
+                    hi = t;
                 }
+                let newton = t - st / self.curvature(t);
+                let next = if newton > lo && newton < hi {
+                    newton
+                } else {
+                    0.5 * (lo + hi)
+                };
+                if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
+                    t = next;
+                    break;
+                }
+                t = next;
             }
-            let t = 0.5 * (lo + hi);
             out.theta[out.n] = t;
             out.value[out.n] = self.at(t).abs();
             out.n += 1;
