@@ -326,3 +326,43 @@ fn the_paper_case_self_oscillates_and_the_differential_does_not() {
     assert!(d.contact_events().is_empty());
     assert!(d.drive.real(Signal::M12Peak) < peak / 8.0);
 }
+
+/// Inputs set at an instant show in the direct-feedthrough outputs at once; the contact modes
+/// for them are decided when time advances, all inputs of that instant together.
+#[test]
+fn set_inputs_feed_through_at_once_and_modes_follow_on_advance() {
+    let u = Inputs::default();
+    let mut d = drive(paper(), u, 20.0);
+    d.advance_to(10.0, &InputRamp::constant(u), &mut |_| {})
+        .unwrap();
+    let m = d.real(Signal::MMotor);
+    let slippery = Inputs {
+        tau_ext: 500.0,
+        f0_3: 0.01,
+        ..u
+    };
+    d.set_inputs(&InputRamp::constant(slippery)).unwrap();
+    assert_eq!(d.real(Signal::MMotor), m + 500.0);
+    assert_eq!(d.mode(Wheel::Right), 0, "not decided before time advances");
+    let mut events = vec![];
+    d.advance_to(10.0, &InputRamp::constant(slippery), &mut |e| {
+        events.push(*e)
+    })
+    .unwrap();
+    assert_eq!(d.time(), 10.0);
+    assert_eq!(
+        d.mode(Wheel::Right),
+        -1,
+        "wheel 3 spins on the slippery rail at once"
+    );
+    assert!(
+        events
+            .iter()
+            .any(|e| e.time == 10.0 && e.wheel == Wheel::Right && e.old == 0)
+    );
+    // A bad input is refused and changes nothing.
+    let bad = Inputs { p2: -1.0, ..u };
+    let err = d.set_inputs(&InputRamp::constant(bad)).unwrap_err();
+    assert_eq!((err.name, err.value), ("P2", -1.0));
+    assert_eq!(d.inputs(), slippery);
+}

@@ -156,6 +156,8 @@ pub struct Drive {
     now: Eval,
     peaks: [f64; 2],
     slips: [u32; 2],
+    /// The inputs changed at `t`: the integration restarts there before it goes on.
+    restart_pending: bool,
     /// Guard against a mode logic that keeps firing at one instant.
     last_event: f64,
     events_at_last: u32,
@@ -216,6 +218,7 @@ impl Drive {
             now,
             peaks: [0.0; 2],
             slips: [0; 2],
+            restart_pending: false,
             last_event: f64::NAN,
             events_at_last: 0,
         };
@@ -256,15 +259,9 @@ impl Drive {
                 reason: "the target is past the stop time",
             });
         }
-        // The ramp in use was validated when it was set.
-        if *ramp != self.inputs.ramp {
-            ramp.validate().map_err(AdvanceError::BadInput)?;
-        }
-        if !self.inputs.continues(self.t, ramp) {
-            self.inputs = InputFunction {
-                t0: self.t,
-                ramp: *ramp,
-            };
+        self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
+        if self.restart_pending {
+            self.restart_pending = false;
             self.settle(on_event)?;
         }
         let mut steps = 0u64;
@@ -288,6 +285,27 @@ impl Drive {
                 return Err(e);
             }
         }
+    }
+
+    /// Sets the inputs from the current time on (value now, constant slope). The outputs
+    /// reflect them at once (M_motor, the rail forces); the contact modes are decided for them
+    /// when time next advances, so that several inputs set one after another at one instant are
+    /// decided together. Setting the function already in use changes nothing.
+    pub fn set_inputs(&mut self, ramp: &InputRamp) -> Result<(), ValueError> {
+        // Fast path: the same constant inputs as before (validated when they were set).
+        if ramp.slope == Inputs::ZERO && *ramp == self.inputs.ramp {
+            return Ok(());
+        }
+        ramp.validate()?;
+        if !self.inputs.continues(self.t, ramp) {
+            self.inputs = InputFunction {
+                t0: self.t,
+                ramp: *ramp,
+            };
+            self.now = evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t));
+            self.restart_pending = true;
+        }
+        Ok(())
     }
 
     /// Current time.
