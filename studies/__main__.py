@@ -1,0 +1,7 @@
+"""Entry point for `python -m studies`."""
+
+import sys
+
+from studies.cli import main
+
+sys.exit(main())

@@ -1,0 +1,46 @@
+"""A study from file to results: load, expand, execute, tabulate, write, summarise, plot.
+
+The CLI is a thin shell over these functions, and the tests call them directly.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pyarrow as pa
+
+from studies import executor, plots, results
+from studies.model import Model
+from studies.runner import Settings
+from studies.sampling import expand
+from studies.schema import Study
+
+
+def settings(study: Study) -> Settings:
+    return Settings(study.stop_time, study.step, study.slip_time_resolution, study.tolerance)
+
+
+def run_study(
+    study: Study,
+    model: Model,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    batch_size: int | None = None,
+    progress: bool = False,
+) -> pa.Table:
+    """Execute every run of the study (see executor.execute for the scheduler choices)."""
+    runs = expand(study, model.mechanisms)
+    rows = executor.execute(model, runs, settings(study), scheduler, workers, batch_size, progress)
+    return results.build_table(study, model, runs, rows)
+
+
+def write_outputs(table: pa.Table, study: Study, model: Model, out_dir: Path) -> tuple[list[Path], str]:
+    """Results (Parquet, CSV), the study file, the summary and the figures into out_dir."""
+    out_dir = Path(out_dir)
+    paths = results.write(table, out_dir, study.name)
+    text = results.summary(table, study)
+    (out_dir / f"{study.name}.toml").write_text(study.text)
+    (out_dir / f"{study.name}_summary.txt").write_text(text + "\n")
+    paths += [out_dir / f"{study.name}.toml", out_dir / f"{study.name}_summary.txt"]
+    paths += plots.write_plots(table, study, model, out_dir)
+    return paths, text
