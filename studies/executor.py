@@ -32,6 +32,9 @@ from studies.sampling import Run
 SERIAL = "serial"
 TASKS_PER_WORKER = 4
 MAX_AUTO_BATCH = 250
+# No dashboard, and the scheduler's health endpoint on a free port rather than 8787,
+# which another cluster on the machine may hold.
+QUIET_SCHEDULER = {"dashboard_address": ":0"}
 
 
 def auto_batch_size(n_runs: int, n_workers: int) -> int:
@@ -92,6 +95,7 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator:
         threads_per_worker=1,
         processes=True,
         dashboard_address=None,
+        scheduler_kwargs=QUIET_SCHEDULER,
         silence_logs=logging.ERROR,
     ) as cluster, Client(cluster) as client:
         yield client

@@ -106,6 +106,10 @@ def parse_study(text: str, model: Model, name: str = "study", source: str = "<st
     return study
 
 
+def _a(noun: str) -> str:
+    return f"an {noun}" if noun[0] in "aeiou" else f"a {noun}"
+
+
 def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
@@ -239,17 +243,21 @@ class _Checker:
         if variable.causality not in wanted:
             if variable.settable:
                 other = "parameters" if variable.causality == "parameter" else "inputs"
-                self.problem(where, f"is an {variable.causality} of the FMU: put it in [{other}]")
+                self.problem(where, f"is {_a(variable.causality)} of the FMU: put it in [{other}]")
             else:
-                self.problem(where, f"is an {variable.causality} of the FMU and cannot be set")
+                self.problem(where, f"is {_a(variable.causality)} of the FMU and cannot be set")
             return False
         if variable.type != "Real":
             self.problem(where, f"is of type {variable.type}; only Real variables can be set")
             return False
         return True
 
+    def names(self, *causalities: str) -> list[str]:
+        """Names a study may set, for error messages (the mechanism has its own key)."""
+        return [n for c in causalities for n in self.model.names(c) if n != "mechanism"]
+
     def unknown(self, where: str, name: str, causality: str) -> None:
-        valid = self.model.names(causality)
+        valid = self.names(causality)
         self.problem(where, f"unknown {causality} {name!r}; the FMU's {causality}s: {', '.join(valid)}")
 
     def fixed(self, table: dict, section: str, causality: str) -> dict[str, float]:
@@ -371,7 +379,7 @@ class _Checker:
             where = f"[derived] {name}"
             if name not in self.model.variables and name != "mechanism":
                 self.problem(where, f"unknown variable {name!r}; [derived] sets parameters or inputs of the FMU: "
-                             f"{', '.join(self.model.names('parameter') + self.model.names('input'))}")
+                             f"{', '.join(self.names('parameter', 'input'))}")
                 continue
             if not self.settable(where, name):
                 continue
@@ -411,11 +419,10 @@ class _Checker:
         for section, names in (("grid", grid), ("monte_carlo", mc.variables if mc else {})):
             for name in names:
                 if name not in self.model.variables and name not in read and name.isidentifier():
-                    settable = self.model.names("parameter") + self.model.names("input")
                     self.problem(
                         f"[{section}] {name}",
                         f"unknown variable {name!r}: not a parameter or input of the FMU "
-                        f"({', '.join(settable)}), and no [derived] expression reads it",
+                        f"({', '.join(self.names('parameter', 'input'))}), and no [derived] expression reads it",
                     )
 
     def plot(self, table: dict, grid: dict, metrics: tuple[str, ...]) -> tuple[str | None, tuple[str, ...]]:
