@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{aee2ac39-aa2e-57c7-0b9d-38bb882a84a3}"
+  guid="{02739c5e-a102-706b-7c58-0a14cb821488}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   generationTool="RailDrive (src/description.rs)"
   variableNamingConvention="structured"
@@ -296,13 +296,13 @@
       <Unknown index="30" dependencies="17 18 19 20"/>
       <Unknown index="31" dependencies="17 18 19 20"/>
       <Unknown index="32" dependencies="16"/>
-      <Unknown index="33" dependencies="17 18 19 20"/>
-      <Unknown index="34" dependencies="17 18 19 20"/>
-      <Unknown index="35" dependencies="17 18 19 20"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="17 18 19 20"/>
-      <Unknown index="39" dependencies="17 18 19 20"/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
@@ -321,11 +321,11 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="17 18 19 20"/>
-      <Unknown index="31" dependencies="17 18 19 20"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies="9 16"/>
-      <Unknown index="33" dependencies="17 18 19 20"/>
-      <Unknown index="34" dependencies="17 18 19 20"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>

@@ -10,7 +10,7 @@ use super::fmu_state::FmuState;
 use super::phase::Phase;
 use super::{Error, Result};
 use crate::description::type_name;
-use crate::model::{Drive, Inputs, Mechanism, Params, Signal, Wheel as ModelWheel};
+use crate::model::{Drive, InputRamp, Inputs, Mechanism, Params, Signal, Wheel as ModelWheel};
 use crate::variables::{
     Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
 };
@@ -108,28 +108,28 @@ fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (
 
 impl FmuState {
     /// The drive as outputs see it now. In initialization mode a drive is made on demand from
-    /// the values set so far (and not kept); after it, the drive, brought up to inputs set since
-    /// the last step so that outputs with direct feedthrough see them.
+    /// the values set so far (and not kept); after it, the drive itself, which has the inputs
+    /// set since the last step (see `set`).
     fn current_drive(&self) -> Result<Cow<'_, Drive>> {
-        let Some(drive) = &self.drive else {
-            return self
+        match &self.drive {
+            Some(drive) => Ok(Cow::Borrowed(drive)),
+            None => self
                 .initial_drive()
                 .map(Cow::Owned)
-                .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")));
-        };
-        if drive.inputs() == self.ramp.value || self.phase != Phase::StepComplete {
-            return Ok(Cow::Borrowed(drive));
+                .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}"))),
         }
-        let mut updated = drive.clone();
-        updated
-            .advance_to(drive.time(), &self.ramp, &mut |_| {})
-            .map_err(|e| {
-                Error(format!(
-                    "cannot apply the inputs at t = {}: {e}",
-                    drive.time()
-                ))
-            })?;
-        Ok(Cow::Owned(updated))
+    }
+
+    /// Makes `ramp` the instance's input ramp; a running drive takes it at once, so that
+    /// outputs with direct feedthrough (M_motor, the rail forces) show it before the next step.
+    fn apply_ramp(&mut self, ramp: InputRamp) -> Result<()> {
+        if let Some(drive) = &mut self.drive {
+            drive
+                .set_inputs(&ramp)
+                .map_err(|e| Error(format!("input {e}")))?;
+        }
+        self.ramp = ramp;
+        Ok(())
     }
 
     /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`; the drive is
@@ -225,9 +225,8 @@ impl FmuState {
             write(v, x, &mut params, &mut value, &mut slope)?;
         }
         value.validate().map_err(|e| Error(format!("input {e}")))?;
+        self.apply_ramp(InputRamp { value, slope })?;
         self.params = params;
-        self.ramp.value = value;
-        self.ramp.slope = slope;
         Ok(())
     }
 
@@ -298,8 +297,7 @@ impl FmuState {
             }
             *input_slot(&mut slope, i).expect("every input is Real") = *x;
         }
-        self.ramp.slope = slope;
-        Ok(())
+        self.apply_ramp(InputRamp { slope, ..self.ramp })
     }
 
     /// `fmi2GetRealOutputDerivatives`: first-order derivatives of outputs, where defined.
@@ -360,6 +358,7 @@ impl FmuState {
 mod tests {
     use super::*;
     use crate::variables::by_name;
+    use std::collections::{BTreeMap, BTreeSet};
 
     fn vr(name: &str) -> u32 {
         by_name(name).unwrap().0
@@ -485,5 +484,148 @@ mod tests {
         assert!(e.contains("J1 = -1"), "{e}");
         s.get_reals(&[vr("J1")], &mut x).unwrap();
         assert_eq!(x[0], -1.0, "parameters themselves can always be read");
+    }
+
+    /// The outputs whose value differs between two states (bit for bit).
+    fn differing_outputs(a: &FmuState, b: &FmuState) -> BTreeSet<&'static str> {
+        let read = |s: &FmuState, i: usize| -> u64 {
+            let v = &VARIABLES[i];
+            let r = [i as u32];
+            match v.fmi_type() {
+                FmiType::Real => {
+                    let mut x = [0.0];
+                    s.get_reals(&r, &mut x).unwrap();
+                    x[0].to_bits()
+                }
+                FmiType::Boolean => {
+                    let mut x = [false];
+                    s.get_booleans(&r, &mut x).unwrap();
+                    u64::from(x[0])
+                }
+                _ => {
+                    let mut x = [0];
+                    s.get_integers(&r, &mut x).unwrap();
+                    x[0] as u64
+                }
+            }
+        };
+        (0..VARIABLES.len())
+            .filter(|&i| VARIABLES[i].causality() == Causality::Output && read(a, i) != read(b, i))
+            .map(|i| VARIABLES[i].name)
+            .collect()
+    }
+
+    /// A copy of `base` with the parameter or input `name` changed a little.
+    fn perturbed(base: &FmuState, name: &str) -> FmuState {
+        let mut s = base.clone();
+        let (i, v) = by_name(name).unwrap();
+        if v.fmi_type() == FmiType::Enumeration {
+            s.set_integers(&[i], &[2]).unwrap();
+        } else {
+            let mut x = [0.0];
+            s.get_reals(&[i], &mut x).unwrap();
+            s.set_reals(&[i], &[x[0] * 1.01 + 0.01]).unwrap();
+        }
+        s
+    }
+
+    /// For each output, the knowns (among `knowns`) whose change changes it in some of `probes`.
+    fn observed(
+        probes: &[FmuState],
+        knowns: &[&'static str],
+    ) -> BTreeMap<&'static str, BTreeSet<&'static str>> {
+        let mut found: BTreeMap<_, BTreeSet<_>> = VARIABLES
+            .iter()
+            .filter(|v| v.causality() == Causality::Output)
+            .map(|v| (v.name, BTreeSet::new()))
+            .collect();
+        for probe in probes {
+            for known in knowns {
+                for output in differing_outputs(probe, &perturbed(probe, known)) {
+                    found.get_mut(output).unwrap().insert(*known);
+                }
+            }
+        }
+        found
+    }
+
+    fn declared(
+        deps: fn(&Variable) -> &'static [&'static str],
+    ) -> BTreeMap<&'static str, BTreeSet<&'static str>> {
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality() == Causality::Output)
+            .map(|v| (v.name, deps(v).iter().copied().collect()))
+            .collect()
+    }
+
+    fn names_of(c: Causality) -> Vec<&'static str> {
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality() == c)
+            .map(|v| v.name)
+            .collect()
+    }
+
+    /// Stepped in 1 ms steps until `until` holds (or `t_max`).
+    fn stepped(setup: &[(&str, f64)], t_max: f64, until: impl Fn(&FmuState) -> bool) -> FmuState {
+        let mut s = initializing();
+        for (name, x) in setup {
+            s.set_reals(&[vr(name)], &[*x]).unwrap();
+        }
+        s.exit_initialization_mode().unwrap();
+        let mut t = 0.0;
+        let mut n = 0;
+        while t < t_max && !until(&s) {
+            n += 1;
+            let next = n as f64 * 1e-3;
+            s.do_step(t, next - t, &mut |_| {}).unwrap();
+            t = next;
+        }
+        s
+    }
+
+    fn slipping(s: &FmuState, w: ModelWheel) -> bool {
+        s.drive.as_ref().unwrap().mode(w) != 0
+    }
+
+    /// ModelStructure/Outputs: each output depends on exactly the inputs the table says, in
+    /// states that show every contact mode (at rest, rolling, wheel 2 slipping, wheel 3
+    /// slipping, the differential).
+    #[test]
+    fn output_dependencies_are_the_true_ones() {
+        let probes = [
+            stepped(&[], 0.01, |_| false),
+            stepped(&[], 10.0, |_| false),
+            stepped(&[], 30.0, |s| slipping(s, ModelWheel::Left)),
+            stepped(&[("r2", 0.5011), ("r3", 0.4989)], 30.0, |s| {
+                slipping(s, ModelWheel::Right)
+            }),
+        ];
+        assert!(slipping(&probes[2], ModelWheel::Left) && slipping(&probes[3], ModelWheel::Right));
+        let mut differential = initializing();
+        differential.set_integers(&[vr("mechanism")], &[2]).unwrap();
+        differential.exit_initialization_mode().unwrap();
+        differential.do_step(0.0, 5.0, &mut |_| {}).unwrap();
+        let mut all = probes.to_vec();
+        all.push(differential);
+        assert_eq!(
+            observed(&all, &names_of(Causality::Input)),
+            declared(|v| v.depends_on)
+        );
+    }
+
+    /// ModelStructure/InitialUnknowns: what each output at the start depends on.
+    #[test]
+    fn initial_dependencies_are_the_true_ones() {
+        let mut knowns = names_of(Causality::Parameter);
+        knowns.extend(names_of(Causality::Input));
+        let lifted = {
+            let mut s = initializing();
+            s.set_reals(&[vr("P2")], &[0.0]).unwrap();
+            s
+        };
+        let found = observed(&[initializing(), lifted], &knowns);
+        assert_eq!(found, declared(|v| v.initially_depends_on));
     }
 }
