@@ -1,8 +1,12 @@
-"""Command line: `python -m studies run STUDY.toml --out DIR` and `python -m studies check STUDY.toml`."""
+"""Command line: `python -m studies run STUDY.toml --out DIR` and `python -m studies check STUDY.toml`.
+
+See studies/README.md for the study file and the options.
+"""
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -32,6 +36,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--workers", type=int, default=None, help="LocalCluster size (default: all cores)")
     run.add_argument("--batch-size", type=int, default=None, help="runs per Dask task (default: auto)")
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.add_argument("--figures", type=Path, default=None, help="also copy the figures into this directory")
 
     check = commands.add_parser("check", help="validate a study and count its runs")
     check.add_argument("study", type=Path)
@@ -58,7 +63,10 @@ def main(argv: list[str] | None = None) -> int:
     table = run_study(study, model, args.scheduler, args.workers, args.batch_size, progress=not args.no_progress)
     elapsed = time.perf_counter() - start
     paths, summary = write_outputs(table, study, model, args.out)
-    print(f"{n_runs} runs in {elapsed:.1f} s ({n_runs / elapsed:.0f} runs/s)\n")
+    if args.figures:
+        args.figures.mkdir(parents=True, exist_ok=True)
+        paths += [Path(shutil.copy2(p, args.figures)) for p in paths if p.suffix == ".png"]
+    print(f"{n_runs} runs in {elapsed:.1f} s (cluster start-up included)\n")
     print(summary)
     print("\nwrote:\n" + "\n".join(f"  {p}" for p in paths))
     return 0

@@ -65,7 +65,7 @@ def execute(
         rows = _execute_serial(model, runs, settings, batch_size or 1, progress)
     else:
         with _client(scheduler, workers) as client:
-            rows = _execute_dask(client, model, runs, settings, batch_size, progress)
+            rows = execute_on_client(client, model, runs, settings, batch_size, progress)
     return sorted(rows, key=lambda row: row["run_id"])
 
 
@@ -101,7 +101,8 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator:
         yield client
 
 
-def _execute_dask(client, model, runs, settings, batch_size, progress) -> list[dict]:
+def execute_on_client(client, model, runs, settings, batch_size=None, progress=False) -> list[dict]:
+    """Run the batches on the client's cluster (unordered rows; the FMU is shipped first)."""
     client.register_plugin(ShipFmu(model.key, Path(model.path).read_bytes()), name=f"raildrive-fmu-{model.key}")
     n_workers = len(client.scheduler_info().get("workers", {})) or 1
     size = batch_size or auto_batch_size(len(runs), n_workers)

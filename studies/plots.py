@@ -50,7 +50,7 @@ def _figure(study: Study, n_panels: int) -> tuple[Figure, list]:
     for ax in axes[n_panels:]:
         ax.set_visible(False)
     title = study.name + (": " + study.description if study.description else "")
-    fig.suptitle("\n".join(textwrap.wrap(title, 100)), fontsize=11)
+    fig.suptitle("\n".join(textwrap.wrap(title, 60 * columns)), fontsize=11)
     return fig, list(axes[:n_panels])
 
 

@@ -27,6 +27,14 @@ def test_shipped_examples_are_valid(path, model):
     assert expand(study, model.mechanisms)
 
 
+def test_readme_example_is_valid(model):
+    readme = (EXAMPLES.parent / "README.md").read_text()
+    example = readme.split("```toml\n", 1)[1].split("```", 1)[0]
+    study = parse_study(example, model)
+    assert study.varying == ("dr_mm", "f0_2", "wear_mm", "P2", "J2", "r2", "r3")
+    assert study.auxiliary == {"dr_mm", "wear_mm"}
+
+
 def test_defaults_come_from_the_fmu(model):
     study = parse_study("", model)
     assert study.stop_time == model.default_stop_time == 60.0

@@ -1,0 +1,85 @@
+"""Scale benchmark: throughput of the paper case on a LocalCluster of 1 and 2 workers.
+
+    .venv/bin/python -m studies.bench_scale [--runs 1000] [--repeat 5] [--workers 1 2]
+
+Each configuration gets its own cluster; a warm-up study ships the FMU and creates each
+worker's instance, so the timed part is what a study costs once the cluster is up:
+expanding nothing (the runs are built beforehand), submitting the batches, running them
+and collecting the rows. The best of `--repeat` timings is reported (the machine is
+shared; the best run is the least disturbed one), with the median beside it. The serial
+in-process throughput is the FMU's own cost, the ceiling a single worker can approach.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import statistics
+import time
+
+from distributed import Client, LocalCluster
+
+from studies import executor
+from studies.executor import QUIET_SCHEDULER
+from studies.model import Model, default_fmu_path
+from studies.pipeline import settings
+from studies.sampling import expand
+from studies.schema import parse_study
+
+PAPER_CASE = '[study]\nname = "paper_case"\nstop_time = 60.0\nmechanisms = ["rigid_axle"]\n'
+
+
+def _timed(function, repeat: int) -> list[float]:
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--runs", type=int, default=1000)
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--fmu", default=None, help="default: $RAILDRIVE_FMU or target/fmu/RailDrive.fmu")
+    args = parser.parse_args()
+
+    model = Model.load(args.fmu or default_fmu_path())
+    study = parse_study(PAPER_CASE, model)
+    runs = expand(study, model.mechanisms) * args.runs  # the same case, run_ids repeat
+    run_settings = settings(study)
+
+    def serial():
+        executor.execute(model, runs, run_settings, scheduler=executor.SERIAL, batch_size=len(runs), progress=False)
+
+    serial()  # warm-up: extraction and instantiation
+    results = {"serial (in process)": _timed(serial, args.repeat)}
+    for n in args.workers:
+        with LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+            scheduler_kwargs=QUIET_SCHEDULER, silence_logs=logging.ERROR,
+        ) as cluster, Client(cluster) as client:
+            def dask():
+                rows = executor.execute_on_client(client, model, runs, run_settings)
+                assert len(rows) == len(runs) and all(r["status"] == "ok" for r in rows)
+
+            executor.execute_on_client(client, model, runs[: 8 * n], run_settings, batch_size=1)  # warm-up
+            results[f"Dask, {n} worker{'s' if n > 1 else ''}"] = _timed(dask, args.repeat)
+
+    print(f"{args.runs} runs of the {study.stop_time:g} s paper case, best (median) of {args.repeat}:\n")
+    print("| configuration | time [s] | runs/s |")
+    print("|---|---|---|")
+    throughput = {}
+    for name, times in results.items():
+        best, median = min(times), statistics.median(times)
+        throughput[name] = args.runs / best
+        print(f"| {name} | {best:.3f} ({median:.3f}) | {args.runs / best:.0f} ({args.runs / median:.0f}) |")
+    names = [f"Dask, {n} worker{'s' if n > 1 else ''}" for n in args.workers]
+    for name in names[1:]:
+        print(f"\nspeed-up {name} / {names[0]}: {throughput[name] / throughput[names[0]]:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
