@@ -14,6 +14,7 @@ from pathlib import Path
 from studies.executor import SERIAL
 from studies.model import Model, default_fmu_path
 from studies.pipeline import run_study, write_outputs
+from studies.results import failures
 from studies.sampling import expand
 from studies.schema import StudyError, load_study
 
@@ -66,7 +67,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.figures:
         args.figures.mkdir(parents=True, exist_ok=True)
         paths += [Path(shutil.copy2(p, args.figures)) for p in paths if p.suffix == ".png"]
-    print(f"{n_runs} runs in {elapsed:.1f} s (cluster start-up included)\n")
+    where = "in this process" if args.scheduler == SERIAL else "including starting or connecting to the cluster"
+    print(f"{n_runs} runs in {elapsed:.1f} s (wall time, {where})\n")
     print(summary)
+    if note := failures(table):
+        print("\n" + note)
     print("\nwrote:\n" + "\n".join(f"  {p}" for p in paths))
     return 0

@@ -133,4 +133,4 @@ class ShipFmu(WorkerPlugin):
     def setup(self, worker) -> None:
         path = Path(worker.local_directory) / f"RailDrive-{self.key}.fmu"
         path.write_bytes(self.data)
-        runner.register_fmu(self.key, str(path))
+        runner.register_fmu(self.key, str(path), workdir=worker.local_directory)

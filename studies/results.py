@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -90,3 +91,13 @@ def summary(table: pa.Table, study: Study) -> str:
             for line in lines]
     text.insert(1, "-" * len(text[0]))
     return "\n".join(text)
+
+
+def failures(table: pa.Table, limit: int = 3) -> str:
+    """A note on failed runs for the console: how many, and the most frequent messages."""
+    errors = [e for s, e in zip(table.column("status").to_pylist(), table.column("error").to_pylist()) if s == "failed"]
+    if not errors:
+        return ""
+    lines = [f"{len(errors)} run(s) failed (see the error column); most frequent messages:"]
+    lines += [f"  {n} x {message}" for message, n in Counter(errors).most_common(limit)]
+    return "\n".join(lines)

@@ -50,15 +50,19 @@ class Settings:
     tolerance: float | None
 
 
-# FMU key (hash prefix) -> local path of the .fmu file, filled by register_fmu().
-_FMU_FILES: dict[str, str] = {}
+# FMU key (hash prefix) -> (local path of the .fmu file, directory to extract it in).
+_FMU_FILES: dict[str, tuple[str, str | None]] = {}
 # (FMU key, thread id) -> live instance: instances are not shared between threads.
 _INSTANCES: dict[tuple[str, int], Instance] = {}
 
 
-def register_fmu(key: str, path: str) -> None:
-    """Make the FMU file known to this process (done by the Dask worker plugin, or serially)."""
-    _FMU_FILES[key] = path
+def register_fmu(key: str, path: str, workdir: str | None = None) -> None:
+    """Make the FMU file known to this process (done by the Dask worker plugin, or serially).
+
+    workdir: where to extract it (a Dask worker's local directory, which Dask cleans up even
+    when the worker is killed); None for a temporary directory.
+    """
+    _FMU_FILES[key] = (path, workdir)
 
 
 def run_batch(key: str, runs: list[Run], settings: Settings) -> list[dict]:
@@ -76,7 +80,7 @@ def _run_one(key: str, run: Run, settings: Settings) -> dict:
         if instance is None:
             if key not in _FMU_FILES:
                 raise RuntimeError(f"FMU {key} was not registered in this process")
-            instance = _INSTANCES[cache_key] = Instance(_FMU_FILES[key])
+            instance = _INSTANCES[cache_key] = Instance(*_FMU_FILES[key])
         outputs, first_slip = instance.run(run, settings)
     except Exception as exc:  # an FMU error ends this run, not the study
         message = _error_message(exc, _INSTANCES.get(cache_key))
@@ -104,9 +108,9 @@ def _discard_if_broken(cache_key: tuple[str, int]) -> None:
 class Instance:
     """An extracted FMU with one co-simulation instance, reset between runs."""
 
-    def __init__(self, fmu_path: str):
+    def __init__(self, fmu_path: str, workdir: str | None = None):
         md = read_model_description(fmu_path)
-        self._dir = tempfile.mkdtemp(prefix="raildrive-")
+        self._dir = tempfile.mkdtemp(prefix="raildrive-", dir=workdir)
         extract(fmu_path, unzipdir=self._dir)
         self._vr = {v.name: v.valueReference for v in md.modelVariables}
         self._real_out = [self._vr[n] for n in metrics.REAL_OUTPUTS]
@@ -154,9 +158,11 @@ class Instance:
         s.enterInitializationMode()
         s.exitInitializationMode()
 
+        # Step ends at k * step and exactly at the stop time: no drift, no sliver of a last step.
+        n_steps = max(1, math.ceil(settings.stop_time / settings.step - 1e-9))
         t, first_slip = 0.0, math.nan
-        while t < settings.stop_time:
-            h = min(settings.step, settings.stop_time - t)
+        for k in range(1, n_steps + 1):
+            h = (settings.stop_time if k == n_steps else k * settings.step) - t
             if math.isnan(first_slip):
                 s.fmi2GetFMUstate(s.component, byref(self._state_start))
             s.doStep(t, h)

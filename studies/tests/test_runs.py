@@ -108,6 +108,15 @@ def test_invalid_draw_is_recorded_not_fatal(model, cluster):
     assert_tables_equal(run_study(study, model, scheduler=cluster.scheduler_address, batch_size=5), serial)
 
 
+def test_cli_notes_failed_runs(tmp_path, model, capsys):
+    study_file = tmp_path / "invalid_draws.toml"
+    study_file.write_text(INVALID_DRAWS)
+    assert main(["run", str(study_file), "--out", str(tmp_path), "--fmu", str(model.path),
+                 "--scheduler", "serial", "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "run(s) failed (see the error column)" in out and "parameter r2 = -" in out
+
+
 def test_invalid_grid_value_is_recorded(model):
     study = parse_study(
         '[study]\nstop_time = 2.0\nmechanisms = ["differential"]\n[grid]\nm = [95000.0, -1.0, 50000.0]\n', model
@@ -122,6 +131,24 @@ def test_derived_error_is_recorded(model):
     rows = run_study(study, model, scheduler="serial").to_pylist()
     assert [r["status"] for r in rows] == ["failed", "ok"] * 2
     assert "division by zero" in rows[0]["error"]
+
+
+def test_communication_step_changes_nothing_but_cost(model):
+    """The FMU locates events inside fmi2DoStep: the step (here 0.1 s, 1 s, and 7 s, which
+    does not divide the 30 s horizon) moves no metric, and the first-slip bracket stays
+    within its resolution."""
+    tables = []
+    for step in (0.1, 1.0, 7.0):
+        text = f"[study]\nstop_time = 30.0\nmechanisms = ['rigid_axle']\n[run]\nstep = {step}\n" \
+               "[parameters]\nr2 = 0.4985\nr3 = 0.5015\n"
+        tables.append(run_study(parse_study(text, model), model, scheduler="serial").to_pylist()[0])
+    reference = tables[0]
+    assert reference["slips"] > 0
+    for row in tables[1:]:
+        for name in ["M_peak", "W_slip_per_km", "E_motor", "distance", "final_speed"]:
+            assert row[name] == pytest.approx(reference[name], rel=1e-9), name
+        assert row["slips"] == reference["slips"]
+        assert row["first_slip_time"] == pytest.approx(reference["first_slip_time"], abs=1e-3)
 
 
 @pytest.mark.parametrize("mechanism", [1, 2])
