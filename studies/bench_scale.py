@@ -8,12 +8,15 @@ expanding nothing (the runs are built beforehand), submitting the batches, runni
 and collecting the rows. The best of `--repeat` timings is reported (the machine is
 shared; the best run is the least disturbed one), with the median beside it. The serial
 in-process throughput is the FMU's own cost, the ceiling a single worker can approach.
+The 1-minute load average before and after is printed: on a shared 2-core machine, two
+workers can only be twice as fast as one while nobody else holds a core.
 """
 
 from __future__ import annotations
 
 import argparse
 import logging
+import os
 import statistics
 import time
 
@@ -46,6 +49,7 @@ def main() -> None:
     parser.add_argument("--fmu", default=None, help="default: $RAILDRIVE_FMU or target/fmu/RailDrive.fmu")
     args = parser.parse_args()
 
+    load_before = os.getloadavg()[0]
     model = Model.load(args.fmu or default_fmu_path())
     study = parse_study(PAPER_CASE, model)
     runs = expand(study, model.mechanisms) * args.runs  # the same case, run_ids repeat
@@ -68,7 +72,8 @@ def main() -> None:
             executor.execute_on_client(client, model, runs[: 8 * n], run_settings, batch_size=1)  # warm-up
             results[f"Dask, {n} worker{'s' if n > 1 else ''}"] = _timed(dask, args.repeat)
 
-    print(f"{args.runs} runs of the {study.stop_time:g} s paper case, best (median) of {args.repeat}:\n")
+    print(f"{args.runs} runs of the {study.stop_time:g} s paper case, best (median) of {args.repeat}, "
+          f"{os.cpu_count()} cores, load average {load_before:.2f} before, {os.getloadavg()[0]:.2f} after:\n")
     print("| configuration | time [s] | runs/s |")
     print("|---|---|---|")
     throughput = {}
