@@ -288,3 +288,13 @@ def test_input_table_for_derivatives():
     assert list(out["time"]) == [0.0, 5.0, 5.0, 5.05, 5.05, 5.06, 5.06, 15.0]
     assert list(out["P3"]) == [412000.0, 412000.0, 412000.0, 0.0, 0.0, 0.0, 412000.0, 412000.0]
     assert fs.inputs_for_derivatives(None) is None
+
+
+def test_figures_render(tmp_path):
+    import figures
+    figures.render_figure3(run("paper_rigid").result, run("paper_differential").result,
+                           str(tmp_path / "figure3.png"))
+    figures.render_case(case("liftoff"), run("liftoff").result, str(tmp_path / "liftoff.png"))
+    for name in ("figure3.png", "liftoff.png"):
+        with open(tmp_path / name, "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
