@@ -121,7 +121,7 @@ def load_case(name) -> Case:
             events.append(Event(float(row["time"]), int(row["wheel"]), row["kind"],
                                 int(row["old"]), int(row["new"])))
     return Case(name, opt["StartTime"], opt["StopTime"], opt.get("StepSize", 1e-3),
-                opt.get("RelTol", 1e-6), params, inputs, events)
+                opt.get("RelTol", 1e-8), params, inputs, events)
 
 
 def inputs_for_derivatives(inputs: np.ndarray | None) -> np.ndarray | None:

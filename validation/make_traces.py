@@ -81,7 +81,7 @@ def write_case(name, case, result):
         if os.path.getsize(base + "_ref.csv") <= MAX_BYTES:
             break
     with open(base + "_ref.opt", "w") as f:
-        f.write("StartTime, 0.0\nStopTime, %s\nStepSize, 0.001\nRelTol, 1e-6\n"
+        f.write("StartTime, 0.0\nStopTime, %s\nStepSize, 0.001\nRelTol, 1e-8\n"
                 % repr(float(case["t_end"])))
     if case["inputs"] is not None:
         write_inputs(base + "_in.csv", case["inputs"], case["t_end"])
