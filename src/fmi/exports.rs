@@ -585,3 +585,67 @@ with_instance! {
         status_unavailable(s)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A registered instance, as fmi2Instantiate makes one (without a logger).
+    fn instance() -> fmi2Component {
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        let logger = Logger::new(&callbacks, c"panic".to_owned(), true);
+        let c = Box::into_raw(Box::new(Instance {
+            logger,
+            state: FmuState::default(),
+        }))
+        .cast();
+        INSTANCES.insert(c);
+        c
+    }
+
+    fn phase(c: fmi2Component) -> Phase {
+        // SAFETY: a live instance of this test.
+        unsafe { &*c.cast::<Instance>() }.state.phase
+    }
+
+    #[test]
+    fn a_panic_is_caught_and_puts_the_instance_in_the_error_phase() {
+        let c = instance();
+        let status = guarded(c, "fmi2Test", ANY, |_| panic!("a bug"));
+        assert_eq!(status, fmi2Error);
+        assert_eq!(phase(c), Phase::Error);
+        // SAFETY: a live instance; the calls under test.
+        unsafe {
+            assert_eq!(
+                fmi2EnterInitializationMode(c),
+                fmi2Error,
+                "only recovery is allowed"
+            );
+            let mut state: fmi2FMUstate = ptr::null_mut();
+            assert_eq!(
+                fmi2GetFMUstate(c, &mut state),
+                fmi2Error,
+                "no state of a broken instance"
+            );
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            assert_eq!(phase(c), Phase::Instantiated);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+            fmi2FreeInstance(c);
+        }
+        assert!(!INSTANCES.contains(c));
+    }
+
+    #[test]
+    fn panic_messages_are_recovered() {
+        let payload = std::panic::catch_unwind(|| panic!("formatted {}", 42)).unwrap_err();
+        assert_eq!(panic_message(payload.as_ref()), "formatted 42");
+        let payload = std::panic::catch_unwind(|| panic!("literal")).unwrap_err();
+        assert_eq!(panic_message(payload.as_ref()), "literal");
+    }
+}
