@@ -255,7 +255,8 @@ fn render(guid: &str) -> String {
 }
 
 /// The variable table as Markdown, as README.md shows it between the markers
-/// `<!-- variables:begin -->` and `<!-- variables:end -->`.
+/// `<!-- variables:begin (generated from src/variables.rs) -->` and `<!-- variables:end -->`
+/// (`fmu-build --write-model-description` writes it there).
 pub fn markdown_table() -> String {
     let mut t = String::from(
         "| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n",
