@@ -103,7 +103,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "all of the above"),
 ];
 
-/// The `DefaultExperiment`: the paper case.
+/// The `DefaultExperiment`: the paper case. Its tolerance, 1e-8, puts the slip events within
+/// microseconds of the converged solution (at 1e-6 they drift by up to 0.3 ms over three
+/// wind-up cycles) at the cost of 1e-6: in the paper case the step is limited by stability,
+/// not accuracy.
 pub struct Experiment {
     pub start_time: f64,
     pub stop_time: f64,
@@ -114,7 +117,7 @@ pub struct Experiment {
 pub const DEFAULT_EXPERIMENT: Experiment = Experiment {
     start_time: 0.0,
     stop_time: 60.0,
-    tolerance: 1e-6,
+    tolerance: 1e-8,
     step_size: 0.001,
 };
 
