@@ -14,7 +14,6 @@ use crate::model::{Drive, InputRamp, Inputs, Mechanism, Params, Signal, Wheel as
 use crate::variables::{
     Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
 };
-use std::borrow::Cow;
 
 /// Generates, for a struct of f64 fields and an enum naming them, a getter and a `&mut` slot;
 /// variants listed after `;` have no f64 field.
@@ -107,17 +106,10 @@ fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (
 }
 
 impl FmuState {
-    /// The drive as outputs see it now. In initialization mode a drive is made on demand from
-    /// the values set so far (and not kept); after it, the drive itself, which has the inputs
-    /// set since the last step (see `set`).
-    fn current_drive(&self) -> Result<Cow<'_, Drive>> {
-        match &self.drive {
-            Some(drive) => Ok(Cow::Borrowed(drive)),
-            None => self
-                .initial_drive()
-                .map(Cow::Owned)
-                .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}"))),
-        }
+    /// In initialization mode: a drive made from the values set so far, for the outputs.
+    fn drive_for_outputs(&self) -> Result<Drive> {
+        self.initial_drive()
+            .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")))
     }
 
     /// Makes `ramp` the instance's input ramp; a running drive takes it at once, so that
@@ -132,8 +124,11 @@ impl FmuState {
         Ok(())
     }
 
-    /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`; the drive is
-    /// computed only if a computed variable is asked for.
+    /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`, with the drive
+    /// as outputs see it now: after initialization the drive itself, which has the inputs set
+    /// since the last step (see `set`); in initialization mode one made on demand from the
+    /// values set so far, and not kept, only if a computed variable is asked for. (No `Cow`
+    /// here: moving one copies a whole `Drive` on every call.)
     fn get<T>(
         &self,
         vrs: &[u32],
@@ -141,19 +136,23 @@ impl FmuState {
         ty: FmiType,
         read: impl Fn(&FmuState, Binding, Option<&Drive>) -> T,
     ) -> Result<()> {
+        let mut read_all = |drive: Option<&Drive>| -> Result<()> {
+            for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+                *slot = read(self, variable(*vr, ty)?.binding, drive);
+            }
+            Ok(())
+        };
+        if let Some(drive) = &self.drive {
+            return read_all(Some(drive));
+        }
         let computed = |vr: &u32| {
             by_reference(*vr)
                 .is_some_and(|v| matches!(v.causality(), Causality::Output | Causality::Local))
         };
-        let drive = if vrs.iter().any(computed) {
-            Some(self.current_drive()?)
-        } else {
-            None
-        };
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            *slot = read(self, variable(*vr, ty)?.binding, drive.as_deref());
+        if !vrs.iter().any(computed) {
+            return read_all(None);
         }
-        Ok(())
+        read_all(Some(&self.drive_for_outputs()?))
     }
 
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
@@ -307,7 +306,14 @@ impl FmuState {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<()> {
-        let drive = self.current_drive()?;
+        let made;
+        let drive = match &self.drive {
+            Some(drive) => drive,
+            None => {
+                made = self.drive_for_outputs()?;
+                &made
+            }
+        };
         for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
             let v = variable(*vr, FmiType::Real)?;
             let Binding::Output(r) = v.binding else {
