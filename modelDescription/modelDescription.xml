@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{a77c25aa-b08d-b3f2-68d6-d8c7005e7068}"
+  guid="{28c337ab-924a-9118-2f1c-b4a804efe648}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   generationTool="RailDrive (src/description.rs)"
   variableNamingConvention="structured"
@@ -79,7 +79,7 @@
     <Category name="logStatusError" description="errors (fmi2Error): the function, the variable and the offending value"/>
     <Category name="logAll" description="all of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="60" tolerance="0.00000001" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="60" tolerance="0.0000000001" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="mechanism" valueReference="0" description="1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact">

@@ -103,10 +103,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "all of the above"),
 ];
 
-/// The `DefaultExperiment`: the paper case. Its tolerance, 1e-8, puts the slip events within
-/// microseconds of the converged solution (at 1e-6 they drift by up to 0.3 ms over three
-/// wind-up cycles) at the cost of 1e-6: in the paper case the step is limited by stability,
-/// not accuracy.
+/// The `DefaultExperiment`: the paper case. Its tolerance, 1e-10, puts the slip events within
+/// about 1e-8 s of the converged solution (at 1e-6 they drift by up to 0.3 ms over three
+/// wind-up cycles, at 1e-8 by 2 us) for 30 % more integration work than 1e-8 (the paper case's
+/// step is mostly limited by stability, not accuracy).
 pub struct Experiment {
     pub start_time: f64,
     pub stop_time: f64,
@@ -117,7 +117,7 @@ pub struct Experiment {
 pub const DEFAULT_EXPERIMENT: Experiment = Experiment {
     start_time: 0.0,
     stop_time: 60.0,
-    tolerance: 1e-8,
+    tolerance: 1e-10,
     step_size: 0.001,
 };
 

@@ -89,7 +89,7 @@ fn default_experiment_is_the_paper_case() {
         (0.0, 60.0)
     );
     assert!(MODEL_DESCRIPTION_XML.contains(
-        "<DefaultExperiment startTime=\"0\" stopTime=\"60\" tolerance=\"0.00000001\" stepSize=\"0.001\"/>"
+        "<DefaultExperiment startTime=\"0\" stopTime=\"60\" tolerance=\"0.0000000001\" stepSize=\"0.001\"/>"
     ));
     for flag in [
         "canHandleVariableCommunicationStepSize=\"true\"",

@@ -49,7 +49,7 @@ impl Settings {
 impl Default for Settings {
     fn default() -> Self {
         Settings {
-            rel_tol: 1e-8,
+            rel_tol: 1e-10,
             max_steps_per_advance: 2_000_000,
         }
     }
