@@ -38,6 +38,9 @@ cargo run --release -p fmu-build
 step "cargo test --workspace --release"
 cargo test --workspace --release
 
+step "cargo bench (test mode: every benchmark runs once)"
+cargo bench --workspace -- --test
+
 checker=../shared/tools/check_fmu_package.py
 if [ -f "$checker" ]; then
     step "check_fmu_package.py"
