@@ -54,10 +54,11 @@ fn figure(root: &Path, results: Option<&Results>) -> Result<(String, Option<Vec<
                    experiment): wind-up while both wheels roll, a slip, and again.";
     let png = root.join(PAPER_FIGURE);
     if png.is_file() {
-        let html = format!(
-            "<figure><img src=\"figure3.png\" alt=\"paper case\" style=\"max-width:100%\">\
-             <figcaption>{caption}</figcaption></figure>"
-        );
+        let html = "<figure><img src=\"figure3.png\" alt=\"paper case\" style=\"max-width:100%\">\
+             <figcaption>The paper's Figure 3 reproduced with this FMU (paper case, 0..60 s): \
+             branch moments M12, M13 and contact-point velocity v20 of the rigid axle; M12 with \
+             the ideal differential.</figcaption></figure>"
+            .to_string();
         return Ok((html, Some(std::fs::read(png)?)));
     }
     let Some(r) = results else {
