@@ -16,11 +16,7 @@ if ! ldconfig -p | grep -qE 'libclang(-[0-9.]+)?\.so'; then
     sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev
 fi
 
-requirements=()
-for r in validation/requirements.txt studies/requirements.txt; do
-    [ -f "$r" ] && requirements+=(-r "$r")
-done
-[ ${#requirements[@]} -gt 0 ] || requirements=(fmpy pytest)
+requirements=(-r validation/requirements.txt -r studies/requirements.txt)
 if [ ! -x .venv/bin/python ]; then
     step "creating .venv"
     python3 -m venv .venv
@@ -42,10 +38,9 @@ step "cargo bench (test mode: every benchmark runs once)"
 cargo bench --workspace -- --test
 
 checker=../shared/tools/check_fmu_package.py
-if [ -f "$checker" ]; then
-    step "check_fmu_package.py"
-    .venv/bin/python "$checker" "$RAILDRIVE_FMU"
-fi
+step "check_fmu_package.py"
+[ -f "$checker" ] || { echo "missing $checker (shared/ must sit beside the repository)" >&2; exit 1; }
+.venv/bin/python "$checker" "$RAILDRIVE_FMU"
 
 step "fmpy validate"
 .venv/bin/fmpy validate "$RAILDRIVE_FMU"
@@ -64,11 +59,7 @@ PY
 rm -f "$csv"
 
 for suite in validation studies; do
-    [ -d "$suite" ] || continue
     step "pytest $suite"
-    status=0
-    .venv/bin/python -m pytest "$suite" -q || status=$?
-    # Exit status 5: the folder holds no tests, which is not a failure.
-    [ "$status" -eq 0 ] || [ "$status" -eq 5 ] || exit "$status"
+    .venv/bin/python -m pytest "$suite" -q
 done
 step "all tests passed"
