@@ -3,59 +3,15 @@
 //! simulated time, slip events and the communication step. `cargo bench --bench fmi`;
 //! targets and figures in BENCHMARKS.md.
 
+#[path = "../tests/support/direct.rs"]
+mod direct;
+
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use direct::{free, instance, real_outputs, step_and_read};
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::{Causality, VARIABLES, by_name};
-use std::ffi::CString;
 use std::hint::black_box;
-use std::ptr::{null, null_mut};
-
-/// An initialized instance of the paper case with `params` set (name, value).
-fn instance(stop: f64, params: &[(&str, f64)]) -> fmi2Component {
-    let name = CString::new("bench").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
-    // SAFETY: valid strings and callbacks for the duration of each call.
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        for (n, v) in params {
-            let vr = by_name(n).expect("a variable").0;
-            assert_eq!(fmi2SetReal(c, &vr, 1, v), fmi2OK);
-        }
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        c
-    }
-}
-
-/// Value references of every Real output.
-fn real_outputs() -> Vec<fmi2ValueReference> {
-    VARIABLES
-        .iter()
-        .filter(|v| {
-            v.causality() == Causality::Output
-                && v.fmi_type() == raildrive::variables::FmiType::Real
-        })
-        .map(|v| by_name(v.name).unwrap().0)
-        .collect()
-}
+use std::ptr::null_mut;
 
 /// Steps `c` from 0 to `stop` in steps of `h`, reading every Real output after each step.
 fn run(c: fmi2Component, stop: f64, h: f64, vrs: &[fmi2ValueReference], out: &mut [f64]) -> f64 {
@@ -64,22 +20,10 @@ fn run(c: fmi2Component, stop: f64, h: f64, vrs: &[fmi2ValueReference], out: &mu
     for k in 0..n {
         let t = k as f64 * h;
         let step = if k + 1 == n { stop - t } else { h };
-        // SAFETY: a live instance and arrays of the given lengths.
-        unsafe {
-            assert_eq!(fmi2DoStep(c, t, step, 1), fmi2OK);
-            assert_eq!(
-                fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
-                fmi2OK
-            );
-        }
+        step_and_read(c, t, step, vrs, out);
         sum += out[0];
     }
     sum
-}
-
-fn free(c: fmi2Component) {
-    // SAFETY: a live instance, freed once.
-    unsafe { fmi2FreeInstance(c) }
 }
 
 fn master(c: &mut Criterion) {
