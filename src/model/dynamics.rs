@@ -130,6 +130,53 @@ fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
 }
 
+/// The maps a = acc·Q and λ = lam·Q for the stuck elements `stuck` (not all four), or None
+/// when the parameters make them numerically singular: W = G M⁻¹ Gᵀ cannot be inverted to
+/// working accuracy (a mass or inertia out of all proportion to the others) or a map is not
+/// finite (a reciprocal overflowed).
+fn stuck_maps(p: &Params, stuck: [bool; 4]) -> Option<([[f64; 4]; 4], [[f64; 4]; 4])> {
+    let minv = Vector4::new(1.0 / p.j1, 1.0 / p.j2, 1.0 / p.j3, 1.0 / p.m);
+    // G with zero rows for sliding elements; W = G M⁻¹ Gᵀ padded with 1 on their diagonal so
+    // that it stays invertible. λ = -W⁻¹ G M⁻¹ Q, a = M⁻¹ (Q + Gᵀ λ).
+    let all = rows(p);
+    let mut g = Matrix4::zeros();
+    for e in (0..4).filter(|&e| stuck[e]) {
+        for j in 0..4 {
+            g[(e, j)] = all[e][j];
+        }
+    }
+    let gm = g * Matrix4::from_diagonal(&minv);
+    let mut w = gm * g.transpose();
+    for e in (0..4).filter(|&e| !stuck[e]) {
+        w[(e, e)] = 1.0;
+    }
+    let winv = w.try_inverse()?;
+    // W·W⁻¹ is dimensionless: far from I, the reactions would be rounding noise.
+    let residual = (w * winv - Matrix4::identity()).amax();
+    if !(residual <= 1e-6) {
+        return None;
+    }
+    let l = -(winv * gm);
+    let a = Matrix4::from_diagonal(&minv) * (Matrix4::identity() + g.transpose() * l);
+    let array = |m: Matrix4<f64>| -> [[f64; 4]; 4] {
+        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+    };
+    let (acc, lam) = (array(a), array(l));
+    acc.iter()
+        .chain(&lam)
+        .flatten()
+        .all(|x| x.is_finite())
+        .then_some((acc, lam))
+}
+
+/// Every set of stuck elements can be solved: all but the rest set through [`stuck_maps`],
+/// the rest set through 1/J1. `Params::validate` refuses parameters for which they cannot.
+pub(crate) fn constraints_solvable(p: &Params) -> bool {
+    (1.0 / p.j1).is_finite()
+        && (0..15u8)
+            .all(|set| stuck_maps(p, std::array::from_fn(|e| set & (1 << e) != 0)).is_some())
+}
+
 impl ModeSystem {
     pub fn new(p: &Params, modes: Modes) -> ModeSystem {
         let stuck = modes.map(|m| m == Mode::Stuck);
@@ -140,35 +187,9 @@ impl ModeSystem {
         if rest {
             acc[0][0] = minv[0];
         } else {
-            // G with zero rows for sliding elements; W = G M⁻¹ Gᵀ padded with 1 on their
-            // diagonal so that it stays invertible. λ = -W⁻¹ G M⁻¹ Q, a = M⁻¹ (Q + Gᵀ λ).
-            let all = rows(p);
-            let mut g = Matrix4::zeros();
-            for e in 0..4 {
-                if stuck[e] {
-                    for j in 0..4 {
-                        g[(e, j)] = all[e][j];
-                    }
-                }
-            }
-            let gm = g * Matrix4::from_diagonal(&minv);
-            let mut w = gm * g.transpose();
-            for e in 0..4 {
-                if !stuck[e] {
-                    w[(e, e)] = 1.0;
-                }
-            }
-            let winv = w
-                .try_inverse()
-                .expect("stuck constraint rows are independent");
-            let l = -(winv * gm);
-            let a = Matrix4::from_diagonal(&minv) * (Matrix4::identity() + g.transpose() * l);
-            for i in 0..4 {
-                for j in 0..4 {
-                    acc[i][j] = a[(i, j)];
-                    lam[i][j] = l[(i, j)];
-                }
-            }
+            (acc, lam) = stuck_maps(p, stuck).expect(
+                "Params::validate refuses parameters with a singular set of stuck elements",
+            );
         }
         ModeSystem {
             modes,

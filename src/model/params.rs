@@ -152,6 +152,16 @@ impl Params {
             "must lie in (0, 1]",
         )?;
         check("m", self.m, positive, POS)?;
+        // Each value may be fine and their proportions still leave the stick constraints
+        // without an accurate solution (m = 1e308 against J2 = 400, say).
+        if !super::dynamics::constraints_solvable(self) {
+            return Err(ValueError {
+                name: "m",
+                value: self.m,
+                rule: "out of all proportion to J1, J2, J3, r2 and r3: the contact constraints \
+                       are numerically singular",
+            });
+        }
         Ok(())
     }
 }
