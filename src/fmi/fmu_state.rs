@@ -13,8 +13,12 @@ use serde::{Deserialize, Serialize};
 /// the two differ by a few rounding errors; anything more is a master error.
 pub const TIME_RESOLUTION: f64 = 1e-12;
 
+/// Times that are not finite are never the same: relative to an infinite time, any
+/// difference would be a rounding error.
 pub fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= TIME_RESOLUTION * a.abs().max(b.abs()).max(1.0)
+    a.is_finite()
+        && b.is_finite()
+        && (a - b).abs() <= TIME_RESOLUTION * a.abs().max(b.abs()).max(1.0)
 }
 
 /// What `fmi2SetupExperiment` said (or the defaults, if it was not called).
@@ -174,6 +178,11 @@ impl FmuState {
             )));
         }
         let mut target = t + h;
+        if !target.is_finite() {
+            return Err(Error(format!(
+                "the step from {t} by {h} overflows the time range"
+            )));
+        }
         if let Some(stop) = self.experiment.stop_time {
             if target > stop && !same_time(target, stop) {
                 return Err(Error(format!(
@@ -280,6 +289,7 @@ mod tests {
             (0.0, -0.1, "communicationStepSize"),
             (0.0, f64::NAN, "communicationStepSize"),
             (0.1, 0.1, "current time"),
+            (f64::INFINITY, 0.1, "current time"),
             (0.0, 1.5, "stopTime"),
         ] {
             let Error(e) = step(&mut s, t, h).unwrap_err();
@@ -289,6 +299,16 @@ mod tests {
         }
         assert_eq!(step(&mut s, 0.0, 0.25).unwrap(), Outcome::Ok);
         assert_eq!(s.time(), 0.25);
+    }
+
+    #[test]
+    fn a_step_past_the_largest_time_is_refused() {
+        let mut s = FmuState::default();
+        s.setup_experiment(None, f64::MAX, None).unwrap();
+        s.enter_initialization_mode();
+        s.exit_initialization_mode().unwrap();
+        let Error(e) = step(&mut s, f64::MAX, f64::MAX).unwrap_err();
+        assert!(e.contains("overflows the time range"), "{e}");
     }
 
     #[test]
