@@ -21,6 +21,8 @@ pub mod types;
 mod values;
 
 pub use exports::*;
+#[cfg(feature = "panic-probe")]
+pub use values::PANIC_PROBE;
 
 use fmu_state::FmuState;
 use logger::Logger;

@@ -80,8 +80,18 @@ fn wheel(w: Wheel) -> ModelWheel {
     }
 }
 
+/// Under the test-only feature `panic-probe` (never in the shipped FMU), the value reference
+/// whose look-up panics: no input makes the FMU panic, so the test of its panic boundary
+/// (`tests/fmi_panic.rs`) needs a trigger, deep inside every function that takes references.
+#[cfg(feature = "panic-probe")]
+pub const PANIC_PROBE: u32 = 0xDEAD;
+
 /// The variable behind `vr`, which must have type `ty` (Integer accepts Enumeration).
 fn variable(vr: u32, ty: FmiType) -> Result<&'static Variable> {
+    #[cfg(feature = "panic-probe")]
+    if vr == PANIC_PROBE {
+        panic!("panic probe: value reference {vr}");
+    }
     let v = by_reference(vr).ok_or_else(|| Error(format!("unknown value reference {vr}")))?;
     let found = v.fmi_type();
     if found == ty || (ty == FmiType::Integer && found == FmiType::Enumeration) {

@@ -62,12 +62,17 @@ pub fn callbacks() -> sys::fmi2CallbackFunctions {
     }
 }
 
-pub fn instantiate(name: &str, kind: sys::fmi2Type, guid: &str, logging_on: bool) -> fmi2Component {
+/// Makes the `log` facade, which fmi-sys's logger writes to, keep every record.
+pub fn capture_log() {
     static INSTALL: Once = Once::new();
     INSTALL.call_once(|| {
         log::set_logger(&CAPTURE).expect("no other logger");
         log::set_max_level(log::LevelFilter::Trace);
     });
+}
+
+pub fn instantiate(name: &str, kind: sys::fmi2Type, guid: &str, logging_on: bool) -> fmi2Component {
+    capture_log();
     let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
     // The callbacks live on this stack frame only: the FMU must copy them.
     let callbacks = callbacks();
