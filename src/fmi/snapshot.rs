@@ -124,6 +124,14 @@ fn validate(s: &FmuState) -> std::result::Result<(), String> {
             if drive.params() != &s.params {
                 return Err("the drive's parameters differ from the instance's".into());
             }
+            // The step limit bounds the time of every fmi2DoStep: a blob must not raise it.
+            if drive.settings() != &s.settings() {
+                return Err(format!(
+                    "the drive's solver settings {:?} are not the experiment's {:?}",
+                    drive.settings(),
+                    s.settings()
+                ));
+            }
         }
         None if matches!(s.phase, Phase::Instantiated | Phase::InitializationMode) => {
             if let Some(bad) = s.params_not_finite() {
@@ -147,6 +155,7 @@ fn validate(s: &FmuState) -> std::result::Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::{Drive, Settings};
 
     fn blob() -> Vec<u8> {
         let mut s = FmuState::default();
@@ -196,6 +205,20 @@ mod tests {
         let mut s = FmuState::default();
         s.ramp.value.p2 = -1.0;
         refused(&encode(&s).unwrap(), "P2");
+    }
+
+    #[test]
+    fn a_state_with_other_solver_settings_is_refused() {
+        let mut s = FmuState::default();
+        s.enter_initialization_mode();
+        s.exit_initialization_mode().unwrap();
+        let unbounded = Settings {
+            max_steps_per_advance: u64::MAX,
+            ..s.settings()
+        };
+        let drive = s.drive.as_ref().unwrap();
+        s.drive = Some(Drive::new(s.params.clone(), drive.inputs(), unbounded, 0.0, None).unwrap());
+        refused(&encode(&s).unwrap(), "solver settings");
     }
 
     #[test]
