@@ -3,6 +3,7 @@
 //! initialization, steps, termination) as safe Rust.
 
 use super::phase::Phase;
+use super::values::non_finite_output;
 use super::{Error, Outcome, Result};
 use crate::model::{AdvanceError, Drive, InputRamp, Inputs, ModeEvent, Params, Settings};
 use crate::variables::DEFAULT_EXPERIMENT;
@@ -200,26 +201,32 @@ impl FmuState {
         let result = drive.advance_to(target, &self.ramp, on_event);
         // Wherever the drive stopped, the ramp's value is now the input there.
         self.ramp.value = drive.inputs();
-        match result {
-            Ok(()) => Ok(Outcome::Ok),
+        // A finite state can still give outputs that overflow (E_kinetic = J w^2 / 2, dense
+        // output between step ends): they would be garbage, so the step cannot go on either.
+        let (why, terminal) = match result {
+            Ok(()) => match non_finite_output(drive) {
+                None => return Ok(Outcome::Ok),
+                Some((name, x)) => (
+                    format!("output {name} = {x} is not finite (overflow)"),
+                    true,
+                ),
+            },
             Err(e @ (AdvanceError::BadTarget { .. } | AdvanceError::BadInput(_))) => {
-                Err(Error(format!("{e}")))
+                return Err(Error(format!("{e}")));
             }
-            Err(e) => {
-                let terminal = !matches!(e, AdvanceError::StepLimit { .. });
-                self.failure = Some(Failure { terminal });
-                self.phase = Phase::StepFailed;
-                let next = if terminal {
-                    "the simulation cannot go on (fmi2Terminated is true)"
-                } else {
-                    "restore an earlier FMU state and retry with a shorter communication step"
-                };
-                Ok(Outcome::Discard(format!(
-                    "the step to {target} stopped at t = {}: {e}; {next}",
-                    drive.time()
-                )))
-            }
-        }
+            Err(e) => (format!("{e}"), !matches!(e, AdvanceError::StepLimit { .. })),
+        };
+        self.failure = Some(Failure { terminal });
+        self.phase = Phase::StepFailed;
+        let next = if terminal {
+            "the simulation cannot go on (fmi2Terminated is true)"
+        } else {
+            "restore an earlier FMU state and retry with a shorter communication step"
+        };
+        Ok(Outcome::Discard(format!(
+            "the step to {target} stopped at t = {}: {why}; {next}",
+            drive.time()
+        )))
     }
 
     /// `fmi2Terminated`: the simulation cannot go on.
@@ -299,6 +306,42 @@ mod tests {
         }
         assert_eq!(step(&mut s, 0.0, 0.25).unwrap(), Outcome::Ok);
         assert_eq!(s.time(), 0.25);
+    }
+
+    #[test]
+    fn outputs_that_overflow_end_the_simulation() {
+        // The state stays finite, but w1^2 in E_kinetic = J w^2 / 2 overflows.
+        let mut s = FmuState::default();
+        s.enter_initialization_mode();
+        (s.params.j1, s.params.j2, s.params.j3) = (1e-3, 1e-3, 1e-3);
+        (s.params.b12, s.params.b13, s.params.motor_b) = (0.0, 0.0, 0.0);
+        s.ramp.value.tau_ext = 1e152;
+        s.exit_initialization_mode().unwrap();
+        let Outcome::Discard(why) = step(&mut s, 0.0, 1.0).unwrap() else {
+            panic!("an infinite output was reported as a successful step")
+        };
+        eprintln!("{why}");
+        assert!(why.contains("is not finite (overflow)"), "{why}");
+        assert!(s.terminated());
+    }
+
+    #[test]
+    fn outputs_that_are_not_finite_are_refused_not_read() {
+        // The fuzzer's case: the step is discarded where the solution stopped being finite.
+        let mut s = FmuState::default();
+        s.setup_experiment(Some(1e-6), 0.0, Some(30.0)).unwrap();
+        s.enter_initialization_mode();
+        s.params.r3 = 0.502;
+        s.ramp.value.tau_ext = 6.7039039649712985e156;
+        s.ramp.slope.p2 = -1000.0;
+        s.exit_initialization_mode().unwrap();
+        assert!(matches!(step(&mut s, 0.0, 2.0), Ok(Outcome::Discard(_))));
+        let e_motor = crate::variables::by_name("E_motor").unwrap().0;
+        let Error(e) = s.get_reals(&[e_motor], &mut [0.0]).unwrap_err();
+        assert!(
+            e.contains("E_motor = -inf at t = ") && e.contains("is not finite"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -15,6 +15,7 @@
 
 use super::fmu_state::FmuState;
 use super::phase::Phase;
+use super::values::non_finite_output;
 use super::{Error, Result};
 use crate::fnv::fnv1a_128;
 use bincode::Options;
@@ -123,6 +124,9 @@ fn validate(s: &FmuState) -> std::result::Result<(), String> {
             drive.validate().map_err(|e| format!("drive: {e}"))?;
             if drive.params() != &s.params {
                 return Err("the drive's parameters differ from the instance's".into());
+            }
+            if let Some((name, x)) = non_finite_output(drive) {
+                return Err(format!("output {name} = {x} is not finite"));
             }
             // The step limit bounds the time of every fmi2DoStep: a blob must not raise it.
             if drive.settings() != &s.settings() {

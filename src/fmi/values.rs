@@ -111,6 +111,17 @@ fn computed(drive: Option<&Drive>) -> &Drive {
     drive.expect("get() computes the drive for outputs and locals")
 }
 
+/// The first output or local of `drive` whose value is not finite, with the value.
+pub fn non_finite_output(drive: &Drive) -> Option<(&'static str, f64)> {
+    VARIABLES.iter().find_map(|v| match v.binding {
+        Binding::Output(r) | Binding::Local(r) => {
+            let x = drive.real(signal(r));
+            (!x.is_finite()).then_some((v.name, x))
+        }
+        _ => None,
+    })
+}
+
 fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (u32, T)> + 'a {
     vrs.iter().copied().zip(values.iter().copied())
 }
@@ -165,13 +176,29 @@ impl FmuState {
         read_all(Some(&self.drive_for_outputs()?))
     }
 
+    /// Reals; a value that is not finite (an output of a simulation that overflowed, after
+    /// fmi2DoStep returned fmi2Discard) is an error, never a value.
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.get(vrs, out, FmiType::Real, |s, binding, drive| match binding {
             Binding::Param(p) => param_value(&s.params, p).expect("a Real parameter"),
             Binding::Input(i) => input_value(&s.ramp.value, i).expect("every input is Real"),
             Binding::Output(r) | Binding::Local(r) => computed(drive).real(signal(r)),
             _ => unreachable!("only the bindings above are of type Real"),
-        })
+        })?;
+        self.finite(vrs, out, "")
+    }
+
+    /// Checks that every value read is finite; `der` wraps the name (derivatives).
+    fn finite(&self, vrs: &[u32], values: &[f64], der: &str) -> Result<()> {
+        match vrs.iter().zip(values).find(|(_, x)| !x.is_finite()) {
+            None => Ok(()),
+            Some((vr, x)) => Err(Error(format!(
+                "{der}{}{} = {x} at t = {} is not finite: the simulation overflowed",
+                VARIABLES[*vr as usize].name,
+                if der.is_empty() { "" } else { ")" },
+                self.time()
+            ))),
+        }
     }
 
     pub fn get_integers(&self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
@@ -343,7 +370,7 @@ impl FmuState {
                 ))
             })?;
         }
-        Ok(())
+        self.finite(vrs, out, "der(")
     }
 
     /// The first parameter whose value is not finite (a set never lets one in; a decoded state
