@@ -559,6 +559,11 @@ impl Drive {
         if self.now != evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t)) {
             return Err(bad("state", self.t));
         }
+        let peaks_ok = self.seg_moment.iter().all(Quartic::is_finite)
+            && self.seg_extrema.iter().all(Extrema::is_valid);
+        if !peaks_ok {
+            return Err(bad("peaks", f64::NAN));
+        }
         Ok(())
     }
 

@@ -14,6 +14,10 @@ use serde::{Deserialize, Serialize};
 pub(crate) struct Quartic([f64; 5]);
 
 impl Quartic {
+    pub fn is_finite(&self) -> bool {
+        self.0.iter().all(|c| c.is_finite())
+    }
+
     /// From the dense-output coefficients p (see [`crate::solver::Dense::functional`]):
     /// θ(1-θ) = θ - θ², θ²(1-θ) = θ² - θ³, θ²(1-θ)² = θ² - 2θ³ + θ⁴.
     pub fn from_dense(p: [f64; 5]) -> Quartic {
@@ -127,6 +131,14 @@ impl Extrema {
         n: 0,
     };
 
+    /// What [`Quartic::extrema`] can produce: at most three, each finite and inside the
+    /// segment. A saved state is checked with it (`Drive::validate`): `n` indexes the arrays.
+    pub fn is_valid(&self) -> bool {
+        self.n <= self.theta.len()
+            && (0..self.n)
+                .all(|k| (0.0..=1.0).contains(&self.theta[k]) && self.value[k].is_finite())
+    }
+
     /// The largest |M| among the extrema at or before θ.
     pub fn max_until(&self, theta: f64) -> f64 {
         (0..self.n)
@@ -150,6 +162,28 @@ mod tests {
         assert!((ex.value[0] - 1.0).abs() < 1e-12);
         assert_eq!(ex.max_until(0.2), 0.0);
         assert!((ex.max_until(0.5) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn only_what_extrema_can_produce_is_valid() {
+        let q = Quartic([1.0 - 0.09, 0.6, -1.0, 0.0, 0.0]);
+        assert!(q.extrema().is_valid() && q.is_finite());
+        let n = Extrema {
+            n: 4,
+            ..Extrema::NONE
+        };
+        let outside = Extrema {
+            n: 1,
+            theta: [1.5, 0.0, 0.0],
+            value: [1.0; 3],
+        };
+        let nan = Extrema {
+            n: 1,
+            value: [f64::NAN; 3],
+            ..Extrema::NONE
+        };
+        assert!(!n.is_valid() && !outside.is_valid() && !nan.is_valid());
+        assert!(!Quartic([f64::INFINITY, 0.0, 0.0, 0.0, 0.0]).is_finite());
     }
 
     #[test]
