@@ -1,0 +1,16 @@
+//! Writes the seed corpus to `fuzz/corpus/<target>/<name>` (run from `fuzz/`:
+//! `RUSTC_BOOTSTRAP=1 cargo run --example write_seeds`), after a change of the serialized
+//! state's payload or of the call format.
+
+use std::path::Path;
+
+fn main() -> std::io::Result<()> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus");
+    for (target, name, bytes) in raildrive_fuzz::seeds::all() {
+        let dir = root.join(target);
+        std::fs::create_dir_all(&dir)?;
+        std::fs::write(dir.join(name), &bytes)?;
+        println!("{target}/{name}: {} bytes", bytes.len());
+    }
+    Ok(())
+}

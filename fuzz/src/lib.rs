@@ -1,0 +1,210 @@
+//! What the fuzz targets share: instances of the FMU driven through its exported `fmi2*`
+//! functions in this process (the code the shipped binary has, built with the sanitizer), a
+//! logger that keeps every message, and the checks every call must pass.
+//!
+//! A panic inside the FMU aborts the fuzzer even where the FMU catches it at its boundary:
+//! libfuzzer-sys installs a panic hook that aborts. So a caught panic, which an importer only
+//! sees as `fmi2Error` and an "internal error" message, is a finding here too.
+//!
+//! [`ops`] is the call-sequence target's input format and its oracle; [`seeds`] the seed
+//! corpus.
+
+#![feature(c_variadic)] // the importer's logger is a C variadic function
+#![allow(non_upper_case_globals)] // the C API's constants, matched by name
+
+pub mod ops;
+pub mod seeds;
+
+use raildrive::fmi::types::*;
+use raildrive::fmi::*;
+use raildrive::variables::{FmiType, VARIABLES};
+use std::cell::RefCell;
+use std::ffi::{CStr, CString};
+use std::ptr::{null, null_mut};
+
+/// The 128-bit FNV-1a hash of the serialized state's header, from the crate's own source (it
+/// is std-only and made to be included like this).
+#[path = "../../src/fnv.rs"]
+#[allow(dead_code)] // its tests
+mod fnv;
+pub use fnv::fnv1a_128;
+
+/// One message of the FMU's logger.
+#[derive(Clone, Debug)]
+pub struct Message {
+    pub instance: String,
+    pub status: fmi2Status,
+    pub category: String,
+    pub text: String,
+}
+
+thread_local! {
+    static MESSAGES: RefCell<Vec<Message>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Every message logged since the last call, in order.
+pub fn take_messages() -> Vec<Message> {
+    MESSAGES.with_borrow_mut(std::mem::take)
+}
+
+/// The number of messages logged since the last [`take_messages`].
+pub fn message_count() -> usize {
+    MESSAGES.with_borrow(Vec::len)
+}
+
+/// The messages from position `from` on.
+pub fn messages_since(from: usize) -> Vec<Message> {
+    MESSAGES.with_borrow(|m| m[from.min(m.len())..].to_vec())
+}
+
+/// The importer's logger: keeps the message. The FMU escapes `%`, so the message needs no
+/// formatting; its strings must be valid (a null one is a finding).
+unsafe extern "C" fn keep(
+    _environment: fmi2ComponentEnvironment,
+    instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+    _args: ...
+) {
+    let text = |p: fmi2String, what: &str| {
+        assert!(!p.is_null(), "the logger got a null {what}");
+        // SAFETY: non-null, and the FMU passes NUL-terminated strings.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    };
+    let m = Message {
+        instance: text(instance, "instance name"),
+        status,
+        category: text(category, "category"),
+        text: text(message, "message"),
+    };
+    MESSAGES.with_borrow_mut(|all| all.push(m));
+}
+
+pub fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: Some(keep),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    }
+}
+
+/// A new instance named `name`; instantiation with valid arguments must succeed.
+pub fn instantiate(name: &str, logging_on: bool) -> fmi2Component {
+    let name = CString::new(name).expect("no NUL in the name");
+    let guid = CString::new(GUID).expect("no NUL in the GUID");
+    let callbacks = callbacks();
+    // SAFETY: valid strings and callbacks for the duration of the call.
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            &callbacks,
+            fmi2False,
+            logging_on.into(),
+        )
+    };
+    assert!(!c.is_null(), "fmi2Instantiate with valid arguments failed");
+    c
+}
+
+/// Checks that `status` is one FMI 2.0 allows a co-simulation function to return here:
+/// fmi2Pending never (fmi2DoStep is synchronous), fmi2Fatal never (instances share nothing,
+/// README "Behaviour at the interface").
+pub fn checked(function: &str, status: fmi2Status) -> fmi2Status {
+    assert!(
+        matches!(status, fmi2OK | fmi2Warning | fmi2Discard | fmi2Error),
+        "{function} returned status {status}"
+    );
+    status
+}
+
+/// The value references of all Real variables.
+pub fn real_references() -> Vec<u32> {
+    (0..VARIABLES.len() as u32)
+        .filter(|&vr| VARIABLES[vr as usize].fmi_type() == FmiType::Real)
+        .collect()
+}
+
+/// Every Real variable of `c`, if it can be read now; when the read is OK, every value must be
+/// finite.
+pub fn read_reals(c: fmi2Component) -> Option<Vec<f64>> {
+    let vrs = real_references();
+    let mut values = vec![f64::NAN; vrs.len()];
+    // SAFETY: arrays of vrs.len() elements.
+    let status = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+    if checked("fmi2GetReal", status) != fmi2OK {
+        return None;
+    }
+    for (vr, x) in vrs.iter().zip(&values) {
+        let name = VARIABLES[*vr as usize].name;
+        assert!(x.is_finite(), "fmi2GetReal returned OK with {name} = {x}");
+    }
+    Some(values)
+}
+
+/// `fmi2LastSuccessfulTime`, if it can be asked now; finite when the call is OK.
+pub fn last_successful_time(c: fmi2Component) -> Option<f64> {
+    let mut t = f64::NAN;
+    // SAFETY: an output slot.
+    let status = unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t) };
+    (checked("fmi2GetRealStatus", status) == fmi2OK).then(|| {
+        assert!(t.is_finite(), "fmi2LastSuccessfulTime = {t}");
+        t
+    })
+}
+
+/// The serialized form of `state` (through `c`); serializing a live state must succeed.
+pub fn serialize(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0;
+    // SAFETY: a live state and an output slot.
+    let status = unsafe { fmi2SerializedFMUstateSize(c, state, &mut size) };
+    assert_eq!(status, fmi2OK, "fmi2SerializedFMUstateSize of a live state");
+    let mut blob = vec![0u8; size];
+    // SAFETY: a buffer of `size` bytes.
+    let status = unsafe { fmi2SerializeFMUstate(c, state, blob.as_mut_ptr().cast(), size) };
+    assert_eq!(status, fmi2OK, "fmi2SerializeFMUstate of a live state");
+    blob
+}
+
+/// Everything `c` simulates, serialized: what a refused call must leave unchanged. `None` in
+/// a phase where no FMU state can be taken.
+pub fn snapshot(c: fmi2Component) -> Option<Vec<u8>> {
+    let mut state: fmi2FMUstate = null_mut();
+    // SAFETY: an output slot holding NULL (a new state).
+    if unsafe { fmi2GetFMUstate(c, &mut state) } != fmi2OK {
+        return None;
+    }
+    let blob = serialize(c, state);
+    // SAFETY: the state just taken.
+    let status = unsafe { fmi2FreeFMUstate(c, &mut state) };
+    assert_eq!(status, fmi2OK, "fmi2FreeFMUstate of a live state");
+    Some(blob)
+}
+
+/// The serialized-state header of this binary (magic, format version, interface hash): the
+/// first 28 bytes of any blob it writes.
+pub fn header_prefix() -> Vec<u8> {
+    let c = instantiate("header", false);
+    let blob = snapshot(c).expect("a new instance gives its state");
+    // SAFETY: the instance just made.
+    unsafe { fmi2FreeInstance(c) };
+    blob[..28].to_vec()
+}
+
+/// `payload` in a frame this binary accepts (length and checksum right), so that the fuzzer's
+/// bytes reach the payload decoder and the state checks instead of the header checks.
+pub fn framed(prefix: &[u8], payload: &[u8]) -> Vec<u8> {
+    let mut blob = prefix.to_vec();
+    blob.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    blob.extend_from_slice(&fnv1a_128(payload).to_le_bytes());
+    blob.extend_from_slice(payload);
+    blob
+}
+
+/// Header length of a serialized state (prefix, payload length, checksum).
+pub const HEADER_LEN: usize = 52;

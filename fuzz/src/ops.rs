@@ -1,0 +1,1350 @@
+//! The call-sequence target: its input is a sequence of [`Op`]s (FMI calls with their
+//! arguments, decoded from bytes by [`decode`]; [`encode`] writes the seed corpus), run by
+//! [`Session`] against up to [`SLOTS`] instances and [`STATE_SLOTS`] FMU states.
+//!
+//! What every call must satisfy (the oracle), besides not crashing:
+//! - its status is one FMI 2.0 allows ([`checked`]);
+//! - a call on a null or freed instance is `fmi2Error`;
+//! - a call in a phase FMI 2.0 does not allow it in is `fmi2Error` ("illegal call
+//!   sequence"); the phases are tracked here from the standard's state machine;
+//! - every `fmi2Error` of a live instance is logged, prefixed with the function's name
+//!   (unless the importer switched `logStatusError` off), and leaves the instance's FMU state
+//!   unchanged, byte for byte;
+//! - a call whose arguments are all valid, in a phase that allows it, is not `fmi2Error`;
+//! - every value read with `fmi2OK` is finite and in its variable's range;
+//! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+
+use crate::{
+    checked, instantiate, last_successful_time, message_count, messages_since, read_reals,
+    serialize, snapshot,
+};
+use raildrive::fmi::types::*;
+use raildrive::fmi::*;
+use raildrive::variables::{Causality, FmiType, VARIABLES, Variable, by_reference};
+use std::ffi::{CString, c_char};
+use std::ptr::{null, null_mut};
+
+pub const SLOTS: usize = 2;
+pub const STATE_SLOTS: usize = 3;
+/// Longer inputs are cut.
+pub const MAX_OPS: usize = 48;
+/// Steps an input may take (refused ones do not count); later ones are skipped. The stiffest valid cases run into the
+/// step limit, which takes well under a second natively but about 15 s under the sanitizer
+/// and coverage instrumentation: three of them still fit into libFuzzer's `-timeout=60`,
+/// which then finds a step that is not bounded.
+pub const MAX_STEPS: usize = 3;
+
+/// A Real argument: the special values come with their own tags, so the fuzzer finds them
+/// with one byte.
+fn value_from(tag: u8, r: &mut Reader) -> f64 {
+    match tag % 8 {
+        0 => r.f64(),
+        1 => f64::NAN,
+        2 => f64::INFINITY,
+        3 => f64::NEG_INFINITY,
+        4 => 0.0,
+        5 => -1.0,
+        6 => f64::from(r.u8()) * 0.01,
+        _ => 10f64.powi(i32::from(r.u8() % 33) - 16),
+    }
+}
+
+/// Reads the input format; past the end every read is zero.
+pub struct Reader<'a>(&'a [u8]);
+
+impl Reader<'_> {
+    fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    fn bytes<const N: usize>(&mut self) -> [u8; N] {
+        let mut out = [0; N];
+        let n = N.min(self.0.len());
+        out[..n].copy_from_slice(&self.0[..n]);
+        self.0 = &self.0[n..];
+        out
+    }
+    fn u8(&mut self) -> u8 {
+        self.bytes::<1>()[0]
+    }
+    fn bool(&mut self) -> bool {
+        self.u8() & 1 == 1
+    }
+    fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.bytes())
+    }
+    fn i32(&mut self) -> i32 {
+        i32::from_le_bytes(self.bytes())
+    }
+    fn f64(&mut self) -> f64 {
+        f64::from_le_bytes(self.bytes())
+    }
+    fn value(&mut self) -> f64 {
+        let tag = self.u8();
+        value_from(tag, self)
+    }
+    /// Small references (known variables and a few unknown ones) take one byte.
+    fn vr(&mut self) -> u32 {
+        match self.u8() {
+            b @ 0..200 => u32::from(b),
+            _ => self.u32(),
+        }
+    }
+    fn option(&mut self, f: impl FnOnce(&mut Self) -> f64) -> Option<f64> {
+        self.bool().then(|| f(self))
+    }
+    /// Up to four elements.
+    fn list<T>(&mut self, f: impl Fn(&mut Self) -> T) -> Vec<T> {
+        let n = self.u8() % 5;
+        (0..n).map(|_| f(self)).collect()
+    }
+}
+
+/// Writes the input format (the seed corpus); `Reader` reads back what it wrote.
+#[derive(Default)]
+pub struct Writer(pub Vec<u8>);
+
+impl Writer {
+    fn u8(&mut self, b: u8) {
+        self.0.push(b);
+    }
+    fn bool(&mut self, b: bool) {
+        self.u8(b.into());
+    }
+    fn u32(&mut self, x: u32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn i32(&mut self, x: i32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn value(&mut self, x: f64) {
+        let tag = match x {
+            _ if x.is_nan() => 1,
+            f64::INFINITY => 2,
+            f64::NEG_INFINITY => 3,
+            -1.0 => 5,
+            _ if x == 0.0 && x.is_sign_positive() => 4,
+            _ => 0,
+        };
+        self.u8(tag);
+        if tag == 0 {
+            self.0.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    fn vr(&mut self, vr: u32) {
+        match u8::try_from(vr) {
+            Ok(b) if b < 200 => self.u8(b),
+            _ => {
+                self.u8(200);
+                self.u32(vr);
+            }
+        }
+    }
+    fn option(&mut self, x: Option<f64>) {
+        self.bool(x.is_some());
+        if let Some(x) = x {
+            self.value(x);
+        }
+    }
+    fn list<T: Copy>(&mut self, items: &[T], f: impl Fn(&mut Self, T)) {
+        assert!(items.len() < 5, "lists have up to four elements");
+        self.u8(items.len() as u8);
+        for x in items {
+            f(self, *x);
+        }
+    }
+}
+
+/// Where `fmi2DoStep` says the step starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum At {
+    /// The instance's time (`fmi2LastSuccessfulTime`, 0 where it cannot be asked).
+    Now,
+    /// The instance's time plus an offset.
+    Off(f64),
+}
+
+/// The kinds of `fmi2GetXXX`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// Bad arguments of `fmi2Instantiate`, each of which must give NULL.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BadInstantiate {
+    ModelExchange,
+    WrongGuid,
+    EmptyName,
+    NullName,
+    NullGuid,
+    NullCallbacks,
+}
+
+/// The log categories `fmi2SetDebugLogging` picks from (by bit), one of them unknown.
+pub const CATEGORIES: [&str; 6] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logAll",
+    "logBogus",
+];
+
+/// One call. `slot` and `state` are taken modulo [`SLOTS`] and [`STATE_SLOTS`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Op {
+    Instantiate {
+        slot: u8,
+        logging_on: bool,
+    },
+    InstantiateBad(BadInstantiate),
+    Free {
+        slot: u8,
+    },
+    SetDebugLogging {
+        slot: u8,
+        on: bool,
+        categories: u8,
+    },
+    Setup {
+        slot: u8,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    },
+    Enter {
+        slot: u8,
+    },
+    Exit {
+        slot: u8,
+    },
+    Terminate {
+        slot: u8,
+    },
+    Reset {
+        slot: u8,
+    },
+    SetReal {
+        slot: u8,
+        vrs: Vec<u32>,
+        values: Vec<f64>,
+    },
+    SetInteger {
+        slot: u8,
+        vrs: Vec<u32>,
+        values: Vec<i32>,
+    },
+    SetBoolean {
+        slot: u8,
+        vrs: Vec<u32>,
+        values: Vec<i32>,
+    },
+    SetString {
+        slot: u8,
+        vrs: Vec<u32>,
+    },
+    Get {
+        slot: u8,
+        kind: Kind,
+        vrs: Vec<u32>,
+    },
+    SetInputDerivatives {
+        slot: u8,
+        vrs: Vec<u32>,
+        orders: Vec<i32>,
+        values: Vec<f64>,
+    },
+    GetOutputDerivatives {
+        slot: u8,
+        vrs: Vec<u32>,
+        orders: Vec<i32>,
+    },
+    DoStep {
+        slot: u8,
+        at: At,
+        h: f64,
+    },
+    GetState {
+        slot: u8,
+        state: u8,
+        in_place: bool,
+    },
+    SetState {
+        slot: u8,
+        state: u8,
+    },
+    FreeState {
+        slot: u8,
+        state: u8,
+    },
+    /// Serialize `state`, corrupt one byte (at `corrupt`, modulo the length, if given), and
+    /// deserialize it into `into`.
+    RoundTrip {
+        slot: u8,
+        state: u8,
+        into: u8,
+        corrupt: Option<u32>,
+    },
+    Status {
+        slot: u8,
+        kind: u32,
+        of: Kind,
+    },
+    /// `fmi2GetDirectionalDerivative` (true) or `fmi2CancelStep`: never supported.
+    Unsupported {
+        slot: u8,
+        directional: bool,
+    },
+}
+
+const OPS: u8 = 23;
+
+impl Op {
+    pub fn decode(r: &mut Reader) -> Op {
+        let code = r.u8() % OPS;
+        let slot = r.u8();
+        let kind = |b: u8| [Kind::Real, Kind::Integer, Kind::Boolean, Kind::String][b as usize % 4];
+        match code {
+            0 => Op::Instantiate {
+                slot,
+                logging_on: r.bool(),
+            },
+            1 => Op::InstantiateBad(
+                [
+                    BadInstantiate::ModelExchange,
+                    BadInstantiate::WrongGuid,
+                    BadInstantiate::EmptyName,
+                    BadInstantiate::NullName,
+                    BadInstantiate::NullGuid,
+                    BadInstantiate::NullCallbacks,
+                ][slot as usize % 6],
+            ),
+            2 => Op::Free { slot },
+            3 => Op::SetDebugLogging {
+                slot,
+                on: r.bool(),
+                categories: r.u8(),
+            },
+            4 => Op::Setup {
+                slot,
+                tolerance: r.option(Reader::value),
+                start: r.value(),
+                stop: r.option(Reader::value),
+            },
+            5 => Op::Enter { slot },
+            6 => Op::Exit { slot },
+            7 => Op::Terminate { slot },
+            8 => Op::Reset { slot },
+            9 => Op::SetReal {
+                slot,
+                vrs: r.list(Reader::vr),
+                values: r.list(Reader::value),
+            },
+            10 => Op::SetInteger {
+                slot,
+                vrs: r.list(Reader::vr),
+                values: r.list(Reader::i32),
+            },
+            11 => Op::SetBoolean {
+                slot,
+                vrs: r.list(Reader::vr),
+                values: r.list(Reader::i32),
+            },
+            12 => Op::SetString {
+                slot,
+                vrs: r.list(Reader::vr),
+            },
+            13 => Op::Get {
+                slot,
+                kind: kind(r.u8()),
+                vrs: r.list(Reader::vr),
+            },
+            14 => Op::SetInputDerivatives {
+                slot,
+                vrs: r.list(Reader::vr),
+                orders: r.list(Reader::i32),
+                values: r.list(Reader::value),
+            },
+            15 => Op::GetOutputDerivatives {
+                slot,
+                vrs: r.list(Reader::vr),
+                orders: r.list(Reader::i32),
+            },
+            16 => Op::DoStep {
+                slot,
+                at: match r.option(Reader::value) {
+                    None => At::Now,
+                    Some(x) => At::Off(x),
+                },
+                h: r.value(),
+            },
+            17 => Op::GetState {
+                slot,
+                state: r.u8(),
+                in_place: r.bool(),
+            },
+            18 => Op::SetState {
+                slot,
+                state: r.u8(),
+            },
+            19 => Op::FreeState {
+                slot,
+                state: r.u8(),
+            },
+            20 => Op::RoundTrip {
+                slot,
+                state: r.u8(),
+                into: r.u8(),
+                corrupt: r.bool().then(|| r.u32()),
+            },
+            21 => Op::Status {
+                slot,
+                kind: r.u32(),
+                of: kind(r.u8()),
+            },
+            _ => Op::Unsupported {
+                slot,
+                directional: r.bool(),
+            },
+        }
+    }
+
+    pub fn encode(&self, w: &mut Writer) {
+        let kind = |k: Kind| k as u8;
+        match self {
+            Op::Instantiate { slot, logging_on } => {
+                w.u8(0);
+                w.u8(*slot);
+                w.bool(*logging_on);
+            }
+            Op::InstantiateBad(bad) => {
+                w.u8(1);
+                w.u8(*bad as u8);
+            }
+            Op::Free { slot } => {
+                w.u8(2);
+                w.u8(*slot);
+            }
+            Op::SetDebugLogging {
+                slot,
+                on,
+                categories,
+            } => {
+                w.u8(3);
+                w.u8(*slot);
+                w.bool(*on);
+                w.u8(*categories);
+            }
+            Op::Setup {
+                slot,
+                tolerance,
+                start,
+                stop,
+            } => {
+                w.u8(4);
+                w.u8(*slot);
+                w.option(*tolerance);
+                w.value(*start);
+                w.option(*stop);
+            }
+            Op::Enter { slot }
+            | Op::Exit { slot }
+            | Op::Terminate { slot }
+            | Op::Reset { slot } => {
+                w.u8(match self {
+                    Op::Enter { .. } => 5,
+                    Op::Exit { .. } => 6,
+                    Op::Terminate { .. } => 7,
+                    _ => 8,
+                });
+                w.u8(*slot);
+            }
+            Op::SetReal { slot, vrs, values } => {
+                w.u8(9);
+                w.u8(*slot);
+                w.list(vrs, Writer::vr);
+                w.list(values, Writer::value);
+            }
+            Op::SetInteger { slot, vrs, values } | Op::SetBoolean { slot, vrs, values } => {
+                w.u8(if matches!(self, Op::SetInteger { .. }) {
+                    10
+                } else {
+                    11
+                });
+                w.u8(*slot);
+                w.list(vrs, Writer::vr);
+                w.list(values, Writer::i32);
+            }
+            Op::SetString { slot, vrs } => {
+                w.u8(12);
+                w.u8(*slot);
+                w.list(vrs, Writer::vr);
+            }
+            Op::Get { slot, kind: k, vrs } => {
+                w.u8(13);
+                w.u8(*slot);
+                w.u8(kind(*k));
+                w.list(vrs, Writer::vr);
+            }
+            Op::SetInputDerivatives {
+                slot,
+                vrs,
+                orders,
+                values,
+            } => {
+                w.u8(14);
+                w.u8(*slot);
+                w.list(vrs, Writer::vr);
+                w.list(orders, Writer::i32);
+                w.list(values, Writer::value);
+            }
+            Op::GetOutputDerivatives { slot, vrs, orders } => {
+                w.u8(15);
+                w.u8(*slot);
+                w.list(vrs, Writer::vr);
+                w.list(orders, Writer::i32);
+            }
+            Op::DoStep { slot, at, h } => {
+                w.u8(16);
+                w.u8(*slot);
+                w.option(match at {
+                    At::Now => None,
+                    At::Off(x) => Some(*x),
+                });
+                w.value(*h);
+            }
+            Op::GetState {
+                slot,
+                state,
+                in_place,
+            } => {
+                w.u8(17);
+                w.u8(*slot);
+                w.u8(*state);
+                w.bool(*in_place);
+            }
+            Op::SetState { slot, state } | Op::FreeState { slot, state } => {
+                w.u8(if matches!(self, Op::SetState { .. }) {
+                    18
+                } else {
+                    19
+                });
+                w.u8(*slot);
+                w.u8(*state);
+            }
+            Op::RoundTrip {
+                slot,
+                state,
+                into,
+                corrupt,
+            } => {
+                w.u8(20);
+                w.u8(*slot);
+                w.u8(*state);
+                w.u8(*into);
+                w.bool(corrupt.is_some());
+                if let Some(at) = corrupt {
+                    w.u32(*at);
+                }
+            }
+            Op::Status { slot, kind: k, of } => {
+                w.u8(21);
+                w.u8(*slot);
+                w.u32(*k);
+                w.u8(kind(*of));
+            }
+            Op::Unsupported { slot, directional } => {
+                w.u8(22);
+                w.u8(*slot);
+                w.bool(*directional);
+            }
+        }
+    }
+}
+
+/// The calls an input decodes to (at most [`MAX_OPS`]).
+pub fn decode(bytes: &[u8]) -> Vec<Op> {
+    let mut r = Reader(bytes);
+    let mut ops = vec![];
+    while !r.is_empty() && ops.len() < MAX_OPS {
+        ops.push(Op::decode(&mut r));
+    }
+    ops
+}
+
+pub fn encode(ops: &[Op]) -> Vec<u8> {
+    let mut w = Writer::default();
+    for op in ops {
+        op.encode(&mut w);
+    }
+    w.0
+}
+
+/// The FMI 2.0 co-simulation states an instance can be in (the standard's state machine; an
+/// instance never reaches "error" or "fatal" without a bug, which aborts the fuzzer first).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Phase {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    StepFailed,
+    Terminated,
+}
+
+use Phase::*;
+
+const ANY: &[Phase] = &[
+    Instantiated,
+    Initialization,
+    StepComplete,
+    StepFailed,
+    Terminated,
+];
+const READABLE: &[Phase] = &[Initialization, StepComplete, StepFailed, Terminated];
+const SETTABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
+const SIMULATED: &[Phase] = &[StepComplete, StepFailed, Terminated];
+
+/// An instance slot.
+enum Slot {
+    Empty,
+    /// Freed: calls get the stale pointer (unless a live instance has the same address).
+    Freed(fmi2Component),
+    Live(Instance),
+}
+
+struct Instance {
+    c: fmi2Component,
+    phase: Phase,
+    /// `logStatusError` is on (it is from the start; `fmi2SetDebugLogging` may switch it).
+    errors_logged: bool,
+}
+
+struct State {
+    s: fmi2FMUstate,
+    /// The phase of the instance it was taken from.
+    phase: Phase,
+}
+
+/// The instances and states of one input; dropping it frees them all.
+pub struct Session {
+    slots: [Slot; SLOTS],
+    states: [Option<State>; STATE_SLOTS],
+    names: usize,
+    steps: usize,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Session {
+            slots: [Slot::Empty, Slot::Empty],
+            states: [None, None, None],
+            names: 0,
+            steps: 0,
+        }
+    }
+}
+
+fn variable(vr: u32) -> Option<&'static Variable> {
+    by_reference(vr)
+}
+
+fn is_type(vr: u32, kind: Kind) -> bool {
+    variable(vr).is_some_and(|v| match (v.fmi_type(), kind) {
+        (FmiType::Real, Kind::Real) | (FmiType::Boolean, Kind::Boolean) => true,
+        (FmiType::Integer | FmiType::Enumeration, Kind::Integer) => true,
+        _ => false,
+    })
+}
+
+fn is_input(vr: u32) -> bool {
+    variable(vr).is_some_and(|v| v.causality() == Causality::Input)
+}
+
+/// A Real value the FMU must accept for `vr` in `phase`: finite, and for the loads and
+/// friction coefficients not negative (INTERFACE.md "Bad input"); parameters are checked only
+/// at fmi2ExitInitializationMode.
+fn real_accepted(vr: u32, x: f64, phase: Phase) -> bool {
+    let Some(v) = variable(vr) else { return false };
+    let settable = match v.causality() {
+        Causality::Parameter => matches!(phase, Instantiated | Initialization),
+        Causality::Input => true,
+        _ => false,
+    };
+    let non_negative = matches!(v.name, "f0_2" | "f0_3" | "P2" | "P3");
+    v.fmi_type() == FmiType::Real && settable && x.is_finite() && (x >= 0.0 || !non_negative)
+}
+
+/// The range of an Integer or Boolean variable read with fmi2OK.
+fn in_range(vr: u32, x: i32) -> bool {
+    let name = VARIABLES[vr as usize].name;
+    match name {
+        "mechanism" => x == 1 || x == 2,
+        "mode_2" | "mode_3" => (-1..=1).contains(&x),
+        "slips_2" | "slips_3" => x >= 0,
+        _ => x == fmi2False || x == fmi2True,
+    }
+}
+
+impl Session {
+    fn live(&self, slot: u8) -> Option<&Instance> {
+        match &self.slots[slot as usize % SLOTS] {
+            Slot::Live(i) => Some(i),
+            _ => None,
+        }
+    }
+
+    fn live_mut(&mut self, slot: u8) -> Option<&mut Instance> {
+        match &mut self.slots[slot as usize % SLOTS] {
+            Slot::Live(i) => Some(i),
+            _ => None,
+        }
+    }
+
+    /// The pointer a call on `slot` passes.
+    fn pointer(&self, slot: u8) -> fmi2Component {
+        match &self.slots[slot as usize % SLOTS] {
+            Slot::Empty => null_mut(),
+            Slot::Live(i) => i.c,
+            Slot::Freed(c) => {
+                let reused = self
+                    .slots
+                    .iter()
+                    .any(|s| matches!(s, Slot::Live(i) if i.c == *c));
+                if reused { null_mut() } else { *c }
+            }
+        }
+    }
+
+    fn phase(&self, slot: u8) -> Option<Phase> {
+        self.live(slot).map(|i| i.phase)
+    }
+
+    fn state(&self, state: u8) -> Option<&State> {
+        self.states[state as usize % STATE_SLOTS].as_ref()
+    }
+
+    fn state_pointer(&self, state: u8) -> fmi2FMUstate {
+        self.state(state).map_or(null_mut(), |s| s.s)
+    }
+
+    /// Runs `call` on `slot` and checks what every call must satisfy; `allowed` are the phases
+    /// FMI 2.0 allows the function in, `valid` whether its arguments are all valid there.
+    /// Returns the status.
+    fn guarded(
+        &mut self,
+        slot: u8,
+        function: &str,
+        allowed: &[Phase],
+        valid: bool,
+        call: impl FnOnce(fmi2Component) -> fmi2Status,
+    ) -> fmi2Status {
+        let c = self.pointer(slot);
+        let Some(instance) = self.live(slot) else {
+            let before = message_count();
+            let status = checked(function, call(c));
+            assert_eq!(status, fmi2Error, "{function} on a null or freed instance");
+            assert_eq!(message_count(), before, "{function} logged for no instance");
+            return status;
+        };
+        let (phase, errors_logged) = (instance.phase, instance.errors_logged);
+        let before = snapshot(c).expect("an instance outside the error state gives its state");
+        let logged = message_count();
+        let status = checked(function, call(c));
+        let legal = allowed.contains(&phase);
+        if !legal {
+            assert_eq!(status, fmi2Error, "{function} in {phase:?}");
+        }
+        if legal && valid {
+            assert_ne!(
+                status, fmi2Error,
+                "{function} with valid arguments in {phase:?}"
+            );
+        }
+        if status == fmi2Error {
+            if errors_logged {
+                let prefix = format!("{function}: ");
+                let new = messages_since(logged);
+                assert!(
+                    new.iter()
+                        .any(|m| m.status == fmi2Error && m.text.starts_with(&prefix)),
+                    "{function} returned fmi2Error with no message: {new:?}"
+                );
+                if !legal {
+                    assert!(new.iter().any(|m| m.text.contains("illegal call sequence")));
+                }
+            }
+            let after = snapshot(c).expect("a refused call leaves the error state alone");
+            assert!(
+                before == after,
+                "{function} returned fmi2Error but changed the instance"
+            );
+        }
+        status
+    }
+
+    /// Runs one call and checks it.
+    pub fn run(&mut self, op: &Op) {
+        match op {
+            Op::Instantiate { slot, logging_on } => {
+                self.free(*slot);
+                self.names += 1;
+                let c = instantiate(&format!("fuzz{}", self.names), *logging_on);
+                self.slots[*slot as usize % SLOTS] = Slot::Live(Instance {
+                    c,
+                    phase: Instantiated,
+                    errors_logged: true,
+                });
+            }
+            Op::InstantiateBad(bad) => instantiate_bad(*bad),
+            Op::Free { slot } => self.free(*slot),
+            Op::SetDebugLogging {
+                slot,
+                on,
+                categories,
+            } => {
+                let names: Vec<CString> = (0..CATEGORIES.len())
+                    .filter(|i| categories & (1 << i) != 0)
+                    .map(|i| CString::new(CATEGORIES[i]).expect("no NUL"))
+                    .collect();
+                let pointers: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+                let listed = |name: &str| names.iter().any(|n| n.to_str() == Ok(name));
+                let valid = !listed("logBogus");
+                let status = self.guarded(*slot, "fmi2SetDebugLogging", ANY, valid, |c| unsafe {
+                    fmi2SetDebugLogging(c, (*on).into(), pointers.len(), pointers.as_ptr())
+                });
+                if !valid {
+                    assert_eq!(status, fmi2Error, "an unknown category");
+                }
+                if status == fmi2OK
+                    && (names.is_empty() || listed("logAll") || listed("logStatusError"))
+                {
+                    self.live_mut(*slot)
+                        .expect("OK on a live instance")
+                        .errors_logged = *on;
+                }
+            }
+            Op::Setup {
+                slot,
+                tolerance,
+                start,
+                stop,
+            } => {
+                let valid = start.is_finite()
+                    && tolerance.is_none_or(|t| (1e-13..=0.1).contains(&t))
+                    && stop.is_none_or(|t| t.is_finite() && t >= *start);
+                self.guarded(
+                    *slot,
+                    "fmi2SetupExperiment",
+                    &[Instantiated],
+                    valid,
+                    |c| unsafe {
+                        fmi2SetupExperiment(
+                            c,
+                            tolerance.is_some().into(),
+                            tolerance.unwrap_or(f64::NAN),
+                            *start,
+                            stop.is_some().into(),
+                            stop.unwrap_or(f64::NAN),
+                        )
+                    },
+                );
+            }
+            Op::Enter { slot } => {
+                let status = self.guarded(
+                    *slot,
+                    "fmi2EnterInitializationMode",
+                    &[Instantiated],
+                    true,
+                    |c| unsafe { fmi2EnterInitializationMode(c) },
+                );
+                self.transition(*slot, status, Initialization);
+            }
+            Op::Exit { slot } => {
+                // Valid only if the parameters are, which is the FMU's to say.
+                let status = self.guarded(
+                    *slot,
+                    "fmi2ExitInitializationMode",
+                    &[Initialization],
+                    false,
+                    |c| unsafe { fmi2ExitInitializationMode(c) },
+                );
+                self.transition(*slot, status, StepComplete);
+            }
+            Op::Terminate { slot } => {
+                let status = self.guarded(
+                    *slot,
+                    "fmi2Terminate",
+                    &[StepComplete, StepFailed],
+                    true,
+                    |c| unsafe { fmi2Terminate(c) },
+                );
+                self.transition(*slot, status, Terminated);
+            }
+            Op::Reset { slot } => {
+                let status =
+                    self.guarded(*slot, "fmi2Reset", ANY, true, |c| unsafe { fmi2Reset(c) });
+                self.transition(*slot, status, Instantiated);
+            }
+            Op::SetReal { slot, vrs, values } => {
+                let n = vrs.len().min(values.len());
+                let phase = self.phase(*slot);
+                let valid =
+                    phase.is_some_and(|p| (0..n).all(|i| real_accepted(vrs[i], values[i], p)));
+                let status = self.guarded(*slot, "fmi2SetReal", SETTABLE, valid, |c| unsafe {
+                    fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr())
+                });
+                if status == fmi2OK && phase != Some(Instantiated) {
+                    self.read_back(*slot, &vrs[..n], &values[..n]);
+                }
+            }
+            Op::SetInteger { slot, vrs, values } => {
+                let n = vrs.len().min(values.len());
+                let before_init = matches!(self.phase(*slot), Some(Instantiated | Initialization));
+                let valid = before_init
+                    && (0..n).all(|i| {
+                        variable(vrs[i]).is_some_and(|v| v.name == "mechanism")
+                            && matches!(values[i], 1 | 2)
+                    });
+                self.guarded(*slot, "fmi2SetInteger", SETTABLE, valid, |c| unsafe {
+                    fmi2SetInteger(c, vrs.as_ptr(), n, values.as_ptr())
+                });
+            }
+            Op::SetBoolean { slot, vrs, values } => {
+                let n = vrs.len().min(values.len());
+                let status = self.guarded(*slot, "fmi2SetBoolean", SETTABLE, n == 0, |c| unsafe {
+                    fmi2SetBoolean(c, vrs.as_ptr(), n, values.as_ptr())
+                });
+                assert!(
+                    n == 0 || status == fmi2Error,
+                    "there is no settable Boolean"
+                );
+            }
+            Op::SetString { slot, vrs } => {
+                let values = vec![c"x".as_ptr(); vrs.len()];
+                let status = self.guarded(
+                    *slot,
+                    "fmi2SetString",
+                    SETTABLE,
+                    vrs.is_empty(),
+                    |c| unsafe { fmi2SetString(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+                );
+                assert!(
+                    vrs.is_empty() || status == fmi2Error,
+                    "there is no String variable"
+                );
+            }
+            Op::Get { slot, kind, vrs } => self.get(*slot, *kind, vrs),
+            Op::SetInputDerivatives {
+                slot,
+                vrs,
+                orders,
+                values,
+            } => {
+                let n = vrs.len().min(orders.len()).min(values.len());
+                let valid =
+                    (0..n).all(|i| is_input(vrs[i]) && orders[i] == 1 && values[i].is_finite());
+                self.guarded(
+                    *slot,
+                    "fmi2SetRealInputDerivatives",
+                    SETTABLE,
+                    valid,
+                    |c| unsafe {
+                        fmi2SetRealInputDerivatives(
+                            c,
+                            vrs.as_ptr(),
+                            n,
+                            orders.as_ptr(),
+                            values.as_ptr(),
+                        )
+                    },
+                );
+            }
+            Op::GetOutputDerivatives { slot, vrs, orders } => {
+                let n = vrs.len().min(orders.len());
+                let mut values = vec![f64::NAN; n];
+                let status = self.guarded(
+                    *slot,
+                    "fmi2GetRealOutputDerivatives",
+                    SIMULATED,
+                    false,
+                    |c| unsafe {
+                        fmi2GetRealOutputDerivatives(
+                            c,
+                            vrs.as_ptr(),
+                            n,
+                            orders.as_ptr(),
+                            values.as_mut_ptr(),
+                        )
+                    },
+                );
+                if status == fmi2OK {
+                    assert!(
+                        values.iter().all(|x| x.is_finite()),
+                        "derivatives {values:?}"
+                    );
+                }
+            }
+            Op::DoStep { .. } if self.steps == MAX_STEPS => {}
+            Op::DoStep { slot, at, h } => {
+                if self.step(*slot, *at, *h) != fmi2Error {
+                    self.steps += 1;
+                }
+            }
+            Op::GetState {
+                slot,
+                state,
+                in_place,
+            } => {
+                let k = *state as usize % STATE_SLOTS;
+                if !in_place {
+                    self.free_state(k);
+                }
+                let mut s = self.state_pointer(*state);
+                let status = self.guarded(*slot, "fmi2GetFMUstate", ANY, true, |c| unsafe {
+                    fmi2GetFMUstate(c, &mut s)
+                });
+                if status == fmi2OK {
+                    let phase = self.phase(*slot).expect("OK on a live instance");
+                    self.states[k] = Some(State { s, phase });
+                }
+            }
+            Op::SetState { slot, state } => {
+                let (s, phase) = (
+                    self.state_pointer(*state),
+                    self.state(*state).map(|s| s.phase),
+                );
+                let status =
+                    self.guarded(*slot, "fmi2SetFMUstate", ANY, phase.is_some(), |c| unsafe {
+                        fmi2SetFMUstate(c, s)
+                    });
+                if let Some(phase) = phase {
+                    self.transition(*slot, status, phase);
+                } else {
+                    assert_eq!(status, fmi2Error, "fmi2SetFMUstate(NULL)");
+                }
+            }
+            Op::FreeState { slot, state } => {
+                let k = *state as usize % STATE_SLOTS;
+                let mut s = self.state_pointer(*state);
+                let status = self.guarded(*slot, "fmi2FreeFMUstate", ANY, true, |c| unsafe {
+                    fmi2FreeFMUstate(c, &mut s)
+                });
+                if status == fmi2OK {
+                    assert!(s.is_null(), "fmi2FreeFMUstate sets the pointer to NULL");
+                    self.states[k] = None;
+                }
+            }
+            Op::RoundTrip {
+                slot,
+                state,
+                into,
+                corrupt,
+            } => self.round_trip(*slot, *state, *into, *corrupt),
+            Op::Status { slot, kind, of } => self.status(*slot, *kind, *of),
+            Op::Unsupported { slot, directional } => {
+                let status = if *directional {
+                    let (mut dv, known) = (0.0, 0u32);
+                    self.guarded(
+                        *slot,
+                        "fmi2GetDirectionalDerivative",
+                        ANY,
+                        false,
+                        |c| unsafe {
+                            fmi2GetDirectionalDerivative(c, &known, 1, &known, 1, &1.0, &mut dv)
+                        },
+                    )
+                } else {
+                    self.guarded(*slot, "fmi2CancelStep", ANY, false, |c| unsafe {
+                        fmi2CancelStep(c)
+                    })
+                };
+                assert_eq!(status, fmi2Error, "unsupported functions are errors");
+            }
+        }
+    }
+
+    fn transition(&mut self, slot: u8, status: fmi2Status, to: Phase) {
+        if status == fmi2OK {
+            self.live_mut(slot).expect("OK on a live instance").phase = to;
+        }
+    }
+
+    fn free(&mut self, slot: u8) {
+        let k = slot as usize % SLOTS;
+        let c = self.pointer(slot);
+        // SAFETY: live, stale or null: the FMU must cope with each.
+        unsafe { fmi2FreeInstance(c) };
+        if !matches!(self.slots[k], Slot::Empty) {
+            self.slots[k] = Slot::Freed(c);
+        }
+    }
+
+    fn free_state(&mut self, k: usize) {
+        if let Some(mut state) = self.states[k].take() {
+            let c = self.any_instance();
+            // SAFETY: a live state.
+            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut state.s) }, fmi2OK);
+        }
+    }
+
+    /// A live instance to free states through (one is made if there is none).
+    fn any_instance(&mut self) -> fmi2Component {
+        if let Some(c) = self.slots.iter().find_map(|s| match s {
+            Slot::Live(i) => Some(i.c),
+            _ => None,
+        }) {
+            return c;
+        }
+        self.run(&Op::Instantiate {
+            slot: 0,
+            logging_on: false,
+        });
+        self.pointer(0)
+    }
+
+    /// After a set in a readable phase, the values read back are those set (the last one, for
+    /// a reference set twice).
+    fn read_back(&mut self, slot: u8, vrs: &[u32], values: &[f64]) {
+        let c = self.pointer(slot);
+        let mut got = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of vrs.len() elements.
+        let status = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), got.as_mut_ptr()) };
+        assert_eq!(status, fmi2OK, "reading back what was set");
+        for (i, vr) in vrs.iter().enumerate() {
+            let last = vrs.iter().rposition(|v| v == vr).expect("present");
+            assert_eq!(got[i].to_bits(), values[last].to_bits(), "{vr} read back");
+        }
+    }
+
+    fn get(&mut self, slot: u8, kind: Kind, vrs: &[u32]) {
+        let n = vrs.len();
+        let typed = vrs.iter().all(|vr| is_type(*vr, kind));
+        // In initialization mode the outputs need valid parameters, which is the FMU's to say.
+        let valid = typed && self.phase(slot).is_some_and(|p| SIMULATED.contains(&p));
+        let (function, status, ints): (&str, fmi2Status, Vec<i32>) = match kind {
+            Kind::Real => {
+                let mut v = vec![f64::NAN; n];
+                let status = self.guarded(slot, "fmi2GetReal", READABLE, valid, |c| unsafe {
+                    fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                });
+                if status == fmi2OK {
+                    assert!(
+                        v.iter().all(|x| x.is_finite()),
+                        "fmi2GetReal {vrs:?} = {v:?}"
+                    );
+                }
+                ("fmi2GetReal", status, vec![])
+            }
+            Kind::Integer | Kind::Boolean => {
+                let mut v = vec![i32::MIN; n];
+                let status = if kind == Kind::Integer {
+                    self.guarded(slot, "fmi2GetInteger", READABLE, valid, |c| unsafe {
+                        fmi2GetInteger(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                    })
+                } else {
+                    self.guarded(slot, "fmi2GetBoolean", READABLE, valid, |c| unsafe {
+                        fmi2GetBoolean(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                    })
+                };
+                ("fmi2GetInteger/Boolean", status, v)
+            }
+            Kind::String => {
+                let mut v: Vec<fmi2String> = vec![null(); n];
+                let status = self.guarded(slot, "fmi2GetString", READABLE, valid, |c| unsafe {
+                    fmi2GetString(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                });
+                ("fmi2GetString", status, vec![])
+            }
+        };
+        if status == fmi2OK {
+            assert!(typed, "{function} of {vrs:?} accepted a wrong type");
+            for (vr, x) in vrs.iter().zip(&ints) {
+                assert!(
+                    in_range(*vr, *x),
+                    "{function}: {} = {x}",
+                    VARIABLES[*vr as usize].name
+                );
+            }
+        }
+    }
+
+    fn step(&mut self, slot: u8, at: At, h: f64) -> fmi2Status {
+        let c = self.pointer(slot);
+        let now = self
+            .live(slot)
+            .and_then(|_| last_successful_time(c))
+            .unwrap_or(0.0);
+        let t = match at {
+            At::Now => now,
+            At::Off(dt) => now + dt,
+        };
+        let status = self.guarded(slot, "fmi2DoStep", &[StepComplete], false, |c| unsafe {
+            fmi2DoStep(c, t, h, fmi2True)
+        });
+        let to = match status {
+            fmi2OK => StepComplete,
+            fmi2Discard => StepFailed,
+            _ => return status,
+        };
+        self.live_mut(slot)
+            .expect("a step on a live instance")
+            .phase = to;
+        // After a discard, outputs that overflowed are refused rather than read.
+        let read = read_reals(c);
+        assert!(read.is_some() || status == fmi2Discard, "the outputs after a step");
+        let reached = last_successful_time(c).expect("the time can be asked after a step");
+        assert!(
+            reached >= now && reached <= t + h,
+            "stepped from {now} by {h}, reached {reached}"
+        );
+        status
+    }
+
+    fn round_trip(&mut self, slot: u8, state: u8, into: u8, corrupt: Option<u32>) {
+        let Some(source) = self.state(state) else {
+            return;
+        };
+        let (s, phase) = (source.s, source.phase);
+        let Some(c) = self.live(slot).map(|i| i.c) else {
+            return;
+        };
+        let mut blob = serialize(c, s);
+        if let Some(at) = corrupt {
+            let i = at as usize % blob.len();
+            blob[i] ^= 1 << (at >> 29);
+        }
+        let k = into as usize % STATE_SLOTS;
+        let mut target = self.state_pointer(into);
+        let status = self.guarded(
+            slot,
+            "fmi2DeSerializeFMUstate",
+            ANY,
+            corrupt.is_none(),
+            |c| unsafe {
+                fmi2DeSerializeFMUstate(c, blob.as_ptr().cast(), blob.len(), &mut target)
+            },
+        );
+        if corrupt.is_some() {
+            assert_eq!(status, fmi2Error, "a corrupted byte is refused");
+            return;
+        }
+        self.states[k] = Some(State { s: target, phase });
+        assert!(
+            serialize(c, target) == blob,
+            "a deserialized state serializes to the same bytes"
+        );
+    }
+
+    fn status(&mut self, slot: u8, kind: u32, of: Kind) {
+        let known = kind <= fmi2Terminated;
+        let status = match of {
+            Kind::Real => {
+                let mut t = f64::NAN;
+                let status = self.guarded(
+                    slot,
+                    "fmi2GetRealStatus",
+                    SIMULATED,
+                    kind == fmi2LastSuccessfulTime,
+                    |c| unsafe { fmi2GetRealStatus(c, kind, &mut t) },
+                );
+                if status == fmi2OK {
+                    assert!(
+                        kind == fmi2LastSuccessfulTime && t.is_finite(),
+                        "real status {kind}: {t}"
+                    );
+                }
+                status
+            }
+            Kind::Boolean => {
+                let mut b = -1;
+                let status = self.guarded(
+                    slot,
+                    "fmi2GetBooleanStatus",
+                    SIMULATED,
+                    kind == fmi2Terminated,
+                    |c| unsafe { fmi2GetBooleanStatus(c, kind, &mut b) },
+                );
+                if status == fmi2OK {
+                    assert!(
+                        kind == fmi2Terminated && (b == fmi2False || b == fmi2True),
+                        "boolean status {b}"
+                    );
+                }
+                status
+            }
+            Kind::Integer => {
+                let mut i = 0;
+                self.guarded(slot, "fmi2GetIntegerStatus", SIMULATED, known, |c| unsafe {
+                    fmi2GetIntegerStatus(c, kind, &mut i)
+                })
+            }
+            Kind::String => {
+                let mut s = null();
+                self.guarded(slot, "fmi2GetStringStatus", SIMULATED, known, |c| unsafe {
+                    fmi2GetStringStatus(c, kind, &mut s)
+                })
+            }
+        };
+        if !known {
+            assert_eq!(status, fmi2Error, "unknown status kind {kind}");
+        }
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        for k in 0..STATE_SLOTS {
+            self.free_state(k);
+        }
+        for slot in 0..SLOTS as u8 {
+            if self.live(slot).is_some() {
+                self.free(slot);
+            }
+        }
+    }
+}
+
+/// `fmi2Instantiate` with one bad argument gives NULL.
+fn instantiate_bad(bad: BadInstantiate) {
+    let callbacks = crate::callbacks();
+    let guid = CString::new(GUID).expect("no NUL");
+    let (mut name, mut kind, mut guid_p, mut cb) = (
+        c"bad".as_ptr(),
+        fmi2CoSimulation,
+        guid.as_ptr(),
+        &raw const callbacks,
+    );
+    match bad {
+        BadInstantiate::ModelExchange => kind = fmi2ModelExchange,
+        BadInstantiate::WrongGuid => guid_p = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+        BadInstantiate::EmptyName => name = c"".as_ptr(),
+        BadInstantiate::NullName => name = null(),
+        BadInstantiate::NullGuid => guid_p = null(),
+        BadInstantiate::NullCallbacks => cb = null(),
+    }
+    // SAFETY: every pointer is null or valid for the call.
+    let c = unsafe { fmi2Instantiate(name, kind, guid_p, null(), cb, fmi2False, fmi2True) };
+    assert!(c.is_null(), "fmi2Instantiate with {bad:?} gave an instance");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decode_reads_what_encode_writes() {
+        for seed in crate::seeds::call_sequences() {
+            let bytes = encode(&seed.1);
+            // Debug, not PartialEq: NaN arguments are equal there.
+            assert_eq!(
+                format!("{:?}", decode(&bytes)),
+                format!("{:?}", seed.1),
+                "{}",
+                seed.0
+            );
+        }
+    }
+}

@@ -1,0 +1,309 @@
+//! The seed corpus (`fuzz/corpus/<target>/`), written by `cargo run --example write_seeds`:
+//! inputs that reach deep into the FMU, for the fuzzer to mutate.
+
+use crate::ops::{At, Kind, Op, encode};
+use crate::{HEADER_LEN, instantiate, serialize};
+use raildrive::fmi::types::*;
+use raildrive::fmi::*;
+use raildrive::variables::by_name;
+use std::ptr::null_mut;
+
+fn vr(name: &str) -> u32 {
+    by_name(name).expect("a variable of the FMU").0
+}
+
+/// Named call sequences (each within `ops::MAX_STEPS`): a run with outputs, states and their round trip; a discard (the solution overflows); bad
+/// values, references and sequences; two instances sharing a state.
+pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
+    let start = [
+        Op::Instantiate {
+            slot: 0,
+            logging_on: true,
+        },
+        Op::Setup {
+            slot: 0,
+            tolerance: Some(1e-6),
+            start: 0.0,
+            stop: Some(30.0),
+        },
+        Op::Enter { slot: 0 },
+    ];
+    let outputs = Op::Get {
+        slot: 0,
+        kind: Kind::Real,
+        vrs: vec![vr("M12"), vr("v20"), vr("E_motor"), vr("M12_peak")],
+    };
+    let mut run = start.to_vec();
+    run.extend([
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("r3"), vr("tau_ext")],
+            values: vec![0.502, 500.0],
+        },
+        Op::SetInputDerivatives {
+            slot: 0,
+            vrs: vec![vr("P2")],
+            orders: vec![1],
+            values: vec![-1000.0],
+        },
+        Op::Exit { slot: 0 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 2.0,
+        },
+    ]);
+    run.extend([
+        outputs.clone(),
+        Op::Get {
+            slot: 0,
+            kind: Kind::Integer,
+            vrs: vec![vr("mode_2"), vr("slips_2")],
+        },
+        Op::GetOutputDerivatives {
+            slot: 0,
+            vrs: vec![vr("x"), vr("M_motor")],
+            orders: vec![1, 1],
+        },
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        Op::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 1.0,
+        },
+        Op::SetState { slot: 0, state: 1 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 1.0,
+        },
+        Op::Status {
+            slot: 0,
+            kind: fmi2LastSuccessfulTime,
+            of: Kind::Real,
+        },
+        Op::Terminate { slot: 0 },
+        Op::Reset { slot: 0 },
+    ]);
+
+    let mut discard = start.to_vec();
+    discard.extend([
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("tau_ext")],
+            values: vec![1e300],
+        },
+        Op::Exit { slot: 0 },
+        Op::GetState {
+            slot: 0,
+            state: 2,
+            in_place: false,
+        },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 1.0,
+        },
+        Op::Status {
+            slot: 0,
+            kind: fmi2Terminated,
+            of: Kind::Boolean,
+        },
+        Op::SetState { slot: 0, state: 2 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 0.01,
+        },
+    ]);
+
+    let mut bad = start.to_vec();
+    bad.extend([
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("J1"), vr("m")],
+            values: vec![900.0, f64::NAN],
+        },
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("P2")],
+            values: vec![-1.0],
+        },
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("fk_ratio")],
+            values: vec![1.5],
+        },
+        Op::Exit { slot: 0 },
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("fk_ratio")],
+            values: vec![0.5],
+        },
+        Op::SetInteger {
+            slot: 0,
+            vrs: vec![vr("J1"), 9999],
+            values: vec![1, 2],
+        },
+        Op::SetBoolean {
+            slot: 0,
+            vrs: vec![vr("at_rest")],
+            values: vec![1],
+        },
+        Op::Get {
+            slot: 0,
+            kind: Kind::String,
+            vrs: vec![vr("M12")],
+        },
+        Op::Exit { slot: 0 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Off(0.5),
+            h: 0.1,
+        },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: -1.0,
+        },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: f64::NAN,
+        },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 100.0,
+        },
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vr("J1")],
+            values: vec![1.0],
+        },
+        Op::Enter { slot: 0 },
+        Op::SetDebugLogging {
+            slot: 0,
+            on: true,
+            categories: 0b10_0001,
+        },
+        Op::Unsupported {
+            slot: 0,
+            directional: true,
+        },
+        Op::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 0,
+            corrupt: Some(40),
+        },
+        Op::Free { slot: 0 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 0.1,
+        },
+    ]);
+
+    let mut shared = start.to_vec();
+    shared.extend([
+        Op::Exit { slot: 0 },
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 2.0,
+        },
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        Op::Instantiate {
+            slot: 1,
+            logging_on: false,
+        },
+        Op::SetState { slot: 1, state: 0 },
+        Op::DoStep {
+            slot: 1,
+            at: At::Now,
+            h: 0.5,
+        },
+        Op::GetState {
+            slot: 1,
+            state: 0,
+            in_place: true,
+        },
+        Op::FreeState { slot: 0, state: 0 },
+        Op::Free { slot: 0 },
+        Op::SetState { slot: 1, state: 0 },
+    ]);
+
+    vec![
+        ("run", run),
+        ("discard", discard),
+        ("bad_input", bad),
+        ("two_instances", shared),
+    ]
+}
+
+/// Named inputs of the deserialize target: the payloads of states in every phase (framed by
+/// the target, first byte 1) and one whole blob (first byte 0).
+pub fn serialized_states() -> Vec<(&'static str, Vec<u8>)> {
+    let c = instantiate("seeds", false);
+    let mut taken = vec![];
+    let mut take = |name: &'static str| {
+        let mut s: fmi2FMUstate = null_mut();
+        // SAFETY: a live instance and a new state, freed below.
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+            taken.push((name, serialize(c, s)));
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
+        }
+    };
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        take("instantiated");
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        take("initialization");
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 27.0, fmi2True), fmi2OK); // wheel 2 slips at about 25 s
+        take("slipping");
+        assert_eq!(fmi2Terminate(c), fmi2OK);
+        take("terminated");
+        assert_eq!(fmi2Reset(c), fmi2OK);
+        assert_eq!(fmi2SetInteger(c, &vr("mechanism"), 1, &2), fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr("tau_ext"), 1, &1e300), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, fmi2True), fmi2Discard);
+        take("step_failed");
+        fmi2FreeInstance(c);
+    }
+    let mut seeds: Vec<(&str, Vec<u8>)> = taken
+        .iter()
+        .map(|(name, blob)| (*name, [&[1u8][..], &blob[HEADER_LEN..]].concat()))
+        .collect();
+    seeds.push(("whole_blob", [&[0u8][..], &taken[2].1].concat()));
+    seeds
+}
+
+/// Both corpora, as (target, name, bytes).
+pub fn all() -> Vec<(&'static str, &'static str, Vec<u8>)> {
+    let calls = call_sequences()
+        .into_iter()
+        .map(|(name, ops)| ("call_sequence", name, encode(&ops)));
+    let states = serialized_states()
+        .into_iter()
+        .map(|(name, bytes)| ("deserialize_state", name, bytes));
+    calls.chain(states).collect()
+}
