@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite of RailDrive, as CI runs it (.ci/run). Installs what it needs when it
 # is missing: libclang (bindgen, for the fmi-sys typedefs the ABI test and the fmi importer
-# use) and the Python environment .venv (fmpy, pytest, ...). Then: builds and runs the FMU
-# (fmu-build), runs the Rust tests, checks the package, validates and simulates it with fmpy,
-# and runs the Python test suites against it.
+# use), the Python environment .venv (fmpy, pytest, ...), valgrind and cargo-fuzz. Then: builds
+# and runs the FMU (fmu-build), runs the Rust tests and the panic probe, checks the binary's
+# memory under valgrind, fuzzes its C boundary for a bounded time, checks the package,
+# validates and simulates it with fmpy, and runs the Python test suites against it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,6 +37,49 @@ cargo test --workspace --release
 
 step "cargo bench (test mode: every benchmark runs once)"
 cargo bench --workspace -- --test
+
+step "cargo test --release --features panic-probe --test fmi_panic"
+cargo test --release --features panic-probe --test fmi_panic
+
+# Memory: the FMU binary's life cycles under valgrind's memcheck (errors, and definite,
+# indirect or possible leaks fail; what stays reachable is the loader's and the two pointer
+# registries' empty roots), then 10,000 cycles natively with the resident set measured.
+if ! command -v valgrind > /dev/null; then
+    step "installing valgrind"
+    sudo_if_needed apt-get update -qq
+    sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind
+fi
+step "memcheck: valgrind over instantiate / step / FMU state / reset / free cycles"
+memdir=$(mktemp -d)
+guid=$(.venv/bin/python - "$RAILDRIVE_FMU" "$memdir" <<'PY'
+import re, sys, zipfile
+with zipfile.ZipFile(sys.argv[1]) as fmu:
+    fmu.extract("binaries/linux64/RailDrive.so", sys.argv[2])
+    print(re.search(r'guid="([^"]+)"', fmu.read("modelDescription.xml").decode()).group(1))
+PY
+)
+so="$memdir/binaries/linux64/RailDrive.so"
+gcc -O1 -g -Wall -Wextra -Werror -o "$memdir/memcheck_driver" tests/memcheck_driver.c -ldl
+valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
+    --errors-for-leak-kinds=definite,indirect,possible "$memdir/memcheck_driver" "$so" "$guid" 200
+step "resident memory over 10,000 cycles (growth at most 1024 kB)"
+"$memdir/memcheck_driver" "$so" "$guid" 10000 1024
+rm -rf "$memdir"
+
+# Fuzzing (fuzz/, README "Robustness"): cargo-fuzz on the stable toolchain, whose nightly
+# flags RUSTC_BOOTSTRAP=1 allows; address sanitizer on; 60 s per target; a finding fails.
+if ! command -v cargo-fuzz > /dev/null; then
+    step "installing cargo-fuzz"
+    cargo install cargo-fuzz --locked
+fi
+fuzzwork=$(mktemp -d)
+for t in deserialize_state call_sequence; do
+    step "cargo fuzz run $t (60 s)"
+    mkdir -p "$fuzzwork/$t"
+    (cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run "$t" "$fuzzwork/$t" "corpus/$t" -- \
+        -max_total_time=60 -timeout=60 -print_final_stats=1)
+done
+rm -rf "$fuzzwork"
 
 checker=../shared/tools/check_fmu_package.py
 step "check_fmu_package.py"
