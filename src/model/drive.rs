@@ -663,7 +663,7 @@ impl Drive {
                 continue;
             }
             if e < 2 && old[e] == Mode::Stuck {
-                self.slips[e] += 1;
+                self.slips[e] = self.slips[e].saturating_add(1);
             }
             // Report the force just before the change and the static limit.
             let (kind, force) = if e < 2 {

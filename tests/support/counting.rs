@@ -3,15 +3,20 @@
 //! test binary's global allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Allocations of this thread while it counts (`None`: not counting). Only the measuring
+    /// thread counts: the test harness's own threads allocate whenever they like.
+    static COUNT: Cell<Option<usize>> = const { Cell::new(None) };
+}
 
 // SAFETY: forwards to the system allocator, only counting.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = COUNT.try_with(|c| c.set(c.get().map(|n| n + 1)));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -22,9 +27,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// Allocations made by `f` (the test binary must run nothing else meanwhile).
+/// Allocations made by `f` on this thread.
 pub fn allocations_in(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNT.with(|c| c.set(Some(0)));
     f();
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    COUNT.with(|c| c.replace(None)).expect("counting")
 }
