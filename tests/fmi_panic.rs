@@ -45,7 +45,10 @@ fn instance(name: &str) -> fmi2Component {
 }
 
 fn last_message(name: &str) -> String {
-    capi::messages_of(name).pop().map(|(_, m)| m).unwrap_or_default()
+    capi::messages_of(name)
+        .pop()
+        .map(|(_, m)| m)
+        .unwrap_or_default()
 }
 
 type Probe = unsafe fn(fmi2Component) -> fmi2Status;
