@@ -204,6 +204,7 @@ impl FmuState {
         // A finite state can still give outputs that overflow (E_kinetic = J w^2 / 2, dense
         // output between step ends): they would be garbage, so the step cannot go on either.
         let (why, terminal) = match result {
+            Ok(()) if drive.outputs_finite() => return Ok(Outcome::Ok),
             Ok(()) => match non_finite_output(drive) {
                 None => return Ok(Outcome::Ok),
                 Some((name, x)) => (
