@@ -12,17 +12,27 @@ use std::time::{Duration, Instant};
 
 /// The outputs recorded at every communication point.
 const RECORDED: [&str; 2] = ["M12", "M13"];
-/// The outputs read once, at the end.
-const FINAL: [&str; 12] = [
-    "M12_peak",
-    "M13_peak",
-    "E_motor",
+/// Where the motor's work goes: the stores and losses of the energy balance.
+const ENERGY_SINKS: [&str; 6] = [
     "E_kinetic",
     "E_elastic",
     "E_damping",
     "E_rolling",
     "W_slip_2",
     "W_slip_3",
+];
+
+/// The outputs read once, at the end (the energy sinks among them).
+const FINAL: [&str; 12] = [
+    "M12_peak",
+    "M13_peak",
+    "E_motor",
+    ENERGY_SINKS[0],
+    ENERGY_SINKS[1],
+    ENERGY_SINKS[2],
+    ENERGY_SINKS[3],
+    ENERGY_SINKS[4],
+    ENERGY_SINKS[5],
     "x",
     "v",
     "w1",
@@ -191,15 +201,7 @@ impl Results {
 
     /// E_motor minus every energy it went into: zero to solver tolerance.
     pub fn energy_residual(&self) -> f64 {
-        let sinks = [
-            "E_kinetic",
-            "E_elastic",
-            "E_damping",
-            "E_rolling",
-            "W_slip_2",
-            "W_slip_3",
-        ];
-        self.last("E_motor") - sinks.iter().map(|n| self.last(n)).sum::<f64>()
+        self.last("E_motor") - ENERGY_SINKS.iter().map(|n| self.last(n)).sum::<f64>()
     }
 
     pub fn summary(&self) -> String {
