@@ -4,12 +4,29 @@
 //! it, so a null, foreign, stale or doubly freed pointer is an `fmi2Error`, not undefined
 //! behaviour. Shared by all instances (an FMU state may be restored into any instance),
 //! hence the mutex; it is held only for the look-up.
+//!
+//! A master calls one instance many times in a row (`fmi2DoStep`, `fmi2GetReal`, ... every
+//! communication step), so each thread remembers the last pointer it found, with the number
+//! of removals from any registry at that time: while no pointer has been removed since, the
+//! pointer is still registered, and the check needs neither the lock nor the set. Any removal
+//! sends every thread back to the set once. (A pointer freed by one thread while another uses
+//! it is outside FMI's rules either way: the lock did not make that safe either.)
 
+use std::cell::Cell;
 use std::collections::BTreeSet;
 use std::ffi::c_void;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, PoisonError};
 
 pub struct Registry(Mutex<BTreeSet<usize>>);
+
+/// Removals from any registry so far; changed under the registry's lock.
+static REMOVALS: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// This thread's last confirmed look-up: (registry, pointer, removals then).
+    static LAST_FOUND: Cell<(usize, usize, u64)> = const { Cell::new((0, 0, u64::MAX)) };
+}
 
 impl Registry {
     pub const fn new() -> Registry {
@@ -20,17 +37,40 @@ impl Registry {
         f(&mut self.0.lock().unwrap_or_else(PoisonError::into_inner))
     }
 
+    fn key(&self) -> usize {
+        self as *const Registry as usize
+    }
+
     pub fn insert(&self, p: *mut c_void) {
         self.with(|s| s.insert(p as usize));
     }
 
     pub fn contains(&self, p: *mut c_void) -> bool {
-        !p.is_null() && self.with(|s| s.contains(&(p as usize)))
+        if p.is_null() {
+            return false;
+        }
+        let removals = REMOVALS.load(Ordering::Acquire);
+        if LAST_FOUND.get() == (self.key(), p as usize, removals) {
+            return true;
+        }
+        // Read under the lock, so that it is the count of the set the look-up sees.
+        let (found, removals) =
+            self.with(|s| (s.contains(&(p as usize)), REMOVALS.load(Ordering::Acquire)));
+        if found {
+            LAST_FOUND.set((self.key(), p as usize, removals));
+        }
+        found
     }
 
     /// Removes `p`; false if it was not registered.
     pub fn remove(&self, p: *mut c_void) -> bool {
-        self.with(|s| s.remove(&(p as usize)))
+        self.with(|s| {
+            let removed = s.remove(&(p as usize));
+            if removed {
+                REMOVALS.fetch_add(1, Ordering::AcqRel);
+            }
+            removed
+        })
     }
 }
 
@@ -38,3 +78,43 @@ impl Registry {
 pub static INSTANCES: Registry = Registry::new();
 /// Live FMU states (`fmi2FMUstate`).
 pub static STATES: Registry = Registry::new();
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ptr(n: usize) -> *mut c_void {
+        n as *mut c_void
+    }
+
+    #[test]
+    fn a_removed_pointer_is_not_found_even_right_after_a_hit() {
+        let r = Registry::new();
+        r.insert(ptr(16));
+        assert!(r.contains(ptr(16)));
+        assert!(r.contains(ptr(16)), "the cached hit");
+        assert!(r.remove(ptr(16)));
+        assert!(!r.contains(ptr(16)));
+        assert!(!r.remove(ptr(16)), "a double free is reported");
+        assert!(!r.contains(ptr(0)));
+    }
+
+    #[test]
+    fn a_hit_in_one_registry_is_not_a_hit_in_another() {
+        let (a, b) = (Registry::new(), Registry::new());
+        a.insert(ptr(32));
+        assert!(a.contains(ptr(32)));
+        assert!(!b.contains(ptr(32)));
+    }
+
+    #[test]
+    fn a_removal_on_another_thread_is_seen() {
+        static R: Registry = Registry::new();
+        R.insert(ptr(48));
+        assert!(R.contains(ptr(48)));
+        std::thread::spawn(|| assert!(R.remove(ptr(48))))
+            .join()
+            .unwrap();
+        assert!(!R.contains(ptr(48)));
+    }
+}

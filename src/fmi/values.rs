@@ -14,6 +14,7 @@ use crate::model::{Drive, InputRamp, Inputs, Mechanism, Params, Signal, Wheel as
 use crate::variables::{
     Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
 };
+use std::cell::OnceCell;
 
 /// Generates, for a struct of f64 fields and an enum naming them, a getter and a `&mut` slot;
 /// variants listed after `;` have no f64 field.
@@ -87,22 +88,32 @@ fn wheel(w: Wheel) -> ModelWheel {
 pub const PANIC_PROBE: u32 = 0xDEAD;
 
 /// The variable behind `vr`, which must have type `ty` (Integer accepts Enumeration).
+#[inline]
 fn variable(vr: u32, ty: FmiType) -> Result<&'static Variable> {
     #[cfg(feature = "panic-probe")]
     if vr == PANIC_PROBE {
         panic!("panic probe: value reference {vr}");
     }
-    let v = by_reference(vr).ok_or_else(|| Error(format!("unknown value reference {vr}")))?;
-    let found = v.fmi_type();
-    if found == ty || (ty == FmiType::Integer && found == FmiType::Enumeration) {
-        Ok(v)
-    } else {
-        Err(Error(format!(
+    match by_reference(vr) {
+        Some(v) if v.fmi_type() == ty => Ok(v),
+        Some(v) if ty == FmiType::Integer && v.fmi_type() == FmiType::Enumeration => Ok(v),
+        _ => Err(wrong_reference(vr, ty)),
+    }
+}
+
+/// Why `vr` is not a variable of type `ty`. (Out of line: the look-up above is in every
+/// get and set.)
+#[cold]
+#[inline(never)]
+fn wrong_reference(vr: u32, ty: FmiType) -> Error {
+    match by_reference(vr) {
+        None => Error(format!("unknown value reference {vr}")),
+        Some(v) => Error(format!(
             "{} (value reference {vr}) is of type {}, not {}",
             v.name,
-            type_name(found),
+            type_name(v.fmi_type()),
             type_name(ty)
-        )))
+        )),
     }
 }
 
@@ -179,10 +190,14 @@ impl FmuState {
     /// Reals; a value that is not finite (an output of a simulation that overflowed, after
     /// fmi2DoStep returned fmi2Discard) is an error, never a value.
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        // A master reads many outputs at once: all of them are computed in one pass, once.
+        let signals = OnceCell::new();
         self.get(vrs, out, FmiType::Real, |s, binding, drive| match binding {
             Binding::Param(p) => param_value(&s.params, p).expect("a Real parameter"),
             Binding::Input(i) => input_value(&s.ramp.value, i).expect("every input is Real"),
-            Binding::Output(r) | Binding::Local(r) => computed(drive).real(signal(r)),
+            Binding::Output(r) | Binding::Local(r) => {
+                signals.get_or_init(|| computed(drive).reals())[signal(r) as usize]
+            }
             _ => unreachable!("only the bindings above are of type Real"),
         })?;
         self.finite(vrs, out, "")

@@ -327,6 +327,7 @@ impl Drive {
     }
 
     /// A real output or local at the current time.
+    #[inline]
     pub fn real(&self, s: Signal) -> f64 {
         let (p, y, ev) = (&self.params, &self.y, &self.now);
         match s {
@@ -465,32 +466,16 @@ impl Drive {
         })
     }
 
-    /// True when every real output and local ([`Signal::ALL`]) is finite, cheaply: the state,
-    /// the present evaluation and the peaks, plus the four signals derived from them by
-    /// products or sums that can overflow on their own (the angles of the wheels, the kinetic
-    /// and elastic energy). A finite state can still give infinite outputs.
+    /// Every real output and local at the current time, in the order of [`Signal::ALL`]
+    /// (index `s as usize`): one pass without a match per signal, for readers of many.
+    pub fn reals(&self) -> [f64; Signal::ALL.len()] {
+        Signal::ALL.map(|s| self.real(s))
+    }
+
+    /// True when every real output and local is finite. (A finite state can still give
+    /// infinite outputs: E_kinetic = J w^2 / 2, the wheel angles.)
     pub fn outputs_finite(&self) -> bool {
-        let ev = &self.now;
-        // One sum: any NaN or infinity makes it NaN or infinite (so does an overflow of the
-        // sum itself, a false alarm that the exact check below clears).
-        let mut sum = ev.m12 + ev.m13 + ev.m_motor + self.peaks[0] + self.peaks[1];
-        for v in self.y.iter().chain(&ev.g).chain(&ev.lam) {
-            sum += v;
-        }
-        for s in [
-            Signal::Phi2,
-            Signal::Phi3,
-            Signal::EKinetic,
-            Signal::EElastic,
-        ] {
-            sum += self.real(s);
-        }
-        let finite = sum - sum == 0.0 || Signal::ALL.iter().all(|s| self.real(*s).is_finite());
-        debug_assert_eq!(
-            finite,
-            Signal::ALL.iter().all(|s| self.real(*s).is_finite())
-        );
-        finite
+        self.reals().iter().all(|x| x.is_finite())
     }
 
     /// Contact mode of a wheel: 0 stick, +1 skid (v_i0 > 0), -1 spin (v_i0 < 0).

@@ -42,6 +42,7 @@ pub enum Signal {
 }
 
 impl Signal {
+    /// Every signal, in declaration order: `Signal::ALL[s as usize] == s`.
     pub const ALL: [Signal; 25] = [
         Signal::M12,
         Signal::M13,
