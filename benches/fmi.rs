@@ -61,6 +61,11 @@ fn states(c: &mut Criterion) {
         let mut size = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(inst, state, &mut size), fmi2OK);
         let mut bytes = vec![0u8; size];
+        // Filled here too, so that "deserialize" has a blob when run on its own (a filter).
+        assert_eq!(
+            fmi2SerializeFMUstate(inst, state, bytes.as_mut_ptr().cast(), size),
+            fmi2OK
+        );
         g.bench_function("serialize", |b| {
             b.iter(|| {
                 assert_eq!(
