@@ -195,3 +195,48 @@ fn the_step_limit_is_a_discard_in_bounded_time_and_the_instance_recovers() {
     );
     f.free_state(before);
 }
+
+/// Found by fuzzing (fuzz/corpus/deserialize_state/chatter-4899aae0): inputs whose limits are
+/// out of all proportion (f0_3 P3 about 1e-255 N while k P3 holds the wheel with 1e41 N.m, a
+/// subnormal P2) make the third wheel's contact flip between stick and spin every 1e-14 s. That
+/// step used to run into the step limit after 2,000,000 events (33 s); it must end at once
+/// with a Discard that says why, and the instance must go on from a restored state.
+#[test]
+fn chattering_contact_modes_end_the_step_at_once_with_a_clear_discard() {
+    let f = Fmu::initialized("chatter", &[], None);
+    let mut t = 0.0;
+    while t < 27.0 {
+        assert_eq!(f.step(t, 1.0), OK, "{}", f.last());
+        t += 1.0;
+    }
+    let before = f.get_state();
+    for (n, x) in [
+        ("f0_3", 5.972887158420601e-300),
+        ("P2", 7.199931718745e-311),
+        ("P3", 1.4019633517142665e44),
+    ] {
+        assert_eq!(f.set_real(n, x), OK, "{n} = {x} is a valid input");
+    }
+    let clock = Instant::now();
+    let status = f.step(27.0, 1e-3);
+    let took = clock.elapsed();
+    assert_eq!(status, DISCARD, "{}", f.last());
+    assert!(took < Duration::from_secs(1), "{took:?}");
+    let why = f.last();
+    assert!(
+        why.contains("the contact modes chatter: 33 mode decisions between t = 27 and")
+            && why.contains("fmi2Terminated is true"),
+        "{why}"
+    );
+    let reached = f.time();
+    assert!((27.0..27.0 + 1e-6).contains(&reached), "stopped at {reached}");
+    assert!(
+        f.get_reals(&computed())
+            .expect("outputs where it stopped")
+            .iter()
+            .all(|x| x.is_finite())
+    );
+    assert_eq!(f.set_state(before), OK);
+    assert_eq!(f.step(27.0, 1.0), OK, "the restored state goes on: {}", f.last());
+    f.free_state(before);
+}

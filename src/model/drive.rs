@@ -73,8 +73,10 @@ pub enum AdvanceError {
     NonFinite { reached: f64 },
     /// The inputs given for the advance are invalid.
     BadInput(ValueError),
-    /// The mode logic found no consistent assignment and kept re-firing at one instant.
-    NoConsistentMode { reached: f64 },
+    /// The contact modes chatter: more than `MAX_EVENTS_IN_BURST` mode decisions within
+    /// `BURST_WIDTH` of each other (at one instant, when the mode logic finds no consistent
+    /// assignment, or at ever closer instants, a Zeno sequence).
+    Chattering { reached: f64, since: f64, events: u32 },
 }
 
 impl fmt::Display for AdvanceError {
@@ -98,9 +100,16 @@ impl fmt::Display for AdvanceError {
                 write!(f, "solution is no longer finite at t = {reached}")
             }
             AdvanceError::BadInput(e) => write!(f, "{e}"),
-            AdvanceError::NoConsistentMode { reached } => {
-                write!(f, "no consistent contact-mode assignment at t = {reached}")
-            }
+            AdvanceError::Chattering {
+                reached,
+                since,
+                events,
+            } => write!(
+                f,
+                "the contact modes chatter: {events} mode decisions between t = {since} and \
+                 t = {reached}, with no consistent assignment that lasts (the inputs' friction \
+                 or rolling limits are out of proportion to the drive's forces)"
+            ),
         }
     }
 }
@@ -111,8 +120,11 @@ impl std::error::Error for AdvanceError {}
 const SIMULTANEOUS: f64 = 1e-9;
 /// Events located to this width (s), relative to max(1, |t|).
 const EVENT_WIDTH: f64 = 1e-12;
-/// Mode decisions allowed at one instant before the advance gives up.
-const MAX_EVENTS_AT_ONE_INSTANT: u32 = 32;
+/// Mode decisions within this width of the first of them (s, relative to max(1, |t|)) form
+/// one burst; a burst of more than [`MAX_EVENTS_IN_BURST`] ends the advance. A physical
+/// stick-slip cycle takes milliseconds; a burst is the mode logic chattering.
+const BURST_WIDTH: f64 = 1e-9;
+const MAX_EVENTS_IN_BURST: u32 = 32;
 
 /// The simulated drive: parameters, inputs, continuous state, contact modes, counters and the
 /// solver's own state, all plain data. `Clone` it (or serialize it with serde) to save a state;
@@ -158,9 +170,10 @@ pub struct Drive {
     slips: [u32; 2],
     /// The inputs changed at `t`: the integration restarts there before it goes on.
     restart_pending: bool,
-    /// Guard against a mode logic that keeps firing at one instant.
-    last_event: f64,
-    events_at_last: u32,
+    /// Guard against chattering modes: the time of the first mode change of the current
+    /// burst and the changes since (see [`BURST_WIDTH`]).
+    burst_start: f64,
+    burst_events: u32,
 }
 
 impl Drive {
@@ -219,8 +232,8 @@ impl Drive {
             peaks: [0.0; 2],
             slips: [0; 2],
             restart_pending: false,
-            last_event: f64::NAN,
-            events_at_last: 0,
+            burst_start: f64::NAN,
+            burst_events: 0,
         };
         // The start need not be consistent with "all stuck" (a lifted wheel, say).
         drive.settle(&mut |_| {}).map_err(|_| ValueError {
@@ -658,14 +671,19 @@ impl Drive {
         fired: [bool; 4],
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
-        if self.t == self.last_event {
-            self.events_at_last += 1;
-            if self.events_at_last > MAX_EVENTS_AT_ONE_INSTANT {
-                return Err(AdvanceError::NoConsistentMode { reached: self.t });
+        // NaN (no burst yet) compares false: a new burst.
+        if self.t - self.burst_start <= BURST_WIDTH * self.t.abs().max(1.0) {
+            self.burst_events += 1;
+            if self.burst_events > MAX_EVENTS_IN_BURST {
+                return Err(AdvanceError::Chattering {
+                    reached: self.t,
+                    since: self.burst_start,
+                    events: self.burst_events,
+                });
             }
         } else {
-            self.last_event = self.t;
-            self.events_at_last = 0;
+            self.burst_start = self.t;
+            self.burst_events = 1;
         }
         let u = self.inputs.at(self.t);
         let old: Modes = self.sys.modes;
