@@ -229,7 +229,10 @@ fn chattering_contact_modes_end_the_step_at_once_with_a_clear_discard() {
         "{why}"
     );
     let reached = f.time();
-    assert!((27.0..27.0 + 1e-6).contains(&reached), "stopped at {reached}");
+    assert!(
+        (27.0..27.0 + 1e-6).contains(&reached),
+        "stopped at {reached}"
+    );
     assert!(
         f.get_reals(&computed())
             .expect("outputs where it stopped")
@@ -237,6 +240,11 @@ fn chattering_contact_modes_end_the_step_at_once_with_a_clear_discard() {
             .all(|x| x.is_finite())
     );
     assert_eq!(f.set_state(before), OK);
-    assert_eq!(f.step(27.0, 1.0), OK, "the restored state goes on: {}", f.last());
+    assert_eq!(
+        f.step(27.0, 1.0),
+        OK,
+        "the restored state goes on: {}",
+        f.last()
+    );
     f.free_state(before);
 }

@@ -1194,7 +1194,10 @@ impl Session {
             .phase = to;
         // After a discard, outputs that overflowed are refused rather than read.
         let read = read_reals(c);
-        assert!(read.is_some() || status == fmi2Discard, "the outputs after a step");
+        assert!(
+            read.is_some() || status == fmi2Discard,
+            "the outputs after a step"
+        );
         let reached = last_successful_time(c).expect("the time can be asked after a step");
         assert!(
             reached >= now && reached <= t + h,

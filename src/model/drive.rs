@@ -76,7 +76,11 @@ pub enum AdvanceError {
     /// The contact modes chatter: more than `MAX_EVENTS_IN_BURST` mode decisions within
     /// `BURST_WIDTH` of each other (at one instant, when the mode logic finds no consistent
     /// assignment, or at ever closer instants, a Zeno sequence).
-    Chattering { reached: f64, since: f64, events: u32 },
+    Chattering {
+        reached: f64,
+        since: f64,
+        events: u32,
+    },
 }
 
 impl fmt::Display for AdvanceError {
