@@ -594,6 +594,15 @@ impl Drive {
         if !peaks_ok {
             return Err(bad("peaks", f64::NAN));
         }
+        // No burst yet, or one that began by now and ended an advance at the most.
+        let burst_ok = if self.burst_start.is_nan() {
+            self.burst_events == 0
+        } else {
+            self.burst_start <= self.t && self.burst_events <= MAX_EVENTS_IN_BURST + 1
+        };
+        if !burst_ok {
+            return Err(bad("event guard", self.burst_start));
+        }
         Ok(())
     }
 
@@ -677,7 +686,7 @@ impl Drive {
     ) -> Result<(), AdvanceError> {
         // NaN (no burst yet) compares false: a new burst.
         if self.t - self.burst_start <= BURST_WIDTH * self.t.abs().max(1.0) {
-            self.burst_events += 1;
+            self.burst_events = self.burst_events.saturating_add(1);
             if self.burst_events > MAX_EVENTS_IN_BURST {
                 return Err(AdvanceError::Chattering {
                     reached: self.t,
@@ -900,5 +909,43 @@ fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance {
         rtol,
         atol,
         controlled,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn validate_refuses_an_event_guard_no_advance_can_leave() {
+        let d = Drive::new(
+            Params::default(),
+            Inputs::default(),
+            Settings::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
+        assert_eq!(d.validate(), Ok(()));
+        let guard = |start: f64, events: u32| {
+            let mut s = d.clone();
+            s.burst_start = start;
+            s.burst_events = events;
+            s.validate().map_err(|e| e.name)
+        };
+        assert_eq!(
+            guard(0.0, MAX_EVENTS_IN_BURST + 1),
+            Ok(()),
+            "a burst that ended an advance"
+        );
+        for (start, events) in [
+            (f64::NAN, 1),
+            (1.0, 1),
+            (f64::INFINITY, 1),
+            (0.0, MAX_EVENTS_IN_BURST + 2),
+            (0.0, u32::MAX),
+        ] {
+            assert_eq!(guard(start, events), Err("event guard"), "{start} {events}");
+        }
     }
 }
