@@ -88,8 +88,9 @@ fn value_rows(rows: &mut Vec<Row>) {
     }
     for name in ["f0_2", "f0_3", "P2", "P3"] {
         for &phase in set_phases(Causality::Input) {
-            for x in [-1.0, -1e-300] {
-                let says = [format!("{name} = {x} is invalid: must be >= 0")];
+            // Very small and very large values are shown in exponent form.
+            for (x, shown) in [(-1.0, "-1"), (-1e-300, "-1e-300")] {
+                let says = [format!("{name} = {shown} is invalid: must be >= 0")];
                 rows.push(row(
                     in_phase(phase),
                     "fmi2SetReal",
@@ -192,8 +193,14 @@ fn parameter_rows(rows: &mut Vec<Row>) {
                 assert_eq!(f.set_real(name, x), OK, "a parameter is checked when used");
                 f
             });
+            // 1e308 reads "1e308", not 309 digits.
+            let shown = if x.abs() >= 1e15 {
+                format!("{x:e}")
+            } else {
+                format!("{x}")
+            };
             let says = [
-                format!("parameter {name} = {x} is invalid: {rule}"),
+                format!("parameter {name} = {shown} is invalid: {rule}"),
                 "the instance stays in initialization mode".into(),
             ];
             rows.push(row(make, "fmi2ExitInitializationMode", &says, |f| unsafe {
@@ -412,12 +419,7 @@ fn step_rows(rows: &mut Vec<Row>) {
             (0, 0.0),
             "tolerance = 0 is invalid: must lie in [1e-13, 0.1]",
         ),
-        (
-            (1, -1e-6),
-            0.0,
-            (0, 0.0),
-            "tolerance = -0.000001 is invalid",
-        ),
+        ((1, -1e-6), 0.0, (0, 0.0), "tolerance = -1e-6 is invalid"),
         ((1, 1.0), 0.0, (0, 0.0), "tolerance = 1 is invalid"),
         (
             (0, 0.0),
@@ -461,12 +463,18 @@ fn step_rows(rows: &mut Vec<Row>) {
             format!("communicationStepSize = {h} must be a finite number > 0"),
         ));
     }
-    for t in [0.5, -1.0, 1e-9, f64::NAN, f64::INFINITY] {
+    for (t, shown) in [
+        (0.5, "0.5"),
+        (-1.0, "-1"),
+        (1e-9, "1e-9"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "inf"),
+    ] {
         steps.push((
             to_one(),
             t,
             0.1,
-            format!("currentCommunicationPoint = {t} is not the instance's current time 0"),
+            format!("currentCommunicationPoint = {shown} is not the instance's current time 0"),
         ));
     }
     steps.push((
@@ -492,13 +500,13 @@ fn step_rows(rows: &mut Vec<Row>) {
         starting_at(1e6),
         1e6,
         1e-12,
-        "communicationStepSize = 0.000000000001 is below the time resolution".into(),
+        "communicationStepSize = 1e-12 is below the time resolution".into(),
     ));
     steps.push((
         starting_at(f64::MAX),
         f64::MAX,
         f64::MAX,
-        format!("the step from {} by {} overflows", f64::MAX, f64::MAX),
+        "the step from 1.7976931348623157e308 by 1.7976931348623157e308 overflows".into(),
     ));
     for (make, t, h, says) in steps {
         rows.push(row(make, "fmi2DoStep", &[says], move |f| f.step(t, h)));

@@ -5,7 +5,7 @@
 use super::phase::Phase;
 use super::values::non_finite_output;
 use super::{Error, Outcome, Result};
-use crate::model::{AdvanceError, Drive, InputRamp, Inputs, ModeEvent, Params, Settings};
+use crate::model::{AdvanceError, Drive, InputRamp, Inputs, ModeEvent, Num, Params, Settings};
 use crate::variables::DEFAULT_EXPERIMENT;
 use serde::{Deserialize, Serialize};
 
@@ -95,14 +95,17 @@ impl FmuState {
     ) -> Result<()> {
         if !start_time.is_finite() {
             return Err(Error(format!(
-                "startTime = {start_time} must be a finite number"
+                "startTime = {} must be a finite number",
+                Num(start_time)
             )));
         }
         if let Some(stop) = stop_time
             && (!stop.is_finite() || stop < start_time)
         {
             return Err(Error(format!(
-                "stopTime = {stop} must be a finite number >= startTime = {start_time}"
+                "stopTime = {} must be a finite number >= startTime = {}",
+                Num(stop),
+                Num(start_time)
             )));
         }
         let tolerance = tolerance.unwrap_or(DEFAULT_EXPERIMENT.tolerance);
@@ -170,24 +173,33 @@ impl FmuState {
         let now = drive.time();
         if !(h > 0.0 && h.is_finite()) {
             return Err(Error(format!(
-                "communicationStepSize = {h} must be a finite number > 0"
+                "communicationStepSize = {h} must be a finite number > 0",
+                h = Num(h)
             )));
         }
         if !same_time(t, now) {
             return Err(Error(format!(
-                "currentCommunicationPoint = {t} is not the instance's current time {now}"
+                "currentCommunicationPoint = {t} is not the instance's current time {now}",
+                t = Num(t),
+                now = Num(now)
             )));
         }
         let mut target = t + h;
         if !target.is_finite() {
             return Err(Error(format!(
-                "the step from {t} by {h} overflows the time range"
+                "the step from {t} by {h} overflows the time range",
+                t = Num(t),
+                h = Num(h)
             )));
         }
         if let Some(stop) = self.experiment.stop_time {
             if target > stop && !same_time(target, stop) {
                 return Err(Error(format!(
-                    "the step from {t} by {h} to {target} would pass stopTime = {stop}"
+                    "the step from {t} by {h} to {target} would pass stopTime = {stop}",
+                    t = Num(t),
+                    h = Num(h),
+                    target = Num(target),
+                    stop = Num(stop)
                 )));
             }
             // A target a rounding error past the stop time is the stop time.
@@ -195,7 +207,9 @@ impl FmuState {
         }
         if target <= now {
             return Err(Error(format!(
-                "communicationStepSize = {h} is below the time resolution at t = {now}"
+                "communicationStepSize = {h} is below the time resolution at t = {now}",
+                h = Num(h),
+                now = Num(now)
             )));
         }
         let result = drive.advance_to(target, &self.ramp, on_event);
@@ -225,8 +239,9 @@ impl FmuState {
             "restore an earlier FMU state and retry with a shorter communication step"
         };
         Ok(Outcome::Discard(format!(
-            "the step to {target} stopped at t = {}: {why}; {next}",
-            drive.time()
+            "the step to {} stopped at t = {}: {why}; {next}",
+            Num(target),
+            Num(drive.time())
         )))
     }
 

@@ -13,7 +13,7 @@ use super::types::{
     fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error,
     fmi2OK, fmi2Status,
 };
-use crate::model::{EventKind, ModeEvent, Wheel};
+use crate::model::{EventKind, ModeEvent, Num, Wheel};
 use crate::variables::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 
@@ -156,11 +156,11 @@ pub fn describe_event(e: &ModeEvent) -> String {
     };
     format!(
         "t = {} s: wheel {wheel} {what} {} -> {} (force {} {unit}, limit {} {unit})",
-        e.time,
+        Num(e.time),
         name(e.old),
         name(e.new),
-        e.force,
-        e.limit
+        Num(e.force),
+        Num(e.limit)
     )
 }
 

@@ -9,7 +9,7 @@ use super::modes::decide;
 use super::params::check;
 use super::peaks::{Extrema, Quartic};
 use super::{
-    EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal, ValueError, Wheel,
+    EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Num, Params, Signal, ValueError, Wheel,
 };
 use crate::solver::{
     Attempt, Controller, DIM, Dense, Rhs as _, Tolerance, Vector, bracket_crossing, initial_step,
@@ -91,17 +91,22 @@ impl fmt::Display for AdvanceError {
                 now,
                 reason,
             } => {
+                let (now, target) = (Num(*now), Num(*target));
                 write!(f, "cannot advance from t = {now} to t = {target}: {reason}")
             }
             AdvanceError::StepLimit { reached, steps } => write!(
                 f,
-                "internal step limit of {steps} steps reached at t = {reached}"
+                "internal step limit of {steps} steps reached at t = {}",
+                Num(*reached)
             ),
-            AdvanceError::StepSizeUnderflow { reached, step } => {
-                write!(f, "step size {step} s too small at t = {reached}")
-            }
+            AdvanceError::StepSizeUnderflow { reached, step } => write!(
+                f,
+                "step size {} s too small at t = {}",
+                Num(*step),
+                Num(*reached)
+            ),
             AdvanceError::NonFinite { reached } => {
-                write!(f, "solution is no longer finite at t = {reached}")
+                write!(f, "solution is no longer finite at t = {}", Num(*reached))
             }
             AdvanceError::BadInput(e) => write!(f, "{e}"),
             AdvanceError::Chattering {
@@ -110,9 +115,11 @@ impl fmt::Display for AdvanceError {
                 events,
             } => write!(
                 f,
-                "the contact modes chatter: {events} mode decisions between t = {since} and \
-                 t = {reached}, with no consistent assignment that lasts (the inputs' friction \
-                 or rolling limits are out of proportion to the drive's forces)"
+                "the contact modes chatter: {events} mode decisions between t = {} and \
+                 t = {}, with no consistent assignment that lasts (the inputs' friction \
+                 or rolling limits are out of proportion to the drive's forces)",
+                Num(*since),
+                Num(*reached)
             ),
         }
     }

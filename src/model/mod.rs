@@ -2,10 +2,12 @@
 //! [`Drive`], which simulates them with every mode change located as an event.
 
 mod inputs;
+mod num;
 mod params;
 mod signals;
 
 pub use inputs::{InputRamp, Inputs};
+pub use num::Num;
 pub use params::{Mechanism, Params, ValueError};
 pub use signals::{EventKind, ModeEvent, Signal, Wheel};
 mod drive;

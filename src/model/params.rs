@@ -87,7 +87,9 @@ impl fmt::Display for ValueError {
         write!(
             f,
             "{} = {} is invalid: {}",
-            self.name, self.value, self.rule
+            self.name,
+            super::Num(self.value),
+            self.rule
         )
     }
 }
