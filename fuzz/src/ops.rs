@@ -10,7 +10,9 @@
 //! - every `fmi2Error` of a live instance is logged, prefixed with the function's name
 //!   (unless the importer switched `logStatusError` off), and leaves the instance's FMU state
 //!   unchanged, byte for byte;
-//! - a call whose arguments are all valid, in a phase that allows it, is not `fmi2Error`;
+//! - a call whose arguments are all valid, in a phase that allows it, is not `fmi2Error`,
+//!   except a read of Real outputs that overflowed, after a discard, which is refused with a
+//!   message that says so;
 //! - every value read with `fmi2OK` is finite and in its variable's range;
 //! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
 
@@ -1123,17 +1125,34 @@ impl Session {
         let n = vrs.len();
         let typed = vrs.iter().all(|vr| is_type(*vr, kind));
         // In initialization mode the outputs need valid parameters, which is the FMU's to say.
-        let valid = typed && self.phase(slot).is_some_and(|p| SIMULATED.contains(&p));
+        let phase = self.phase(slot);
+        let valid = typed && phase.is_some_and(|p| SIMULATED.contains(&p));
         let (function, status, ints): (&str, fmi2Status, Vec<i32>) = match kind {
             Kind::Real => {
+                // After a discard (and a terminate that follows one) outputs that overflowed
+                // are refused, saying so: such a refusal is the one error a valid read may get.
+                let after_discard = phase.is_some_and(|p| matches!(p, StepFailed | Terminated));
+                let logged = message_count();
                 let mut v = vec![f64::NAN; n];
-                let status = self.guarded(slot, "fmi2GetReal", READABLE, valid, |c| unsafe {
-                    fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr())
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi2GetReal",
+                    READABLE,
+                    valid && !after_discard,
+                    |c| unsafe { fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr()) },
+                );
                 if status == fmi2OK {
                     assert!(
                         v.iter().all(|x| x.is_finite()),
                         "fmi2GetReal {vrs:?} = {v:?}"
+                    );
+                } else if valid && after_discard && self.live(slot).is_some_and(|i| i.errors_logged)
+                {
+                    let why = messages_since(logged);
+                    assert!(
+                        why.iter()
+                            .any(|m| m.text.contains("is not finite: the simulation overflowed")),
+                        "fmi2GetReal with valid arguments after a discard: {why:?}"
                     );
                 }
                 ("fmi2GetReal", status, vec![])

@@ -10,7 +10,7 @@ use super::fmu_state::FmuState;
 use super::phase::Phase;
 use super::{Error, Result};
 use crate::description::type_name;
-use crate::model::{Drive, InputRamp, Inputs, Mechanism, Params, Signal, Wheel as ModelWheel};
+use crate::model::{Drive, InputRamp, Inputs, Mechanism, Num, Params, Signal, Wheel as ModelWheel};
 use crate::variables::{
     Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
 };
@@ -211,7 +211,7 @@ impl FmuState {
                 "{der}{}{} = {x} at t = {} is not finite: the simulation overflowed",
                 VARIABLES[*vr as usize].name,
                 if der.is_empty() { "" } else { ")" },
-                self.time()
+                Num(self.time())
             ))),
         }
     }
@@ -381,7 +381,7 @@ impl FmuState {
                 Error(format!(
                     "der({}) is not defined at t = {}",
                     v.name,
-                    drive.time()
+                    Num(drive.time())
                 ))
             })?;
         }
