@@ -592,16 +592,8 @@ mod tests {
 
     /// A registered instance, as fmi2Instantiate makes one (without a logger).
     fn instance() -> fmi2Component {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        };
-        let logger = Logger::new(&callbacks, c"panic".to_owned(), true);
         let c = Box::into_raw(Box::new(Instance {
-            logger,
+            logger: crate::fmi::logger::without_callback(c"panic", true),
             state: FmuState::default(),
         }))
         .cast();

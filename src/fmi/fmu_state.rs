@@ -219,13 +219,13 @@ impl FmuState {
         // output between step ends): they would be garbage, so the step cannot go on either.
         let (why, terminal) = match result {
             Ok(()) if drive.outputs_finite() => return Ok(Outcome::Ok),
-            Ok(()) => match non_finite_output(drive) {
-                None => return Ok(Outcome::Ok),
-                Some((name, x)) => (
+            Ok(()) => {
+                let (name, x) = non_finite_output(drive).expect("an output is not finite");
+                (
                     format!("output {name} = {x} is not finite (overflow)"),
                     true,
-                ),
-            },
+                )
+            }
             Err(e @ (AdvanceError::BadTarget { .. } | AdvanceError::BadInput(_))) => {
                 return Err(Error(format!("{e}")));
             }

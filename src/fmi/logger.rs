@@ -164,20 +164,25 @@ pub fn describe_event(e: &ModeEvent) -> String {
     )
 }
 
+/// For tests: a logger of an importer that gave no logger callback.
+#[cfg(test)]
+pub fn without_callback(instance_name: &CStr, logging_on: bool) -> Logger {
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    Logger::new(&callbacks, instance_name.to_owned(), logging_on)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::ptr;
 
     fn logger(logging_on: bool) -> Logger {
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        };
-        Logger::new(&callbacks, c"test".to_owned(), logging_on)
+        without_callback(c"test", logging_on)
     }
 
     #[test]

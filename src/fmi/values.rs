@@ -124,9 +124,10 @@ fn computed(drive: Option<&Drive>) -> &Drive {
 
 /// The first output or local of `drive` whose value is not finite, with the value.
 pub fn non_finite_output(drive: &Drive) -> Option<(&'static str, f64)> {
+    let signals = drive.reals();
     VARIABLES.iter().find_map(|v| match v.binding {
         Binding::Output(r) | Binding::Local(r) => {
-            let x = drive.real(signal(r));
+            let x = signals[signal(r) as usize];
             (!x.is_finite()).then_some((v.name, x))
         }
         _ => None,
@@ -138,10 +139,17 @@ fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (
 }
 
 impl FmuState {
-    /// In initialization mode: a drive made from the values set so far, for the outputs.
-    fn drive_for_outputs(&self) -> Result<Drive> {
-        self.initial_drive()
-            .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")))
+    /// Runs `f` on the drive as outputs see it now: after initialization the drive itself,
+    /// which has the inputs set since the last step (see `set`); in initialization mode one
+    /// made from the values set so far, and not kept. (No `Cow` here: moving one copies a
+    /// whole `Drive` on every call.)
+    fn with_drive<R>(&self, f: impl FnOnce(&Drive) -> Result<R>) -> Result<R> {
+        match &self.drive {
+            Some(drive) => f(drive),
+            None => f(&self
+                .initial_drive()
+                .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")))?),
+        }
     }
 
     /// Makes `ramp` the instance's input ramp; a running drive takes it at once, so that
@@ -157,10 +165,8 @@ impl FmuState {
     }
 
     /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`, with the drive
-    /// as outputs see it now: after initialization the drive itself, which has the inputs set
-    /// since the last step (see `set`); in initialization mode one made on demand from the
-    /// values set so far, and not kept, only if a computed variable is asked for. (No `Cow`
-    /// here: moving one copies a whole `Drive` on every call.)
+    /// of [`Self::with_drive`]; in initialization mode that one is made only if a computed
+    /// variable is asked for.
     fn get<T>(
         &self,
         vrs: &[u32],
@@ -174,17 +180,14 @@ impl FmuState {
             }
             Ok(())
         };
-        if let Some(drive) = &self.drive {
-            return read_all(Some(drive));
-        }
         let computed = |vr: &u32| {
             by_reference(*vr)
                 .is_some_and(|v| matches!(v.causality(), Causality::Output | Causality::Local))
         };
-        if !vrs.iter().any(computed) {
+        if self.drive.is_none() && !vrs.iter().any(computed) {
             return read_all(None);
         }
-        read_all(Some(&self.drive_for_outputs()?))
+        self.with_drive(|drive| read_all(Some(drive)))
     }
 
     /// Reals; a value that is not finite (an output of a simulation that overflowed, after
@@ -358,33 +361,28 @@ impl FmuState {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<()> {
-        let made;
-        let drive = match &self.drive {
-            Some(drive) => drive,
-            None => {
-                made = self.drive_for_outputs()?;
-                &made
+        self.with_drive(|drive| {
+            for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+                let v = variable(*vr, FmiType::Real)?;
+                let Binding::Output(r) = v.binding else {
+                    return Err(Error(format!("{} is not a Real output", v.name)));
+                };
+                if *order != 1 {
+                    return Err(Error(format!(
+                        "order {order} of der({}) is not supported (maxOutputDerivativeOrder = 1)",
+                        v.name
+                    )));
+                }
+                *slot = drive.derivative(signal(r)).ok_or_else(|| {
+                    Error(format!(
+                        "der({}) is not defined at t = {}",
+                        v.name,
+                        Num(drive.time())
+                    ))
+                })?;
             }
-        };
-        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-            let v = variable(*vr, FmiType::Real)?;
-            let Binding::Output(r) = v.binding else {
-                return Err(Error(format!("{} is not a Real output", v.name)));
-            };
-            if *order != 1 {
-                return Err(Error(format!(
-                    "order {order} of der({}) is not supported (maxOutputDerivativeOrder = 1)",
-                    v.name
-                )));
-            }
-            *slot = drive.derivative(signal(r)).ok_or_else(|| {
-                Error(format!(
-                    "der({}) is not defined at t = {}",
-                    v.name,
-                    Num(drive.time())
-                ))
-            })?;
-        }
+            Ok(())
+        })?;
         self.finite(vrs, out, "der(")
     }
 
