@@ -10,11 +10,14 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
 sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+apt_install() {
+    sudo_if_needed apt-get update -qq
+    sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@"
+}
 
 if ! ldconfig -p | grep -qE 'libclang(-[0-9.]+)?\.so'; then
     step "installing libclang (for bindgen)"
-    sudo_if_needed apt-get update -qq
-    sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev
+    apt_install libclang-dev
 fi
 
 requirements=(-r validation/requirements.txt -r studies/requirements.txt)
@@ -46,8 +49,7 @@ cargo test --release --features panic-probe --test fmi_panic
 # registries' empty roots), then 10,000 cycles natively with the resident set measured.
 if ! command -v valgrind > /dev/null; then
     step "installing valgrind"
-    sudo_if_needed apt-get update -qq
-    sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind
+    apt_install valgrind
 fi
 step "memcheck: valgrind over instantiate / step / FMU state / reset / free cycles"
 memdir=$(mktemp -d)

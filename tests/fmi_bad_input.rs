@@ -282,52 +282,35 @@ fn reference_rows(rows: &mut Vec<Row>) {
     for v in VARIABLES {
         let r = vr(v.name);
         let causality = v.causality();
+        let mut refused = |phase: &'static str, function: &'static str, says: String| {
+            let call = by_reference(function);
+            rows.push(row(in_phase(phase), function, &[says], move |f| call(f, r)));
+        };
         if matches!(causality, Causality::Output | Causality::Local) {
-            let says = [format!("{} is computed by the FMU", v.name)];
             let function = match v.fmi_type() {
                 FmiType::Real => "fmi2SetReal",
                 FmiType::Boolean => "fmi2SetBoolean",
                 _ => "fmi2SetInteger",
             };
-            let call = by_reference(function);
-            rows.push(row(
-                in_phase("initialization mode"),
-                function,
-                &says,
-                move |f| call(f, r),
-            ));
+            let says = format!("{} is computed by the FMU", v.name);
+            refused("initialization mode", function, says);
         }
         if causality == Causality::Parameter {
-            let says = [format!("parameter {} has variability fixed", v.name)];
             let function = if v.fmi_type() == FmiType::Real {
                 "fmi2SetReal"
             } else {
                 "fmi2SetInteger"
             };
-            let call = by_reference(function);
-            rows.push(row(in_phase("step complete"), function, &says, move |f| {
-                call(f, r)
-            }));
+            let says = format!("parameter {} has variability fixed", v.name);
+            refused("step complete", function, says);
         }
         if v.fmi_type() == FmiType::Real && causality != Causality::Input {
-            let says = [format!("{} is not an input", v.name)];
-            let call = by_reference("fmi2SetRealInputDerivatives");
-            rows.push(row(
-                in_phase("step complete"),
-                "fmi2SetRealInputDerivatives",
-                &says,
-                move |f| call(f, r),
-            ));
+            let says = format!("{} is not an input", v.name);
+            refused("step complete", "fmi2SetRealInputDerivatives", says);
         }
         if v.fmi_type() == FmiType::Real && causality != Causality::Output {
-            let says = [format!("{} is not a Real output", v.name)];
-            let call = by_reference("fmi2GetRealOutputDerivatives");
-            rows.push(row(
-                in_phase("step complete"),
-                "fmi2GetRealOutputDerivatives",
-                &says,
-                move |f| call(f, r),
-            ));
+            let says = format!("{} is not a Real output", v.name);
+            refused("step complete", "fmi2GetRealOutputDerivatives", says);
         }
     }
 }

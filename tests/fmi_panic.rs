@@ -6,13 +6,14 @@
 //! built with it, not the shipped binary.
 
 mod capi;
+#[path = "support/direct.rs"]
+mod direct;
 mod packaged;
 
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
 use raildrive::variables::by_name;
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 
 fn vr(name: &str) -> u32 {
     by_name(name).expect("a variable").0
@@ -21,21 +22,9 @@ fn vr(name: &str) -> u32 {
 fn instance(name: &str) -> fmi2Component {
     capi::capture_log();
     let callbacks = capi::callbacks();
-    let (name, guid) = (CString::new(name).unwrap(), CString::new(GUID).unwrap());
     // SAFETY: fmi-sys's callbacks struct is the standard's, as this crate's is
-    // (tests/abi_types.rs); the strings outlive the call.
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            (&raw const callbacks).cast(),
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
+    // (tests/abi_types.rs).
+    let c = unsafe { direct::instantiate(name, (&raw const callbacks).cast(), false) };
     // SAFETY: a live instance.
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);

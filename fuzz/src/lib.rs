@@ -19,8 +19,8 @@ use raildrive::fmi::types::*;
 use raildrive::fmi::*;
 use raildrive::variables::{FmiType, VARIABLES};
 use std::cell::RefCell;
-use std::ffi::{CStr, CString};
-use std::ptr::{null, null_mut};
+use std::ffi::CStr;
+use std::ptr::null_mut;
 
 /// The 128-bit FNV-1a hash of the serialized state's header, from the crate's own source (it
 /// is std-only and made to be included like this).
@@ -91,25 +91,14 @@ pub fn callbacks() -> fmi2CallbackFunctions {
     }
 }
 
-/// A new instance named `name`; instantiation with valid arguments must succeed.
+/// The tests' minimal master (instantiation through the exported functions).
+#[path = "../../tests/support/direct.rs"]
+mod direct;
+
+/// A new instance named `name`, whose messages this crate keeps.
 pub fn instantiate(name: &str, logging_on: bool) -> fmi2Component {
-    let name = CString::new(name).expect("no NUL in the name");
-    let guid = CString::new(GUID).expect("no NUL in the GUID");
-    let callbacks = callbacks();
-    // SAFETY: valid strings and callbacks for the duration of the call.
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &callbacks,
-            fmi2False,
-            logging_on.into(),
-        )
-    };
-    assert!(!c.is_null(), "fmi2Instantiate with valid arguments failed");
-    c
+    // SAFETY: the callbacks live for the call.
+    unsafe { direct::instantiate(name, &callbacks(), logging_on) }
 }
 
 /// Checks that `status` is one FMI 2.0 allows a co-simulation function to return here:

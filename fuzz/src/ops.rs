@@ -854,41 +854,40 @@ impl Session {
                     },
                 );
             }
-            Op::Enter { slot } => {
-                let status = self.guarded(
-                    *slot,
-                    "fmi2EnterInitializationMode",
-                    &[Instantiated],
-                    true,
-                    |c| unsafe { fmi2EnterInitializationMode(c) },
-                );
-                self.transition(*slot, status, Initialization);
-            }
-            Op::Exit { slot } => {
-                // Valid only if the parameters are, which is the FMU's to say.
-                let status = self.guarded(
-                    *slot,
-                    "fmi2ExitInitializationMode",
-                    &[Initialization],
-                    false,
-                    |c| unsafe { fmi2ExitInitializationMode(c) },
-                );
-                self.transition(*slot, status, StepComplete);
-            }
-            Op::Terminate { slot } => {
-                let status = self.guarded(
-                    *slot,
-                    "fmi2Terminate",
-                    &[StepComplete, StepFailed],
-                    true,
-                    |c| unsafe { fmi2Terminate(c) },
-                );
-                self.transition(*slot, status, Terminated);
-            }
-            Op::Reset { slot } => {
-                let status =
-                    self.guarded(*slot, "fmi2Reset", ANY, true, |c| unsafe { fmi2Reset(c) });
-                self.transition(*slot, status, Instantiated);
+            Op::Enter { slot }
+            | Op::Exit { slot }
+            | Op::Terminate { slot }
+            | Op::Reset { slot } => {
+                type Call = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+                // (function, its phases, whether valid there, the phase it leads to). Exit is
+                // valid only if the parameters are, which is the FMU's to say.
+                let (function, call, allowed, valid, to): (&str, Call, &[Phase], bool, Phase) =
+                    match op {
+                        Op::Enter { .. } => (
+                            "fmi2EnterInitializationMode",
+                            fmi2EnterInitializationMode,
+                            &[Instantiated],
+                            true,
+                            Initialization,
+                        ),
+                        Op::Exit { .. } => (
+                            "fmi2ExitInitializationMode",
+                            fmi2ExitInitializationMode,
+                            &[Initialization],
+                            false,
+                            StepComplete,
+                        ),
+                        Op::Terminate { .. } => (
+                            "fmi2Terminate",
+                            fmi2Terminate,
+                            &[StepComplete, StepFailed],
+                            true,
+                            Terminated,
+                        ),
+                        _ => ("fmi2Reset", fmi2Reset, ANY, true, Instantiated),
+                    };
+                let status = self.guarded(*slot, function, allowed, valid, |c| unsafe { call(c) });
+                self.transition(*slot, status, to);
             }
             Op::SetReal { slot, vrs, values } => {
                 let n = vrs.len().min(values.len());

@@ -12,6 +12,24 @@ fn vr(name: &str) -> u32 {
     by_name(name).expect("a variable of the FMU").0
 }
 
+/// A step of `h` on slot 0 from its current time.
+fn step(h: f64) -> Op {
+    Op::DoStep {
+        slot: 0,
+        at: At::Now,
+        h,
+    }
+}
+
+/// A set of one Real on slot 0.
+fn set_real(name: &str, value: f64) -> Op {
+    Op::SetReal {
+        slot: 0,
+        vrs: vec![vr(name)],
+        values: vec![value],
+    }
+}
+
 /// Named call sequences (each within `ops::MAX_STEPS`): a run with outputs, states and their round trip; a discard (the solution overflows); bad
 /// values, references and sequences; two instances sharing a state.
 pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
@@ -47,11 +65,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
             values: vec![-1000.0],
         },
         Op::Exit { slot: 0 },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 2.0,
-        },
+        step(2.0),
     ]);
     run.extend([
         outputs.clone(),
@@ -76,17 +90,9 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
             into: 1,
             corrupt: None,
         },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 1.0,
-        },
+        step(1.0),
         Op::SetState { slot: 0, state: 1 },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 1.0,
-        },
+        step(1.0),
         Op::Status {
             slot: 0,
             kind: fmi2LastSuccessfulTime,
@@ -98,33 +104,21 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
 
     let mut discard = start.to_vec();
     discard.extend([
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("tau_ext")],
-            values: vec![1e300],
-        },
+        set_real("tau_ext", 1e300),
         Op::Exit { slot: 0 },
         Op::GetState {
             slot: 0,
             state: 2,
             in_place: false,
         },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 1.0,
-        },
+        step(1.0),
         Op::Status {
             slot: 0,
             kind: fmi2Terminated,
             of: Kind::Boolean,
         },
         Op::SetState { slot: 0, state: 2 },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 0.01,
-        },
+        step(0.01),
     ]);
 
     let mut bad = start.to_vec();
@@ -134,22 +128,10 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
             vrs: vec![vr("J1"), vr("m")],
             values: vec![900.0, f64::NAN],
         },
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("P2")],
-            values: vec![-1.0],
-        },
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("fk_ratio")],
-            values: vec![1.5],
-        },
+        set_real("P2", -1.0),
+        set_real("fk_ratio", 1.5),
         Op::Exit { slot: 0 },
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("fk_ratio")],
-            values: vec![0.5],
-        },
+        set_real("fk_ratio", 0.5),
         Op::SetInteger {
             slot: 0,
             vrs: vec![vr("J1"), 9999],
@@ -171,26 +153,10 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
             at: At::Off(0.5),
             h: 0.1,
         },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: -1.0,
-        },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: f64::NAN,
-        },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 100.0,
-        },
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("J1")],
-            values: vec![1.0],
-        },
+        step(-1.0),
+        step(f64::NAN),
+        step(100.0),
+        set_real("J1", 1.0),
         Op::Enter { slot: 0 },
         Op::SetDebugLogging {
             slot: 0,
@@ -208,21 +174,13 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
             corrupt: Some(40),
         },
         Op::Free { slot: 0 },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 0.1,
-        },
+        step(0.1),
     ]);
 
     let mut shared = start.to_vec();
     shared.extend([
         Op::Exit { slot: 0 },
-        Op::DoStep {
-            slot: 0,
-            at: At::Now,
-            h: 2.0,
-        },
+        step(2.0),
         Op::GetState {
             slot: 0,
             state: 0,

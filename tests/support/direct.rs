@@ -1,5 +1,6 @@
 //! An instance driven through the exported `fmi2*` functions of the library itself (no
-//! loader), as a minimal master: shared by `tests/fmi_alloc.rs` and `benches/fmi.rs`.
+//! loader), as a minimal master: shared by `tests/fmi_alloc.rs`, `tests/fmi_panic.rs`,
+//! `benches/fmi.rs` and the fuzz targets (`fuzz/src/lib.rs`).
 #![allow(dead_code)] // each user takes a different part
 
 use raildrive::fmi::types::*;
@@ -8,11 +9,38 @@ use raildrive::variables::{Causality, FmiType, VARIABLES, by_name};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
+/// A co-simulation instance named `name` with `callbacks`: arguments that are valid, so
+/// instantiation must succeed.
+///
+/// # Safety
+/// `callbacks` points to valid callback functions for the duration of the call (the FMU
+/// copies them).
+pub unsafe fn instantiate(
+    name: &str,
+    callbacks: *const fmi2CallbackFunctions,
+    logging_on: bool,
+) -> fmi2Component {
+    let name = CString::new(name).expect("no NUL in the name");
+    let guid = CString::new(GUID).expect("no NUL in the GUID");
+    // SAFETY: valid strings; the caller vouches for the callbacks.
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            callbacks,
+            fmi2False,
+            logging_on.into(),
+        )
+    };
+    assert!(!c.is_null(), "fmi2Instantiate with valid arguments failed");
+    c
+}
+
 /// An initialized co-simulation instance, logging off, stop time `stop`, with the Real
 /// parameters or inputs `values` (name, value) set in initialization mode.
 pub fn instance(stop: f64, values: &[(&str, f64)]) -> fmi2Component {
-    let name = CString::new("direct").unwrap();
-    let guid = CString::new(GUID).unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -20,18 +48,9 @@ pub fn instance(stop: f64, values: &[(&str, f64)]) -> fmi2Component {
         stepFinished: None,
         componentEnvironment: null_mut(),
     };
-    // SAFETY: valid strings and callbacks for the duration of each call.
+    // SAFETY: valid callbacks for the duration of each call.
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
+        let c = instantiate("direct", &callbacks, false);
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         for (n, v) in values {
