@@ -83,10 +83,15 @@ for t in deserialize_state call_sequence; do
 done
 rm -rf "$fuzzwork"
 
+# The package checker lives outside the repository (../shared/tools, beside the checkout); a
+# clone without it skips this step with a visible notice, everything else still runs.
 checker=../shared/tools/check_fmu_package.py
-step "check_fmu_package.py"
-[ -f "$checker" ] || { echo "missing $checker (shared/ must sit beside the repository)" >&2; exit 1; }
-.venv/bin/python "$checker" "$RAILDRIVE_FMU"
+if [ -f "$checker" ]; then
+    step "check_fmu_package.py"
+    .venv/bin/python "$checker" "$RAILDRIVE_FMU"
+else
+    step "check_fmu_package.py: SKIPPED ($checker not present: ../shared/tools must sit beside the repository to run it)"
+fi
 
 step "fmpy validate"
 .venv/bin/fmpy validate "$RAILDRIVE_FMU"
