@@ -1,4 +1,4 @@
-"""Tests of the Python reference model itself: the analytic checks of MODEL.md section 7,
+"""Tests of the Python reference model itself: the analytic checks of docs/model.md section 7,
 the energy balance of section 5 and the mode logic of section 4.
 
 Run:  .venv/bin/python -m pytest validation -q

@@ -1,6 +1,7 @@
-"""Independent Python reference implementation of the RailDrive physics (MODEL.md).
+"""Independent Python reference implementation of the RailDrive physics (docs/model.md).
 
-Written from /work/shared/spec/MODEL.md alone; it shares no code with the Rust FMU.
+Written from the model specification alone (now kept in the repository as docs/model.md); it
+shares no code with the Rust FMU.
 """
 
 from .model import (  # noqa: F401

@@ -1,6 +1,6 @@
-"""Reference model of the RailDrive drive (MODEL.md), written independently of the FMU.
+"""Reference model of the RailDrive drive (docs/model.md), written independently of the FMU.
 
-Physics (MODEL.md sections 2-5):
+Physics (docs/model.md sections 2-5):
 
     M12 = c12*q2 + b12*q2',  q2 = phi1 + delta - phi2   (twist of branch 2)
     M13 = c13*q3 + b13*q3',  q3 = phi1 - delta - phi3   (twist of branch 3)
@@ -26,7 +26,7 @@ Forces:  slipping wheel F_i = -c_i fk_i P_i, sticking wheel F_i from the constra
 v' = r_i w_i'.  Rolling resistance R_i = k P_i s_i for a turning wheel; for a held wheel it
 is the reaction that keeps w_i' = 0 (at most k P_i).  At rest the sticking wheels share the
 rolling-resistance reaction in proportion to their capacity: R_i = lambda k P_i with one
-common lambda, |lambda| <= 1 (the rest condition of MODEL.md section 4 is |lambda| <= 1).
+common lambda, |lambda| <= 1 (the rest condition of docs/model.md section 4 is |lambda| <= 1).
 A lifted wheel (P_i = 0) has a zero friction limit and zero rolling resistance: it is a
 slipping wheel with zero force, so lift-off and touch-down need no special mode.
 
@@ -40,7 +40,7 @@ positive while the mode is valid):
     vehicle at rest Dk - N, Dk + N  (N = drive, Dk = capacity of the rolling resistance)
 
 Input breakpoints (kinks and steps of the piecewise-linear inputs) end a segment too.
-After every stop the new mode is chosen by `_settle` (MODEL.md section 4): the fired
+After every stop the new mode is chosen by `_settle` (docs/model.md section 4): the fired
 function names the variable that changes; the rest is made consistent by an iteration,
 with an enumeration of all assignments of the variables that sit at zero as a fallback.
 """
@@ -75,7 +75,7 @@ NSTATE = 14
 
 @dataclass
 class Params:
-    """Model parameters; defaults are the paper set (MODEL.md section 6)."""
+    """Model parameters; defaults are the paper set (docs/model.md section 6)."""
 
     mechanism: int = 1          # 1 rigid axle, 2 differential
     J1: float = 850.0
@@ -380,7 +380,7 @@ def _gvalue(desc, mode, d, y):
 
 
 # --------------------------------------------------------------------------------------
-# mode choice after an event (MODEL.md section 4)
+# mode choice after an event (docs/model.md section 4)
 # --------------------------------------------------------------------------------------
 
 @dataclass
