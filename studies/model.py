@@ -2,6 +2,7 @@
 
 The study schema is validated against the FMU itself (its modelDescription.xml), not
 against a list copied into this package, so a study cannot drift from the model it runs.
+What the model description cannot say (outputs to read, metrics) is in profiles.py.
 """
 
 from __future__ import annotations
@@ -13,14 +14,18 @@ from pathlib import Path
 
 from fmpy import read_model_description
 
-REPO = Path(__file__).resolve().parent.parent
-DEFAULT_FMU = REPO / "target" / "fmu" / "RailDrive.fmu"
-BUILD_HINT = "build it with `cargo run --release -p fmu-build` (writes target/fmu/RailDrive.fmu)"
+from studies.profiles import PROFILES, RAILDRIVE, Profile
+
+BUILD_HINT = RAILDRIVE.build_hint
 
 
-def default_fmu_path() -> Path:
+class ModelError(ValueError):
+    """The FMU file is missing or is not the model the study names."""
+
+
+def default_fmu_path(profile: Profile = RAILDRIVE) -> Path:
     """The FMU a study runs when none is named: $RAILDRIVE_FMU, else the build's output."""
-    return Path(os.environ.get("RAILDRIVE_FMU", DEFAULT_FMU))
+    return profile.default_path()
 
 
 @dataclass(frozen=True)
@@ -44,27 +49,35 @@ class Model:
     """The FMU file plus the parts of its model description a study is checked against."""
 
     path: Path
+    profile: Profile
     sha256: str
     variables: dict[str, Variable]
     mechanisms: dict[str, int]  # enumeration item name -> value of the `mechanism` parameter
     default_stop_time: float | None
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> Model:
+    def load(cls, path: str | os.PathLike, profile: Profile = RAILDRIVE) -> Model:
         path = Path(path)
         if not path.is_file():
-            raise FileNotFoundError(f"FMU not found: {path}; {BUILD_HINT}")
+            raise ModelError(f"{profile.name} FMU not found: {path}; {profile.build_hint}, or set {profile.env_var}")
         md = read_model_description(str(path))
+        if md.modelName != profile.name:
+            known = ", ".join(PROFILES)
+            raise ModelError(
+                f"{path} is the FMU of model {md.modelName!r}, not {profile.name!r}: name the FMU of the study's "
+                f"[study] fmu (known: {known}) or change that key"
+            )
         variables = {
             v.name: Variable(v.name, v.causality, v.type, v.start, _unit(v)) for v in md.modelVariables
         }
         mechanisms = {}
         for v in md.modelVariables:
-            if v.name == "mechanism" and v.declaredType is not None:
+            if v.name == profile.selector and v.declaredType is not None:
                 mechanisms = {item.name: int(item.value) for item in v.declaredType.items}
         stop = md.defaultExperiment.stopTime if md.defaultExperiment else None
         return cls(
             path=path,
+            profile=profile,
             sha256=hashlib.sha256(path.read_bytes()).hexdigest(),
             variables=variables,
             mechanisms=mechanisms,

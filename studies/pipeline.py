@@ -17,7 +17,24 @@ from studies.schema import Study
 
 
 def settings(study: Study) -> Settings:
-    return Settings(study.stop_time, study.step, study.slip_time_resolution, study.tolerance)
+    profile = study.profile
+    return Settings(
+        stop_time=study.stop_time,
+        step=study.step,
+        event_time_resolution=study.event_time_resolution,
+        tolerance=study.tolerance,
+        selector=profile.selector,
+        real_outputs=profile.real_outputs,
+        integer_outputs=profile.integer_outputs,
+        counters=profile.counters,
+    )
+
+
+def with_metrics(row: dict, study: Study) -> dict:
+    """A worker's raw row (final outputs, first-event time) with the profile's metrics."""
+    if row["status"] != "ok":
+        return row
+    return {**row, **study.profile.compute(row["outputs"], row["first_event"])}
 
 
 def run_study(
@@ -27,11 +44,13 @@ def run_study(
     workers: int | None = None,
     batch_size: int | None = None,
     progress: bool = False,
+    timeout: float = executor.DEFAULT_TIMEOUT,
 ) -> pa.Table:
-    """Execute every run of the study (see executor.execute for the scheduler choices)."""
+    """Execute every run of the study (see executor.execute for the scheduler choices and
+    the ClusterError raised before any run when the cluster cannot run the study)."""
     runs = expand(study, model.mechanisms)
-    rows = executor.execute(model, runs, settings(study), scheduler, workers, batch_size, progress)
-    return results.build_table(study, model, runs, rows)
+    rows = executor.execute(model, runs, settings(study), scheduler, workers, batch_size, progress, timeout)
+    return results.build_table(study, model, runs, [with_metrics(row, study) for row in rows])
 
 
 def write_outputs(table: pa.Table, study: Study, model: Model, out_dir: Path) -> tuple[list[Path], str]:

@@ -22,7 +22,6 @@ import numpy as np
 import pyarrow as pa
 from matplotlib.figure import Figure
 
-from studies.metrics import METRICS
 from studies.model import Model
 from studies.schema import Study
 
@@ -54,8 +53,8 @@ def _figure(study: Study, n_panels: int) -> tuple[Figure, list]:
     return fig, list(axes[:n_panels])
 
 
-def _values(data: dict, name: str, mask: np.ndarray) -> np.ndarray:
-    values = np.array(data[name], dtype=float)[mask] * METRICS[name].display_scale
+def _values(data: dict, name: str, mask: np.ndarray, study: Study) -> np.ndarray:
+    values = np.array(data[name], dtype=float)[mask] * study.profile.metrics[name].display_scale
     return values[np.isfinite(values)]
 
 
@@ -78,7 +77,7 @@ def _grid_figure(data: dict, ok: np.ndarray, study: Study, model: Model, path: P
                 series &= np.array(data[name], dtype=float) == value
             mean, low, high, xv = [], [], [], []
             for x in xs:
-                values = _values(data, metric, series & (x_all == x))
+                values = _values(data, metric, series & (x_all == x), study)
                 if values.size:
                     xv.append(x)
                     mean.append(values.mean())
@@ -89,7 +88,7 @@ def _grid_figure(data: dict, ok: np.ndarray, study: Study, model: Model, path: P
             if study.monte_carlo:
                 ax.fill_between(xv, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
         ax.set_xlabel(_x_label(study, model))
-        ax.set_ylabel(METRICS[metric].label())
+        ax.set_ylabel(study.profile.metrics[metric].label())
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
     fig.savefig(path, dpi=110)
@@ -117,14 +116,14 @@ def _distribution_figure(data: dict, ok: np.ndarray, study: Study, path: Path, d
     fig, axes = _figure(study, len(study.plot_metrics))
     mechanisms = np.array(data["mechanism"])
     for ax, metric in zip(axes, study.plot_metrics):
-        values = {m: _values(data, metric, ok & (mechanisms == m)) for m in study.mechanisms}
+        values = {m: _values(data, metric, ok & (mechanisms == m), study) for m in study.mechanisms}
         values = {m: v for m, v in values.items() if v.size}
         if values:
             draw(ax, values)
             ax.legend(fontsize=8)
         else:
             ax.text(0.5, 0.5, "no finite values", ha="center", va="center", transform=ax.transAxes)
-        ax.set_xlabel(METRICS[metric].label())
+        ax.set_xlabel(study.profile.metrics[metric].label())
         ax.grid(True, alpha=0.3)
     fig.savefig(path, dpi=110)
     return path

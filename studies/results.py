@@ -18,7 +18,6 @@ import pyarrow as pa
 import pyarrow.csv
 import pyarrow.parquet as pq
 
-from studies.metrics import KEY_METRICS, METRICS
 from studies.model import Model
 from studies.sampling import Run
 from studies.schema import Study
@@ -26,6 +25,7 @@ from studies.schema import Study
 
 def build_table(study: Study, model: Model, runs: list[Run], rows: list[dict]) -> pa.Table:
     """Join the runs' inputs with their result rows (both ordered by run_id)."""
+    metrics = study.profile.metrics
     by_id = {row["run_id"]: row for row in rows}
     ordered = [by_id[run.run_id] for run in runs]
     columns = {
@@ -38,14 +38,15 @@ def build_table(study: Study, model: Model, runs: list[Run], rows: list[dict]) -
     columns["status"] = pa.array([row["status"] for row in ordered], pa.string())
     columns["error"] = pa.array([row["error"] for row in ordered], pa.string())
     for name in study.metrics:
-        kind = pa.int64() if METRICS[name].integer else pa.float64()
+        kind = pa.int64() if metrics[name].integer else pa.float64()
         columns[name] = pa.array([row.get(name) for row in ordered], kind)
     metadata = {
         "study": study.text,
         "study_name": study.name,
+        "fmu": study.profile.name,
         "fmu_sha256": model.sha256,
         "fixed": json.dumps(study.fixed),
-        "units": json.dumps({m: METRICS[m].unit for m in study.metrics}),
+        "units": json.dumps({m: metrics[m].unit for m in study.metrics}),
     }
     return pa.table(columns).replace_schema_metadata(metadata)
 
@@ -72,17 +73,18 @@ def summary(table: pa.Table, study: Study) -> str:
     Statistics are over the successful runs with a finite value (first_slip_time is NaN
     for a run that never slipped, per-km values for a vehicle that never moved).
     """
+    metrics = study.profile.metrics
     mechanisms = table.column("mechanism").to_pylist()
     ok = np.array([s == "ok" for s in table.column("status").to_pylist()])
     header = ["metric"]
     counts = ["runs (failed)"]
-    cells: dict[str, list[str]] = {m: [METRICS[m].label()] for m in KEY_METRICS if m in study.metrics}
+    cells: dict[str, list[str]] = {m: [metrics[m].label()] for m in study.profile.key_metrics if m in study.metrics}
     for mechanism in study.mechanisms:
         rows = np.array([m == mechanism for m in mechanisms])
         header += [f"{mechanism} mean", "p95", "max"]
         counts += [f"{rows.sum()} ({(rows & ~ok).sum()})", "", ""]
         for name in cells:
-            scale = METRICS[name].display_scale
+            scale = metrics[name].display_scale
             values = np.array(table.column(name).to_pylist(), dtype=float)[rows & ok] * scale
             cells[name] += [f"{v:.4g}" if math.isfinite(v) else "-" for v in _stats(values)]
     lines = [header, counts, *cells.values()]

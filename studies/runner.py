@@ -1,18 +1,35 @@
 """Worker side: one reused FMU instance per process and thread, and the run loop.
 
+This module is what runs on a Dask worker, and it is shipped there by value (cloudpickle,
+see executor.py): a cluster needs the third-party packages only, never a checkout of this
+repository. Keep it self-contained:
+
+- at module level it imports the standard library and `distributed` (for the WorkerPlugin
+  base class) only; fmpy is imported inside the functions that drive the FMU, so the
+  scheduler, which unpickles every task, needs nothing but dask;
+- it imports nothing from `studies`, and its inputs and outputs are plain data: `Job`s and
+  `Settings` (defined here, so they travel by value too) in, dicts of numbers out;
+- it knows no model: which variable selects the mechanism and which outputs to read come
+  in `Settings`; the metrics are computed from those outputs on the client (profiles.py).
+
+The worker-side state (the FMU file and its instances) lives in a `ShipFmu` plugin object
+on the worker, not in module globals: code shipped by value gets fresh globals with every
+task, the plugin lives as long as the worker.
+
 A RailDrive run of 60 s costs about a millisecond inside the FMU, while extracting the
 archive and loading the shared library costs far more; so each worker extracts the FMU
 once and keeps its instance, and a run is fmi2Reset, set values, fmi2SetupExperiment,
 initialization and a few fmi2DoStep calls.
 
 A run advances the whole horizon in communication steps of `step` seconds: the FMU locates
-every event inside fmi2DoStep and integrates its peaks, slip counters and energies as
+every event inside fmi2DoStep and integrates its peaks, event counters and energies as
 states, so the values read at the end are exact however long the steps are. The one
-time-resolved metric, the first-slip time, is bracketed: before each step the FMU state is
-saved; when a step ends with a slip counted, the step is bisected from the saved state
-(fmi2SetFMUstate, shorter fmi2DoStep) down to `slip_time_resolution`, then the state at the
-end of the step is restored and the run goes on. The reported time is the end of the final
-bracket: the wheel slipped in (t - resolution, t].
+time-resolved quantity, the time of the first event counted by `Settings.counters` (for
+RailDrive: the first slip), is bracketed: before each step the FMU state is saved; when a
+step ends with an event counted, the step is bisected from the saved state
+(fmi2SetFMUstate, shorter fmi2DoStep) down to `event_time_resolution`, then the state at
+the end of the step is restored and the run goes on. The reported time is the end of the
+final bracket: the event happened in (t - resolution, t].
 """
 
 from __future__ import annotations
@@ -22,99 +39,137 @@ import math
 import shutil
 import tempfile
 import threading
-from ctypes import byref
 from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
 
-from fmpy import extract, read_model_description
-from fmpy.fmi1 import calloc, free
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2FMUstate,
-)
-
-from studies import metrics
-from studies.sampling import Run
+from distributed.diagnostics.plugin import WorkerPlugin
 
 
 @dataclass(frozen=True)
 class Settings:
-    """The numerics shared by all runs of a study (see schema.Study)."""
+    """What all runs of a study share: the numerics and what to set and read in the FMU."""
 
     stop_time: float
     step: float
-    slip_time_resolution: float
+    event_time_resolution: float
     tolerance: float | None
+    selector: str  # Integer/Enumeration variable set from Job.selector_value (RailDrive: mechanism)
+    real_outputs: tuple[str, ...]  # read once at the end of a run
+    integer_outputs: tuple[str, ...]
+    counters: tuple[str, ...]  # Integer outputs whose first increase is bracketed in time
 
 
-# FMU key (hash prefix) -> (local path of the .fmu file, directory to extract it in).
-_FMU_FILES: dict[str, tuple[str, str | None]] = {}
-# (FMU key, thread id) -> live instance: instances are not shared between threads.
-_INSTANCES: dict[tuple[str, int], Instance] = {}
+class Job(NamedTuple):
+    """One run as the worker sees it (sampling.Run minus what only the client needs)."""
+
+    run_id: int
+    selector_value: int
+    reals: dict[str, float]  # Real parameters and inputs to set
+    error: str | None  # set on the client when a derived value could not be computed
 
 
-def register_fmu(key: str, path: str, workdir: str | None = None) -> None:
-    """Make the FMU file known to this process (done by the Dask worker plugin, or serially).
-
-    workdir: where to extract it (a Dask worker's local directory, which Dask cleans up even
-    when the worker is killed); None for a temporary directory.
-    """
-    _FMU_FILES[key] = (path, workdir)
+def plugin_name(key: str) -> str:
+    return f"studies-fmu-{key}"
 
 
-def run_batch(key: str, runs: list[Run], settings: Settings) -> list[dict]:
-    """Run a batch with this process's cached instance; one result row per run, never raises."""
-    return [_run_one(key, run, settings) for run in runs]
+def run_batch_on_worker(key: str, jobs: list[Job], settings: Settings) -> list[dict]:
+    """The Dask task: run a batch with the instances of this worker's ShipFmu plugin."""
+    from distributed import get_worker
+
+    plugin = get_worker().plugins.get(plugin_name(key))
+    if plugin is None or plugin.files is None:
+        raise RuntimeError(f"FMU {key} was not shipped to this worker (no {plugin_name(key)} plugin)")
+    return plugin.files.run_batch(jobs, settings)
 
 
-def _run_one(key: str, run: Run, settings: Settings) -> dict:
-    row = {"run_id": run.run_id}
-    if run.error:
-        return {**row, "status": "failed", "error": run.error}
-    cache_key = (key, threading.get_ident())
-    try:
-        instance = _INSTANCES.get(cache_key)
-        if instance is None:
-            if key not in _FMU_FILES:
-                raise RuntimeError(f"FMU {key} was not registered in this process")
-            instance = _INSTANCES[cache_key] = Instance(*_FMU_FILES[key])
-        outputs, first_slip = instance.run(run, settings)
-    except Exception as exc:  # an FMU error ends this run, not the study
-        message = _error_message(exc, _INSTANCES.get(cache_key))
-        _discard_if_broken(cache_key)
-        return {**row, "status": "failed", "error": message}
-    return {**row, "status": "ok", "error": "", **metrics.compute(outputs, first_slip)}
+class ShipFmu(WorkerPlugin):
+    """Carries the FMU's bytes to each worker once (also to workers that join later) and
+    keeps that worker's FmuFiles: the local copy and its instances."""
+
+    def __init__(self, key: str, data: bytes):
+        self.key = key
+        self.data = data
+        self.files: FmuFiles | None = None
+
+    def __getstate__(self):
+        return {"key": self.key, "data": self.data, "files": None}
+
+    def setup(self, worker) -> None:
+        path = Path(worker.local_directory) / f"study-{self.key}.fmu"
+        path.write_bytes(self.data)
+        self.files = FmuFiles(str(path), workdir=worker.local_directory)
+
+    def teardown(self, worker) -> None:
+        if self.files is not None:
+            self.files.close()
+            self.files = None
+
+
+class FmuFiles:
+    """One FMU file in this process and its live instances, one per thread (instances
+    are not shared between threads)."""
+
+    def __init__(self, path: str, workdir: str | None = None):
+        """workdir: where to extract (a Dask worker's local directory, which Dask cleans up
+        even when the worker is killed); None for a temporary directory."""
+        self.path = path
+        self.workdir = workdir
+        self._instances: dict[int, Instance] = {}
+
+    def run_batch(self, jobs: list[Job], settings: Settings) -> list[dict]:
+        """One result row per job, never raises: {run_id, status, error, outputs, first_event}."""
+        return [self._run_one(job, settings) for job in jobs]
+
+    def _run_one(self, job: Job, settings: Settings) -> dict:
+        row = {"run_id": job.run_id}
+        if job.error:
+            return {**row, "status": "failed", "error": job.error}
+        thread = threading.get_ident()
+        try:
+            instance = self._instances.get(thread)
+            if instance is None:
+                instance = self._instances[thread] = Instance(self.path, self.workdir)
+            outputs, first_event = instance.run(job, settings)
+        except Exception as exc:  # an FMU error ends this run, not the study
+            message = _error_message(exc, self._instances.get(thread))
+            self._discard_if_broken(thread)
+            return {**row, "status": "failed", "error": message}
+        return {**row, "status": "ok", "error": "", "outputs": outputs, "first_event": first_event}
+
+    def _discard_if_broken(self, thread: int) -> None:
+        """Keep an instance that fmi2Reset can recover; free one that cannot be reset."""
+        instance = self._instances.get(thread)
+        if instance is not None and not instance.recover():
+            del self._instances[thread]
+            instance.close()
+
+    def close(self) -> None:
+        for instance in self._instances.values():
+            instance.close()
+        self._instances.clear()
 
 
 def _error_message(exc: Exception, instance: Instance | None) -> str:
     """Which call failed (fmpy's exception) and why (the FMU's own messages, which name
     the variable and the value)."""
-    what = str(exc).rstrip(".")
+    what = str(exc).rstrip(".") or type(exc).__name__
     why = "; ".join(instance.errors) if instance else ""
     return f"{what}: {why}" if why else what
-
-
-def _discard_if_broken(cache_key: tuple[str, int]) -> None:
-    """Keep an instance that fmi2Reset can recover; free one that cannot be reset."""
-    instance = _INSTANCES.get(cache_key)
-    if instance is not None and not instance.recover():
-        del _INSTANCES[cache_key]
-        instance.close()
 
 
 class Instance:
     """An extracted FMU with one co-simulation instance, reset between runs."""
 
     def __init__(self, fmu_path: str, workdir: str | None = None):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave, fmi2FMUstate
+
         md = read_model_description(fmu_path)
-        self._dir = tempfile.mkdtemp(prefix="raildrive-", dir=workdir)
+        self._slave = None
+        self._dir = tempfile.mkdtemp(prefix="study-fmu-", dir=workdir)
         extract(fmu_path, unzipdir=self._dir)
         self._vr = {v.name: v.valueReference for v in md.modelVariables}
-        self._real_out = [self._vr[n] for n in metrics.REAL_OUTPUTS]
-        self._int_out = [self._vr[n] for n in metrics.INTEGER_OUTPUTS]
         self.errors: list[str] = []
         self._callbacks = self._make_callbacks()
         self._slave = FMU2Slave(
@@ -130,8 +185,15 @@ class Instance:
         self._state_end = fmi2FMUstate()
         atexit.register(self.close)
 
-    def _make_callbacks(self) -> fmi2CallbackFunctions:
+    def _make_callbacks(self):
         """Collect error messages per instance (fmpy's default logger only prints them)."""
+        from fmpy.fmi1 import calloc, free
+        from fmpy.fmi2 import (
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+            fmi2CallbackLoggerTYPE,
+        )
 
         def log(_env, _name, status, _category, message):
             if status >= 2:  # fmi2Discard, fmi2Error, fmi2Fatal
@@ -144,48 +206,50 @@ class Instance:
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         return callbacks
 
-    def run(self, run: Run, settings: Settings) -> tuple[dict[str, float], float]:
-        """Simulate one run; return the final outputs and the first-slip time (NaN: none)."""
+    def run(self, job: Job, settings: Settings) -> tuple[dict[str, float], float]:
+        """Simulate one run; return the final outputs and the first-event time (NaN: none)."""
+        from ctypes import byref
+
         s = self._slave
         if not self._fresh:
             s.reset()
         self._fresh = False
         self.errors.clear()
-        s.setInteger([self._vr["mechanism"]], [run.mechanism_value])
-        if run.settings:
-            s.setReal([self._vr[n] for n in run.settings], list(run.settings.values()))
+        counters = [self._vr[n] for n in settings.counters]
+        s.setInteger([self._vr[settings.selector]], [job.selector_value])
+        if job.reals:
+            s.setReal([self._vr[n] for n in job.reals], list(job.reals.values()))
         s.setupExperiment(tolerance=settings.tolerance, startTime=0.0, stopTime=settings.stop_time)
         s.enterInitializationMode()
         s.exitInitializationMode()
 
         # Step ends at k * step and exactly at the stop time: no drift, no sliver of a last step.
         n_steps = max(1, math.ceil(settings.stop_time / settings.step - 1e-9))
-        t, first_slip = 0.0, math.nan
+        t, first_event = 0.0, math.nan
         for k in range(1, n_steps + 1):
             h = (settings.stop_time if k == n_steps else k * settings.step) - t
-            if math.isnan(first_slip):
+            if counters and math.isnan(first_event):
                 s.fmi2GetFMUstate(s.component, byref(self._state_start))
             s.doStep(t, h)
-            if math.isnan(first_slip) and self._slips() > 0:
-                first_slip = self._bracket_first_slip(t, t + h, settings.slip_time_resolution)
+            if counters and math.isnan(first_event) and sum(s.getInteger(counters)) > 0:
+                first_event = self._bracket_first_event(counters, t, t + h, settings.event_time_resolution)
             t += h
-        outputs = dict(zip(metrics.REAL_OUTPUTS, s.getReal(self._real_out)))
-        outputs.update(zip(metrics.INTEGER_OUTPUTS, s.getInteger(self._int_out)))
+        outputs = dict(zip(settings.real_outputs, s.getReal([self._vr[n] for n in settings.real_outputs])))
+        outputs.update(zip(settings.integer_outputs, s.getInteger([self._vr[n] for n in settings.integer_outputs])))
         s.terminate()
-        return outputs, first_slip
+        return outputs, first_event
 
-    def _slips(self) -> int:
-        return sum(self._slave.getInteger(self._int_out))
+    def _bracket_first_event(self, counters: list[int], lo: float, hi: float, resolution: float) -> float:
+        """Bisect (lo, hi] for the first event; leave the instance at the end of the step."""
+        from ctypes import byref
 
-    def _bracket_first_slip(self, lo: float, hi: float, resolution: float) -> float:
-        """Bisect (lo, hi] for the first slip; leave the instance at the end of the step."""
         s = self._slave
         s.fmi2GetFMUstate(s.component, byref(self._state_end))
         while hi - lo > resolution:
             h = 0.5 * (hi - lo)
             s.fmi2SetFMUstate(s.component, self._state_start)
             s.doStep(lo, h)
-            if self._slips() > 0:
+            if sum(s.getInteger(counters)) > 0:
                 hi = lo + h
             else:
                 lo += h  # the FMU's time after the step, to the last bit
@@ -204,7 +268,10 @@ class Instance:
 
     def close(self) -> None:
         """Free the FMU states and the instance, unload the library, delete the extraction."""
+        from ctypes import byref
+
         if self._slave is None:
+            shutil.rmtree(self._dir, ignore_errors=True)
             return
         slave, self._slave = self._slave, None
         try:

@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Any
 
 from studies.expressions import Expression, ExpressionError
-from studies.metrics import KEY_METRICS, METRICS
 from studies.model import Model
+from studies.profiles import DEFAULT_FMU_NAME, PROFILES, Profile
 
 TABLES = ("study", "run", "parameters", "inputs", "grid", "monte_carlo", "derived", "plot")
 
@@ -32,7 +32,7 @@ DISTRIBUTIONS = {
 RESERVED_COLUMNS = ("run_id", "case", "mechanism", "status", "error")
 
 DEFAULT_STEP = 1.0  # s: communication step; cost is per run, not per step (see runner.py)
-DEFAULT_SLIP_TIME_RESOLUTION = 1e-3  # s
+DEFAULT_EVENT_TIME_RESOLUTION = 1e-3  # s (RailDrive: [run] slip_time_resolution)
 
 
 class StudyError(ValueError):
@@ -59,11 +59,12 @@ class Study:
     """A validated study: everything needed to expand it into runs."""
 
     name: str
+    profile: Profile  # the FMU the study runs ([study] fmu) and its metrics
     description: str
     text: str  # the TOML source, stored with the results for reproducibility
     stop_time: float
     step: float
-    slip_time_resolution: float
+    event_time_resolution: float  # [run] <profile.event_time_key>, e.g. slip_time_resolution
     tolerance: float | None
     mechanisms: tuple[str, ...]
     fixed: dict[str, float]  # [parameters] and [inputs]: the same value in every run
@@ -85,11 +86,29 @@ class Study:
 def load_study(path: str | Path, model: Model) -> Study:
     """Read and validate a study file."""
     path = Path(path)
+    return parse_study(_read(path), model, name=path.stem, source=str(path))
+
+
+def _read(path: Path) -> str:
     try:
-        text = path.read_text()
+        return path.read_text()
     except OSError as exc:
         raise StudyError(f"{path}: cannot read: {exc.strerror}") from None
-    return parse_study(text, model, name=path.stem, source=str(path))
+
+
+def study_profile(path: str | Path) -> Profile:
+    """The FMU a study file names in [study] fmu (default RailDrive), read before the FMU
+    is loaded (the rest of the file is validated against that FMU)."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(_read(path))
+    except tomllib.TOMLDecodeError as exc:
+        raise StudyError(f"{path}: not valid TOML: {exc}") from None
+    head = data.get("study", {})
+    name = head.get("fmu", DEFAULT_FMU_NAME) if isinstance(head, dict) else DEFAULT_FMU_NAME
+    if name not in PROFILES:
+        raise StudyError(f"{path}: 1 problem(s):\n  - [study] fmu: unknown FMU {name!r}; known: {', '.join(PROFILES)}")
+    return PROFILES[name]
 
 
 def parse_study(text: str, model: Model, name: str = "study", source: str = "<study>") -> Study:
@@ -119,6 +138,9 @@ class _Checker:
 
     def __init__(self, model: Model):
         self.model = model
+        self.profile = model.profile
+        self.metrics = model.profile.metrics
+        self.selector = model.profile.selector
         self.problems: list[str] = []
 
     def problem(self, where: str, message: str) -> None:
@@ -163,9 +185,14 @@ class _Checker:
             if key not in TABLES:
                 self.problem(f"[{key}]", f"unknown table; allowed: {', '.join(TABLES)}")
         head = self.table(data, "study")
-        self.keys(head, "study", ("name", "description", "stop_time", "mechanisms", "metrics"))
+        self.keys(head, "study", ("name", "fmu", "description", "stop_time", "mechanisms", "metrics"))
         run = self.table(data, "run")
-        self.keys(run, "run", ("step", "slip_time_resolution", "tolerance"))
+        resolution_key = self.profile.event_time_key
+        self.keys(run, "run", ("step", resolution_key, "tolerance"))
+        fmu = head.get("fmu", DEFAULT_FMU_NAME)
+        if fmu != self.profile.name:
+            self.problem("[study] fmu", f"names {fmu!r}, but the FMU given is {self.profile.name!r} "
+                         f"(known: {', '.join(PROFILES)})")
 
         name = head.get("name", default_name)
         if not isinstance(name, str) or not name or any(c in name for c in "/\\"):
@@ -184,18 +211,18 @@ class _Checker:
             mechanisms = self.name_list(
                 "[study] mechanisms", head["mechanisms"], self.model.mechanisms, "mechanism"
             )
-        metrics = tuple(METRICS)
+        metrics = tuple(self.metrics)
         if "metrics" in head:
-            metrics = self.name_list("[study] metrics", head["metrics"], METRICS, "metric")
+            metrics = self.name_list("[study] metrics", head["metrics"], self.metrics, "metric")
 
         step = self.number("[run] step", run.get("step", DEFAULT_STEP), positive=True)
         resolution = self.number(
-            "[run] slip_time_resolution",
-            run.get("slip_time_resolution", DEFAULT_SLIP_TIME_RESOLUTION),
+            f"[run] {resolution_key}",
+            run.get(resolution_key, DEFAULT_EVENT_TIME_RESOLUTION),
             positive=True,
         )
         if step and resolution and resolution > step:
-            self.problem("[run] slip_time_resolution", f"must not exceed step ({step} s)")
+            self.problem(f"[run] {resolution_key}", f"must not exceed step ({step} s)")
         tolerance = None
         if "tolerance" in run:
             tolerance = self.number("[run] tolerance", run["tolerance"], positive=True)
@@ -213,11 +240,12 @@ class _Checker:
 
         return Study(
             name=name,
+            profile=self.profile,
             description=description,
             text=text,
             stop_time=stop_time or 0.0,
             step=step or DEFAULT_STEP,
-            slip_time_resolution=resolution or DEFAULT_SLIP_TIME_RESOLUTION,
+            event_time_resolution=resolution or DEFAULT_EVENT_TIME_RESOLUTION,
             tolerance=tolerance,
             mechanisms=mechanisms,
             fixed=fixed,
@@ -234,8 +262,8 @@ class _Checker:
     def settable(self, where: str, name: str, causality: str | None = None) -> bool:
         """Is `name` a Real model variable a study may set (of `causality`, if given)?"""
         variable = self.model.variables.get(name)
-        if name == "mechanism":
-            self.problem(where, "set the mechanism with [study] mechanisms = [...]")
+        if name == self.selector:
+            self.problem(where, f"set the {name} with [study] mechanisms = [...]")
             return False
         if variable is None:
             return False
@@ -254,7 +282,7 @@ class _Checker:
 
     def names(self, *causalities: str) -> list[str]:
         """Names a study may set, for error messages (the mechanism has its own key)."""
-        return [n for c in causalities for n in self.model.names(c) if n != "mechanism"]
+        return [n for c in causalities for n in self.model.names(c) if n != self.selector]
 
     def unknown(self, where: str, name: str, causality: str) -> None:
         valid = self.names(causality)
@@ -264,7 +292,7 @@ class _Checker:
         values = {}
         for name, value in table.items():
             where = f"[{section}] {name}"
-            if name not in self.model.variables and name != "mechanism":
+            if name not in self.model.variables and name != self.selector:
                 self.unknown(where, name, causality)
             elif self.settable(where, name, causality):
                 number = self.number(where, value)
@@ -365,9 +393,9 @@ class _Checker:
 
     def variable_name(self, where: str, name: str) -> None:
         """A swept or sampled name is a settable model variable or an auxiliary study variable."""
-        if name in self.model.variables or name == "mechanism":
+        if name in self.model.variables:
             self.settable(where, name)
-        elif name in RESERVED_COLUMNS or name in METRICS:
+        elif name in RESERVED_COLUMNS or name in self.metrics:
             self.problem(where, f"{name!r} is a result column and cannot name a study variable")
         elif not name.isidentifier():
             self.problem(where, f"{name!r} is not a model variable, nor a valid auxiliary name")
@@ -377,7 +405,7 @@ class _Checker:
         derived = {}
         for name, text in table.items():
             where = f"[derived] {name}"
-            if name not in self.model.variables and name != "mechanism":
+            if name not in self.model.variables and name != self.selector:
                 self.problem(where, f"unknown variable {name!r}; [derived] sets parameters or inputs of the FMU: "
                              f"{', '.join(self.names('parameter', 'input'))}")
                 continue
@@ -434,5 +462,5 @@ class _Checker:
         if "metrics" in table:
             chosen = self.name_list("[plot] metrics", table["metrics"], metrics, "kept metric")
         else:
-            chosen = tuple(m for m in KEY_METRICS if m in metrics) or metrics[:4]
+            chosen = tuple(m for m in self.profile.key_metrics if m in metrics) or metrics[:4]
         return x, chosen

@@ -184,7 +184,7 @@ def test_metrics_agree_with_simulate_fmu(model, mechanism):
     if mechanism == 1:
         assert slipped.any(), "the rigid-axle case must slip within 30 s"
         t_sim = trace["time"][np.argmax(slipped)]  # the slip lies in (t_sim - 0.01, t_sim]
-        resolution = study.slip_time_resolution  # ours lies in (t - resolution, t]
+        resolution = study.event_time_resolution  # ours lies in (t - resolution, t]
         assert t_sim - 0.01 - 1e-9 < ours["first_slip_time"] <= t_sim + resolution + 1e-9
     else:
         assert not slipped.any() and math.isnan(ours["first_slip_time"])
