@@ -235,14 +235,26 @@ def check_versions(client) -> list[str]:
             elif package in ("lz4", "msgpack", "tornado", "toolz"):
                 warnings.append(f"{node} has {package} {theirs or 'not installed'}, this client {ours or 'none'}")
     if problems:
-        wanted = " ".join(f"{p}=={mine[p]}" for p in ("dask", "distributed", "cloudpickle", "fmpy", "numpy") if mine.get(p))
         raise ClusterError(
             f"version mismatch: {'; '.join(problems)}; give the scheduler and the workers the client's "
-            f"Python {mine.get('python')} and `pip install {wanted}` (see {CLUSTER_DOCS})"
+            f"Python {mine.get('python')} and `{_pip_install()}` (see {CLUSTER_DOCS})"
         )
     for warning in dict.fromkeys(warnings):
         logging.getLogger("studies").warning("version difference (not fatal): %s", warning)
     return warnings
+
+
+def _pip_install() -> str:
+    """The pip command that gives a node the client's versions of the cluster packages."""
+    from importlib.metadata import version
+
+    pins = []
+    for package in ("dask", "distributed", "cloudpickle", "fmpy", "numpy"):
+        try:
+            pins.append(f"{package}=={version(package)}")
+        except Exception:
+            pass
+    return "pip install " + " ".join(pins)
 
 
 def _packages(info) -> dict[str, str | None]:
@@ -274,7 +286,7 @@ def probe(client, model: Model, settings: Settings, timeout: float = DEFAULT_TIM
             failures.append((worker, f"{type(exc).__name__}: {_one_line(exc)}"))
             continue
         if row["status"] != "ok":
-            failures.append((worker, f"the FMU failed: {row['error']}"))
+            failures.append((worker, f"the run failed: {row['error']}"))
     for future in not_done:
         future.cancel()
     if failures:
@@ -289,8 +301,9 @@ def _advice(reason: str) -> str:
         return ("the scheduler or a worker cannot unpickle the tasks: start them from a Python environment with the "
                 f"client's Python and dask, distributed and cloudpickle versions (see {CLUSTER_DOCS})")
     if "ModuleNotFoundError" in reason or "ImportError" in reason or "No module named" in reason:
-        return f"install the packages it names in the workers' environment, at the client's versions (see {CLUSTER_DOCS})"
-    if reason.startswith("the FMU failed"):
+        return (f"install the missing package in the workers' environment at the client's version, "
+                f"`{_pip_install()}` (see {CLUSTER_DOCS})")
+    if reason.startswith("the run failed"):
         return "the FMU cannot run there: the workers need the platform the FMU was built for (see the worker's log)"
     return f"see the scheduler's and the worker's logs ({CLUSTER_DOCS})"
 

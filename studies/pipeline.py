@@ -53,13 +53,17 @@ def run_study(
     return results.build_table(study, model, runs, [with_metrics(row, study) for row in rows])
 
 
-def write_outputs(table: pa.Table, study: Study, model: Model, out_dir: Path) -> tuple[list[Path], str]:
-    """Results (Parquet, CSV), the study file, the summary and the figures into out_dir."""
+def write_outputs(
+    table: pa.Table, study: Study, model: Model, out_dir: Path, figures: bool = True
+) -> tuple[list[Path], str]:
+    """Results (Parquet, CSV), the study file, the summary and (if `figures`) the figures
+    into out_dir."""
     out_dir = Path(out_dir)
     paths = results.write(table, out_dir, study.name)
     text = results.summary(table, study)
     (out_dir / f"{study.name}.toml").write_text(study.text)
     (out_dir / f"{study.name}_summary.txt").write_text(text + "\n")
     paths += [out_dir / f"{study.name}.toml", out_dir / f"{study.name}_summary.txt"]
-    paths += plots.write_plots(table, study, model, out_dir)
+    if figures:
+        paths += plots.write_plots(table, study, model, out_dir)
     return paths, text

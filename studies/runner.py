@@ -153,7 +153,9 @@ class FmuFiles:
 def _error_message(exc: Exception, instance: Instance | None) -> str:
     """Which call failed (fmpy's exception) and why (the FMU's own messages, which name
     the variable and the value)."""
-    what = str(exc).rstrip(".") or type(exc).__name__
+    what = str(exc).rstrip(".")
+    if type(exc).__name__ != "FMICallException":  # not an FMU call: say what kind of failure
+        what = f"{type(exc).__name__}: {what}" if what else type(exc).__name__
     why = "; ".join(instance.errors) if instance else ""
     return f"{what}: {why}" if why else what
 

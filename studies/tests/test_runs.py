@@ -112,9 +112,25 @@ def test_cli_notes_failed_runs(tmp_path, model, capsys):
     study_file = tmp_path / "invalid_draws.toml"
     study_file.write_text(INVALID_DRAWS)
     assert main(["run", str(study_file), "--out", str(tmp_path), "--fmu", str(model.path),
-                 "--scheduler", "serial", "--no-progress"]) == 0
+                 "--scheduler", "serial", "--no-progress"]) == 3  # some runs failed
     out = capsys.readouterr().out
     assert "run(s) failed (see the error column)" in out and "parameter r2 = -" in out
+    n_failed = pq.read_table(tmp_path / "invalid_draws.parquet").column("status").to_pylist().count("failed")
+    assert out.splitlines()[-1] == f"{n_failed} of 12 runs failed, {12 - n_failed} ok (exit status 3)"
+
+
+def test_cli_all_runs_failed_exits_1_with_the_first_error(tmp_path, model, capsys):
+    study_file = tmp_path / "all_fail.toml"
+    study_file.write_text('[study]\nstop_time = 1.0\n[grid]\nm = [-1.0, -2.0]\n')
+    assert main(["run", str(study_file), "--out", str(tmp_path), "--fmu", str(model.path),
+                 "--scheduler", "serial", "--no-progress"]) == 1
+    captured = capsys.readouterr()
+    (line,) = [line for line in captured.err.splitlines() if line.startswith("error:")]
+    assert line.startswith("error: all 4 runs failed; first (run 0): fmi2ExitInitializationMode") and "m = -1" in line
+    assert "runs (failed)" not in captured.out  # no table of dashes
+    table = pq.read_table(tmp_path / "all_fail.parquet")  # the reasons are kept
+    assert set(table.column("status").to_pylist()) == {"failed"}
+    assert not list(tmp_path.glob("*.png"))  # and no figure of nothing
 
 
 def test_invalid_grid_value_is_recorded(model):
