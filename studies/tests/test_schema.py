@@ -174,3 +174,28 @@ def test_expression_evaluation_errors():
     with pytest.raises(ExpressionError, match="complex"):
         Expression("x ** 0.5").evaluate({"x": -1.0})
     assert math.isnan(Expression("x").evaluate({"x": math.nan}))
+
+
+def test_study_names_its_fmu(tmp_path, model, capsys):
+    """[study] fmu picks the FMU (and its profile); an unknown name is a study error."""
+    from studies.cli import main
+    from studies.profiles import RAILDRIVE
+    from studies.schema import study_profile
+
+    good = tmp_path / "good.toml"
+    good.write_text('[study]\nfmu = "RailDrive"\nstop_time = 1.0\n')
+    assert study_profile(good) is RAILDRIVE
+    assert parse_study(good.read_text(), model).profile is RAILDRIVE
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[study]\nfmu = "RailVehicle"\n')
+    assert main(["check", str(bad)]) == 2
+    assert "[study] fmu: unknown FMU 'RailVehicle'; known: RailDrive" in capsys.readouterr().err
+
+
+def test_fmu_path_from_the_environment(monkeypatch, tmp_path):
+    from studies.profiles import RAILDRIVE
+
+    monkeypatch.setenv("RAILDRIVE_FMU", str(tmp_path / "x.fmu"))
+    assert RAILDRIVE.default_path() == tmp_path / "x.fmu"
+    monkeypatch.delenv("RAILDRIVE_FMU")
+    assert RAILDRIVE.default_path().parts[-3:] == ("target", "fmu", "RailDrive.fmu")
