@@ -2,8 +2,9 @@
 
     .venv/bin/python -m studies.bench_scale [--runs 1000] [--repeat 5] [--workers 1 2]
 
-Each configuration gets its own cluster, all started first; a warm-up study ships the FMU
-and creates each worker's instance, so the timed part is what a study costs once the
+Each configuration gets its own cluster, all started first and prepared once (executor.prepare:
+cluster checks, the FMU shipped, the probe); a warm-up round creates each worker's
+instance, so the timed part is what a study costs once the
 cluster is up: submitting the batches (the runs are built beforehand), running them and
 collecting the rows. The configurations are timed in alternating rounds and the best of
 `--repeat` timings is reported (the machine is shared; the best run is the least
@@ -66,9 +67,10 @@ def main() -> None:
         configurations = {"serial (in process)": serial}
         for n in args.workers:
             client = stack.enter_context(Client(stack.enter_context(_cluster(n))))
+            executor.prepare(client, model, run_settings)  # once per study: checks, FMU, probe
 
             def dask(client=client):
-                rows = executor.execute_on_client(client, model, runs, run_settings)
+                rows = executor.run_batches(client, model, runs, run_settings)
                 assert len(rows) == len(runs) and all(r["status"] == "ok" for r in rows)
 
             configurations[_label(n)] = dask

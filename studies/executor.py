@@ -162,28 +162,33 @@ def execute_on_client(client, model, runs, settings, batch_size=None, progress=F
     """Check the cluster, ship the FMU, probe, then run the batches (unordered rows)."""
     name = prepare(client, model, settings, timeout)
     try:
-        n_workers = len(client.scheduler_info().get("workers", {})) or 1
-        size = batch_size or auto_batch_size(len(runs), n_workers)
-        futures = {
-            _submit(client, model, batch, settings, f"study-batch-{batch[0].run_id}"): batch
-            for batch in batches(jobs(model, runs), size)
-        }
-        rows = []
-        with _progress(len(runs), progress) as bar:
-            for future in as_completed(futures):
-                batch = futures[future]
-                try:
-                    rows += future.result()
-                except Exception as exc:  # a worker died (e.g. the FMU crashed the process)
-                    message = f"{LOST}: {type(exc).__name__}: {_one_line(exc)}"
-                    rows += [{"run_id": job.run_id, "status": "failed", "error": message} for job in batch]
-                bar.update(len(batch))
-        return rows
+        return run_batches(client, model, runs, settings, batch_size, progress)
     finally:
         try:
             client.unregister_worker_plugin(name)  # a long-lived scheduler keeps no stale FMU
         except Exception:
             pass
+
+
+def run_batches(client, model, runs, settings, batch_size=None, progress=False) -> list[dict]:
+    """The batches on a prepared cluster (see prepare); unordered rows."""
+    n_workers = len(client.scheduler_info().get("workers", {})) or 1
+    size = batch_size or auto_batch_size(len(runs), n_workers)
+    futures = {
+        _submit(client, model, batch, settings, f"study-batch-{batch[0].run_id}"): batch
+        for batch in batches(jobs(model, runs), size)
+    }
+    rows = []
+    with _progress(len(runs), progress) as bar:
+        for future in as_completed(futures):
+            batch = futures[future]
+            try:
+                rows += future.result()
+            except Exception as exc:  # a worker died (e.g. the FMU crashed the process)
+                message = f"{LOST}: {type(exc).__name__}: {_one_line(exc)}"
+                rows += [{"run_id": job.run_id, "status": "failed", "error": message} for job in batch]
+            bar.update(len(batch))
+    return rows
 
 
 def _submit(client, model, batch, settings, key, **where):
