@@ -122,10 +122,11 @@ def render_figure3(rigid, differential, path, params=None):
 
 
 def render_case(case: fs.Case, result, path):
-    """The FMU (thin, dark) over the reference trace (wide, light) of one validation case."""
+    """The FMU (thin, dark) over the reference trace (wide, light) of one validation case; the
+    deviation on the FMU's grid, against the trace interpolated there (fs.Case.ref)."""
     plt = _plt()
-    ref = case.ref
-    t, tr = _col(result, "time"), _col(ref, "time")
+    trace, ref = case.trace, case.ref
+    t, tr = _col(result, "time"), _col(trace, "time")
     panels = [
         ("branch moments [kN m]", [("M12", KN, "C0"), ("M13", KN, "C3")]),
         ("slip velocity [m/s]", [("v20", 1, "C0"), ("v30", 1, "C3")]),
@@ -138,7 +139,7 @@ def render_case(case: fs.Case, result, path):
     fig, axes = plt.subplots(len(panels) + 1, 1, figsize=(10, 11), sharex=True)
     for ax, (label, series) in zip(axes, panels):
         for name, scale, color in series:
-            ax.plot(tr, _col(ref, name) * scale, color=color, lw=3.0, alpha=0.3)
+            ax.plot(tr, _col(trace, name) * scale, color=color, lw=3.0, alpha=0.3)
             ax.plot(t, _col(result, name) * scale, color=color, lw=0.8, label=name)
         ax.set_ylabel(label, fontsize=9)
         ax.grid(alpha=0.3)
@@ -147,7 +148,7 @@ def render_case(case: fs.Case, result, path):
     axes[0].plot([], [], color="0.2", lw=0.8, label="FMU")
     axes[0].legend(loc="upper right", fontsize=7, ncol=4)
     ax = axes[-1]
-    if t.shape == tr.shape:
+    if t.shape == ref.shape:
         for name, color in (("M12", "C0"), ("M13", "C3")):
             peak = np.max(np.abs(_col(ref, name)))
             ax.plot(t, 100 * (_col(result, name) - _col(ref, name)) / peak, color=color, lw=0.8,

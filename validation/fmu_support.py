@@ -79,19 +79,53 @@ class Case:
     params: dict
     inputs: np.ndarray | None       # as fmpy.util.read_csv returns it (None: no _in.csv)
     events: list
+    _trace: np.ndarray | None = field(default=None, repr=False)
     _ref: np.ndarray | None = field(default=None, repr=False)
 
     @property
-    def ref(self) -> np.ndarray:
-        """The reference trace (structured array, FMI cross-check layout), read on demand."""
-        if self._ref is None:
+    def trace(self) -> np.ndarray:
+        """<case>_ref.csv as committed (structured array, FMI cross-check layout): the lean
+        subset of the reference's 1 ms samples, read on demand."""
+        if self._trace is None:
             from fmpy.util import read_csv
-            self._ref = read_csv(os.path.join(TRACES, self.name + "_ref.csv"))
+            self._trace = read_csv(os.path.join(TRACES, self.name + "_ref.csv"))
+        return self._trace
+
+    @property
+    def ref(self) -> np.ndarray:
+        """The reference on the full grid (StepSize of _ref.opt, 1 ms), where the FMU is
+        sampled: the trace interpolated linearly, which reproduces every 1 ms sample of the
+        reference within 1e-5 of each signal's peak (make_traces.py checks that when it
+        writes the trace; the validation README says why)."""
+        if self._ref is None:
+            self._ref = on_grid(self.trace, self.start, self.stop, self.step)
         return self._ref
 
     @property
     def contact_events(self):
         return [e for e in self.events if e.kind == "contact"]
+
+
+def on_grid(trace: np.ndarray, start: float, stop: float, step: float) -> np.ndarray:
+    """A lean trace (its times a subset of the grid start + k*step, first and last included)
+    on the whole grid, every column interpolated linearly between the trace's rows. The
+    trace keeps every row where an integer column changes, so those come out exactly, and a
+    value at an event or input step time is the left limit, as in the trace."""
+    n = int(round((stop - start) / step))
+    per_s = 1.0 / step
+    if abs(round(per_s) - per_s) < 1e-9:           # the reference's own grid: k / 1000
+        t = start + np.arange(n + 1) / round(per_s)
+    else:
+        t = start + np.arange(n + 1) * step
+    tt = np.asarray(trace["time"], dtype=float)
+    if tt[0] > t[0] + 1e-9 or tt[-1] < t[-1] - 1e-9 or np.any(np.diff(tt) <= 0):
+        raise ValueError("trace from %g to %g s (%d rows) does not cover [%g, %g] s in "
+                         "increasing time" % (tt[0], tt[-1], tt.size, t[0], t[-1]))
+    out = np.zeros(t.size, dtype=[(name, np.float64) for name in trace.dtype.names])
+    out["time"] = t
+    for name in trace.dtype.names[1:]:
+        out[name] = np.interp(t, tt, np.asarray(trace[name], dtype=float))
+    return out
 
 
 def case_names() -> list:
@@ -284,7 +318,7 @@ def check_cross_check(case: Case, result) -> tuple:
     """fmpy.cross_check.validate_result; on failure the message is completed with the worst
     outlier (time, value, band) of the failing signal."""
     from fmpy.cross_check import validate_result, validate_signal
-    ref = case.ref
+    ref = case.trace        # the committed file, as an FMI cross-check reads it
     msg = validate_result(result, ref, case.start, case.stop)
     stats = {}
     if msg is None:

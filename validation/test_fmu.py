@@ -9,11 +9,11 @@ start/stop/tolerance from <case>_ref.opt, parameters from <case>_params.json, in
 <case>_in.csv as piecewise-linear signals with set_input_derivatives=True, see
 fmu_support.inputs_for_derivatives):
 
-- fmpy.cross_check.validate_result against <case>_ref.csv;
+- fmpy.cross_check.validate_result against <case>_ref.csv (the lean trace itself);
 - the sequence of contact-mode changes (mode_2, mode_3) is that of <case>_events.csv and every
   change lies within 2 ms of the reference's;
-- M12, M13 within 0.5 % of their peak, except within 5 ms of an event; final slips_2, slips_3
-  equal; final E_motor, W_slip_2, W_slip_3 (and M12_peak, M13_peak) within 0.5 %;
+- M12, M13 within 0.5 % of their peak, except within 5 ms of an event, at every 1 ms point
+  (the trace interpolated there: fmu_support.Case.ref); final slips_2, slips_3 equal; final E_motor, W_slip_2, W_slip_3 (and M12_peak, M13_peak) within 0.5 %;
 - 50 ms communication steps give the moments of the 1 ms run within 0.2 % of the peak at the
   common points (away from events), and the same peaks, slip counts and energies (0.2 %);
 - no FMI call returns anything but OK, and the FMU logs nothing above OK.
