@@ -15,6 +15,7 @@ import pytest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import make_traces as mt  # noqa: E402
 from cases import CASES  # noqa: E402
 from reference.model import (  # noqa: E402
     OUTPUT_NAMES, Inputs, Params, PiecewiseLinear as PL, simulate)
@@ -185,14 +186,58 @@ def test_slippery_rail_under_differential_spins_wheel3():
     assert np.max(np.abs(res.out["M12"] - res.out["M13"])) < 1e-6 * np.max(np.abs(res.out["M12"]))
 
 
-def test_committed_traces_have_the_interface_columns():
+def _committed(name):
+    from fmpy.util import read_csv
+    path = os.path.join(HERE, "traces", name + "_ref.csv")
+    if not os.path.exists(path):
+        pytest.fail("%s missing: run validation/make_traces.py" % path, pytrace=False)
+    return read_csv(path)
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_committed_traces_are_lean_and_on_the_grid(name):
+    trace = _committed(name)
+    assert list(trace.dtype.names) == ["time"] + OUTPUT_NAMES
+    t = trace["time"]
+    k = np.rint(t / mt.GRID)
+    # rows on the 1 ms grid, from 0 to the stop time, increasing, never more than MAX_GAP apart
+    assert np.all(np.abs(t - k * mt.GRID) < 1e-9), "rows off the %g s grid" % mt.GRID
+    assert t[0] == 0.0 and k[-1] == round(CASES[name]["t_end"] / mt.GRID)
+    assert np.all(np.diff(k) >= 1) and np.max(np.diff(k)) <= round(mt.MAX_GAP / mt.GRID)
+    size = os.path.getsize(os.path.join(HERE, "traces", name + "_ref.csv"))
+    assert size <= mt.MAX_TRACE_BYTES, size
+
+
+def test_traces_stay_small():
+    # the validation folder must stay well under 8 MB; a second model will add its own traces
     tdir = os.path.join(HERE, "traces")
-    for name, case in CASES.items():
-        path = os.path.join(tdir, name + "_ref.csv")
-        if not os.path.exists(path):
-            pytest.skip("traces not generated")
-        with open(path) as f:
-            header = [h.strip().strip('"') for h in f.readline().split(",")]
-            rows = sum(1 for _ in f)
-        assert header == ["time"] + OUTPUT_NAMES
-        assert rows == int(round(case["t_end"] * 1000)) + 1
+    total = sum(os.path.getsize(os.path.join(tdir, f)) for f in os.listdir(tdir)
+                if os.path.isfile(os.path.join(tdir, f)))
+    assert total <= 2_000_000, "validation/traces holds %d bytes" % total
+
+
+# The cases these tests simulate anyway (run() caches them): their fresh 1 ms outputs must be
+# what the committed trace gives on the 1 ms grid, within the trace's tolerance (plus a margin
+# for scipy/numpy/platform differences far below it). No hash: bit-identical floats across
+# library versions are not promised, and a hash would not say whether a change matters.
+@pytest.mark.parametrize("name", ["lubricated_patch", "liftoff", "torque_pulse",
+                                  "differential_slippery"])
+def test_committed_trace_is_what_the_reference_gives(name):
+    import csv
+    from fmu_support import on_grid
+    res = run(name)
+    full = on_grid(_committed(name), 0.0, CASES[name]["t_end"], mt.GRID)
+    assert np.array_equal(full["time"], res.t)
+    for n in OUTPUT_NAMES:
+        peak = np.max(np.abs(res.out[n]))
+        err = np.abs(full[n] - res.out[n])
+        limit = 0.0 if n in mt.INT_COLUMNS else 2 * mt.TRACE_TOL * peak
+        j = int(np.argmax(err))
+        assert err[j] <= limit, "%s: %s at t = %.3f s: trace %.9g, reference now %.9g" % (
+            name, n, res.t[j], full[n][j], res.out[n][j])
+    with open(os.path.join(HERE, "traces", name + "_events.csv")) as f:
+        committed = [(float(r["time"]), int(r["wheel"]), r["kind"], int(r["old"]), int(r["new"]))
+                     for r in csv.DictReader(f)]
+    assert [e[1:] for e in committed] == [tuple(e[1:]) for e in res.events]
+    dt = max((abs(a[0] - b[0]) for a, b in zip(committed, res.events)), default=0.0)
+    assert dt < 1e-9, "%s: event times moved by %.3g s" % (name, dt)
