@@ -3,8 +3,9 @@
 
 Usage:  .venv/bin/python validation/plot_traces.py [--out DIR] [--fmu-dir DIR] [case ...]
 
-Reads validation/traces/<case>_ref.csv; with --fmu-dir also <case>_out.csv from that folder
-(e.g. an fmpy result) and draws it dashed over the reference.  Writes <case>.png to --out
+Reads validation/traces/<case>_ref.csv (its lean rows, joined by straight lines: the linear
+interpolation the tests use); with --fmu-dir also <case>_out.csv from that folder (e.g. an
+fmpy result) and draws it dashed over the reference.  Writes <case>.png to --out
 (default validation/traces/plots, which git ignores).
 """
 
