@@ -1,12 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Generated from src/variables.rs; do not edit. Regenerate it with fmu-build
-     and its option write-model-description (see README.md). -->
+<!-- Generated from the model's variable declarations; do not edit. Regenerate it
+     with fmu-build and its option write-model-description (see README.md). -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{28c337ab-924a-9118-2f1c-b4a804efe648}"
+  guid="{e1d81e34-e369-d27e-1220-b42111d4269d}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
-  generationTool="RailDrive (src/description.rs)"
+  version="0.1.0"
+  generationTool="RailDrive (fmu-interface)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -280,6 +281,10 @@
     <!-- index 50 -->
     <ScalarVariable name="delta" valueReference="49" description="differential: half the angle between its output shafts (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="mechanism_code" valueReference="50" description="mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -38,6 +38,9 @@ cargo run --release -p fmu-build
 step "cargo test --workspace --release"
 cargo test --workspace --release
 
+step "cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets --release -- -D warnings
+
 step "cargo bench (test mode: every benchmark runs once)"
 cargo bench --workspace -- --test
 

@@ -1,23 +1,36 @@
 //! RailDrive: an FMI 2.0 co-simulation model of a rail vehicle's drive with a redundant
 //! frictional constraint (rigid axle) and of the proposed cure (an ideal differential).
 //!
-//! - [`model`]: the physics, contact modes and the event-exact simulation ([`model::Drive`]).
+//! The layers, each using only the ones below it (README "Layout"):
+//! - [`fmi`]: the exported C API of this binary: the glue instantiated for [`model::Drive`].
+//! - [`glue`]: the FMI 2.0 glue, generic over [`boundary::Model`]: state machine, pointer
+//!   registry, logging, get/set by value reference, FMU state and its serialization; the only
+//!   module with `unsafe` besides the exports.
+//! - [`boundary`]: what the glue asks of a model.
+//! - [`model`]: the drive's physics, contact modes, event-exact simulation and its variable
+//!   declarations ([`model::variables`]).
 //! - [`solver`]: the Dormand–Prince 5(4) integrator with dense output and root location.
-//! - [`fmi`]: the FMI 2.0 C API; the only module that contains `unsafe`.
-//! - [`variables`]: the FMU's interface as data; [`description`] generates the model
-//!   description from it.
+//!
+//! The interface crate [`fmu_interface`] (variable declarations, model-description writer,
+//! GUID) is used by all of them and uses none.
 
 #![deny(unsafe_code)]
 
-pub mod description;
+pub mod boundary;
 #[allow(unsafe_code)]
-pub mod fmi;
-mod fnv;
+pub mod glue;
 pub mod model;
 pub mod solver;
-pub mod variables;
 
-/// The model description generated from [`variables`] at build time (by `build.rs`, with the
-/// same [`description`] code); `tests/model_description.rs` compares it with the committed copy.
-pub const MODEL_DESCRIPTION_XML: &str =
-    include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
+/// The RailDrive FMU's C API: every `fmi2*` function for [`model::Drive`], and its GUID.
+#[allow(unsafe_code)]
+pub mod fmi {
+    pub use crate::glue::types;
+    crate::export_fmi2!(crate::model::Drive);
+}
+
+/// The FMI 2.0 model description of the RailDrive FMU, generated from its variable
+/// declarations; `tests/model_description.rs` compares it with the committed copy.
+pub fn model_description() -> fmu_interface::fmi2::Generated {
+    glue::fmi2_description::<model::Drive>()
+}

@@ -10,7 +10,8 @@ mod packaged;
 
 use capi::*;
 use packaged::vr;
-use raildrive::variables::{Causality, FmiType, VARIABLES, by_name};
+use fmu_interface::{Causality, FmiType};
+use raildrive::model::variables::{VARIABLES, by_name};
 use std::ffi::c_char;
 use std::ptr::{null, null_mut};
 

@@ -9,7 +9,8 @@ mod packaged;
 
 use capi::*;
 use fmi_sys::fmi2 as sys;
-use raildrive::variables::{Causality, FmiType, VARIABLES};
+use fmu_interface::{Causality, FmiType};
+use raildrive::model::variables::VARIABLES;
 use std::time::{Duration, Instant};
 
 /// The Real outputs and locals: all must be finite after every step.

@@ -12,7 +12,7 @@ mod packaged;
 
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::by_name;
+use raildrive::model::variables::by_name;
 use std::ptr::null_mut;
 
 fn vr(name: &str) -> u32 {

@@ -8,7 +8,8 @@ mod packaged;
 
 use capi::*;
 use packaged::vr;
-use raildrive::variables::{Causality, FmiType, VARIABLES};
+use fmu_interface::{Causality, FmiType};
+use raildrive::model::variables::VARIABLES;
 
 const INSTANCES: usize = 8;
 const STEPS: usize = 6000;

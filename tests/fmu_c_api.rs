@@ -9,7 +9,7 @@ mod packaged;
 use capi::*;
 use fmi_sys::fmi2 as sys;
 use log::Level;
-use packaged::{GUID, vr};
+use packaged::{guid, vr};
 use std::ffi::{CString, c_void};
 use std::ptr::{null, null_mut};
 
@@ -134,7 +134,7 @@ fn instantiate_refuses_what_it_cannot_serve() {
     let cs = sys::fmi2Type_fmi2CoSimulation;
     let name = "refusals";
     let messages = || -> Vec<String> { messages_of(name).into_iter().map(|(_, m)| m).collect() };
-    assert!(instantiate(name, sys::fmi2Type_fmi2ModelExchange, GUID, false).is_null());
+    assert!(instantiate(name, sys::fmi2Type_fmi2ModelExchange, guid(), false).is_null());
     assert!(
         messages()
             .last()
@@ -148,8 +148,8 @@ fn instantiate_refuses_what_it_cannot_serve() {
             .unwrap()
             .contains("fmuGUID {bad} does not match")
     );
-    assert!(instantiate("", cs, GUID, false).is_null());
-    let guid = CString::new(GUID).unwrap();
+    assert!(instantiate("", cs, guid(), false).is_null());
+    let guid = CString::new(guid()).unwrap();
     // SAFETY: the refusals under test.
     unsafe {
         assert!(

@@ -46,7 +46,7 @@ fn the_model_description_is_read_and_matches_the_binary() {
     let md = import.model_description();
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_name, "RailDrive");
-    assert_eq!(md.guid, raildrive::fmi::GUID);
+    assert_eq!(md.guid, raildrive::fmi::guid());
     let cs = import.instantiate_cs("version", false, false).unwrap();
     assert_eq!(cs.get_version(), "2.0");
     assert_eq!(cs.get_types_platform(), "default");

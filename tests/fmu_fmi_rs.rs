@@ -7,7 +7,7 @@ mod packaged;
 use fmi_rs::fmi2::log::Logger;
 use fmi_rs::fmi2::types::{fmi2FMUstate, fmi2Status, fmi2StatusKind, fmi2True};
 use fmi_rs::fmi2::{CS, FMU2};
-use packaged::{GUID, unpacked, vr, vrs};
+use packaged::{guid, unpacked, vr, vrs};
 use std::ptr;
 use std::sync::{Arc, Mutex};
 
@@ -66,7 +66,7 @@ fn instantiate_with(guid: &str, logging_on: bool) -> (Result<Fmu, String>, Arc<L
 }
 
 fn instantiate(logging_on: bool) -> (Fmu, Arc<Log>) {
-    let (fmu, log) = instantiate_with(GUID, logging_on);
+    let (fmu, log) = instantiate_with(guid(), logging_on);
     (fmu.expect("instantiate"), log)
 }
 
@@ -389,7 +389,7 @@ fn a_wrong_guid_is_refused_with_a_message() {
     let (status, category, message) = log.last();
     assert_eq!((status, category.as_str()), (ERROR, "logStatusError"));
     assert!(
-        message.contains("fmuGUID") && message.contains(GUID),
+        message.contains("fmuGUID") && message.contains(guid()),
         "{message}"
     );
 }

@@ -363,6 +363,6 @@ fn set_inputs_feed_through_at_once_and_modes_follow_on_advance() {
     // A bad input is refused and changes nothing.
     let bad = Inputs { p2: -1.0, ..u };
     let err = d.set_inputs(&InputRamp::constant(bad)).unwrap_err();
-    assert_eq!((err.name, err.value), ("P2", -1.0));
+    assert_eq!((err.name.as_ref(), err.value), ("P2", -1.0));
     assert_eq!(d.inputs(), slippery);
 }

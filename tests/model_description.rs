@@ -1,18 +1,26 @@
 //! The committed `modelDescription/modelDescription.xml` and README's variable table must be
-//! what the variable table (src/variables.rs) generates, and the generated description must
-//! hold what INTERFACE.md fixes.
+//! what the variable declarations (src/model/variables.rs) generate, the GUID must follow the
+//! interface, and the generated description must hold what docs/interface.md fixes.
 
-use raildrive::variables::{Causality, DEFAULT_EXPERIMENT, VARIABLES, by_name};
-use raildrive::{MODEL_DESCRIPTION_XML, description};
+use fmu_interface::fmi2::model_description;
+use fmu_interface::{Causality, DefaultExperiment, ModelInterface};
+use raildrive::glue::CAPABILITIES;
+use raildrive::model::variables::{DEFAULT_EXPERIMENT, RAILDRIVE, VARIABLES, by_name};
+use raildrive::model::{Drive, Params};
 
 const REGENERATE: &str = "regenerate with `cargo run -p fmu-build -- --write-model-description`";
+
+fn xml() -> String {
+    raildrive::model_description().xml
+}
 
 #[test]
 fn committed_model_description_is_the_generated_one() {
     let committed = include_str!("../modelDescription/modelDescription.xml");
     assert!(
-        committed == MODEL_DESCRIPTION_XML,
-        "modelDescription/modelDescription.xml differs from what src/variables.rs generates; {REGENERATE}"
+        committed == xml(),
+        "modelDescription/modelDescription.xml differs from what src/model/variables.rs \
+         generates; {REGENERATE}"
     );
 }
 
@@ -20,26 +28,70 @@ fn committed_model_description_is_the_generated_one() {
 fn readme_variable_table_is_the_generated_one() {
     let readme = include_str!("../README.md");
     assert!(
-        readme.contains(&description::markdown_table()),
-        "README.md's variable table differs from src/variables.rs; {REGENERATE}"
+        readme.contains(&fmu_interface::markdown::variable_table(&RAILDRIVE)),
+        "README.md's variable table differs from src/model/variables.rs; {REGENERATE}"
     );
 }
 
 #[test]
-fn build_script_and_library_generate_the_same_description() {
-    let generated = description::generate();
-    assert_eq!(generated.xml, MODEL_DESCRIPTION_XML);
-    assert_eq!(generated.guid, raildrive::fmi::GUID);
-    assert!(MODEL_DESCRIPTION_XML.contains(&format!("guid=\"{}\"", raildrive::fmi::GUID)));
+fn the_binary_checks_the_guid_of_the_description_it_ships() {
+    let generated = raildrive::model_description();
+    assert_eq!(generated.guid, raildrive::fmi::guid());
+    assert!(generated.xml.contains(&format!("guid=\"{}\"", generated.guid)));
+    assert!(generated.xml.contains(&format!("version=\"{}\"", env!("CARGO_PKG_VERSION"))));
+}
+
+/// RailDrive's interface with some of its parts replaced.
+fn variant(
+    description: &'static str,
+    variables: &'static [fmu_interface::Variable<Drive>],
+    default_params: fn() -> Params,
+) -> ModelInterface<Drive> {
+    ModelInterface {
+        description,
+        variables,
+        default_params,
+        ..shallow()
+    }
+}
+
+/// A field-by-field copy of RailDrive's interface (it holds only references and fn pointers).
+fn shallow() -> ModelInterface<Drive> {
+    let m = &RAILDRIVE;
+    let e = &m.experiment;
+    ModelInterface {
+        name: m.name,
+        description: m.description,
+        version: m.version,
+        units: m.units,
+        enumerations: m.enumerations,
+        log_categories: m.log_categories,
+        experiment: DefaultExperiment { ..*e },
+        variables: m.variables,
+        default_params: m.default_params,
+        default_inputs: m.default_inputs,
+    }
 }
 
 #[test]
 fn guid_changes_with_the_interface() {
-    // The GUID hashes the description without the GUID: different text, different GUID.
-    let g = description::generate();
-    assert_eq!(g.guid.len(), 38);
-    assert!(g.guid.starts_with('{') && g.guid.ends_with('}'));
-    assert_eq!(g.guid.matches('-').count(), 4);
+    let guid = |m: &ModelInterface<Drive>| model_description(m, &CAPABILITIES).guid;
+    let original = guid(&RAILDRIVE);
+    assert_eq!(guid(&shallow()), original, "the same interface, the same GUID");
+    let n = VARIABLES.len();
+    let heavier = || Params {
+        m: 96000.0,
+        ..Params::default()
+    };
+    for (what, changed) in [
+        ("another description", variant("another", VARIABLES, Params::default)),
+        ("a variable less", variant(RAILDRIVE.description, &VARIABLES[..n - 1], Params::default)),
+        ("another start value", variant(RAILDRIVE.description, VARIABLES, heavier)),
+    ] {
+        let g = model_description(&changed, &CAPABILITIES);
+        assert_ne!(g.guid, original, "{what}");
+        assert!(g.xml.contains(&format!("guid=\"{}\"", g.guid)), "{what}");
+    }
 }
 
 #[test]
@@ -88,7 +140,8 @@ fn default_experiment_is_the_paper_case() {
         (DEFAULT_EXPERIMENT.start_time, DEFAULT_EXPERIMENT.stop_time),
         (0.0, 60.0)
     );
-    assert!(MODEL_DESCRIPTION_XML.contains(
+    let xml = xml();
+    assert!(xml.contains(
         "<DefaultExperiment startTime=\"0\" stopTime=\"60\" tolerance=\"0.0000000001\" stepSize=\"0.001\"/>"
     ));
     for flag in [
@@ -100,6 +153,6 @@ fn default_experiment_is_the_paper_case() {
         "canBeInstantiatedOnlyOncePerProcess=\"false\"",
         "variableNamingConvention=\"structured\"",
     ] {
-        assert!(MODEL_DESCRIPTION_XML.contains(flag), "{flag}");
+        assert!(xml.contains(flag), "{flag}");
     }
 }

@@ -3,10 +3,13 @@
 //! variable table: `modelDescription/modelDescription.xml` and README.md's variable table.
 
 use crate::Result;
-use crate::description::{self, causality_name, format_start, type_name, variability_name};
 use crate::experiment::Results;
 use crate::plot::{self, Series};
-use crate::variables::{FmiType, MECHANISM_TYPE, VARIABLES};
+use fmu_interface::Access;
+use fmu_interface::fmi2::format_start;
+use fmu_interface::markdown::variable_table as markdown_table;
+use raildrive::model::variables::RAILDRIVE;
+use raildrive::model::{Inputs, Params};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -14,7 +17,7 @@ use std::path::Path;
 const PAPER_FIGURE: &str = "validation/figures/figure3.png";
 const COMMITTED_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
 const README: &str = "README.md";
-const TABLE_BEGIN: &str = "<!-- variables:begin (generated from src/variables.rs) -->\n";
+const TABLE_BEGIN: &str = "<!-- variables:begin (generated from src/model/variables.rs) -->\n";
 const TABLE_END: &str = "<!-- variables:end -->";
 
 fn html_escape(s: &str) -> String {
@@ -28,19 +31,20 @@ fn variable_table() -> String {
         "<table>\n<tr><th>name</th><th>causality</th><th>variability</th><th>type</th>\
          <th>unit</th><th>start</th><th>description</th></tr>\n",
     );
-    for v in VARIABLES {
-        let ty = match v.fmi_type() {
-            FmiType::Enumeration => MECHANISM_TYPE,
-            other => type_name(other),
+    let (params, inputs) = (Params::default(), Inputs::default());
+    for v in RAILDRIVE.variables {
+        let ty = match &v.access {
+            Access::EnumParameter { ty, .. } => ty.name,
+            _ => v.fmi_type().name(),
         };
         let _ = writeln!(
             t,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{ty}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             v.name,
-            causality_name(v.causality()),
-            variability_name(v),
+            v.causality().name(),
+            v.variability().name(),
             v.unit.unwrap_or(""),
-            format_start(v).unwrap_or_default(),
+            format_start(v, &params, &inputs).unwrap_or_default(),
             html_escape(v.description)
         );
     }
@@ -116,7 +120,7 @@ fn readme_with_table(readme: &str) -> Result<String> {
     Ok(format!(
         "{}{}{}",
         &readme[..body],
-        description::markdown_table(),
+        markdown_table(&RAILDRIVE),
         &readme[end..]
     ))
 }
@@ -125,7 +129,7 @@ fn readme_with_table(readme: &str) -> Result<String> {
 fn committed(root: &Path) -> Result<[(&'static str, String); 2]> {
     let readme = readme_with_table(&std::fs::read_to_string(root.join(README))?)?;
     Ok([
-        (COMMITTED_DESCRIPTION, description::generate().xml),
+        (COMMITTED_DESCRIPTION, raildrive::model_description().xml),
         (README, readme),
     ])
 }
@@ -146,7 +150,7 @@ pub fn check_committed(root: &Path) -> Result<()> {
     for (path, content) in committed(root)? {
         if std::fs::read_to_string(root.join(path)).ok().as_deref() != Some(content.as_str()) {
             return Err(format!(
-                "{path} is out of date with src/variables.rs; regenerate it with \
+                "{path} is out of date with the variable declarations (src/model/variables.rs); regenerate it with \
                  `cargo run -p fmu-build -- --write-model-description`"
             )
             .into());

@@ -4,17 +4,6 @@
 //!
 //! Needs nothing but the Rust toolchain (and the C compiler some crates use).
 
-// The interface table and the model-description generator of the FMU crate itself: the same
-// files its build script uses, so the packaged XML is the one the binary was built with.
-#[path = "../../src/description.rs"]
-mod description;
-#[path = "../../src/fnv.rs"]
-#[allow(dead_code)] // only the GUID hash is used here, not its tests
-mod fnv;
-#[path = "../../src/variables.rs"]
-#[allow(dead_code)] // the C API's look-ups are not used here
-mod variables;
-
 mod archive;
 mod cargo;
 mod docs;
@@ -34,7 +23,8 @@ usage: cargo run --release -p fmu-build [-- OPTIONS]
   --no-experiment             build, package and check only
   --output PATH               write the FMU to PATH (default: <target dir>/fmu/RailDrive.fmu)
   --write-model-description   regenerate modelDescription/modelDescription.xml and the
-                              variable table of README.md from src/variables.rs, then exit
+                              variable table of README.md from the variable declarations
+                              (src/model/variables.rs), then exit
   --check-model-description   fail if those two committed files are out of date, then exit";
 
 struct Options {
@@ -99,7 +89,8 @@ fn run(options: &Options) -> Result<()> {
         .output
         .clone()
         .unwrap_or_else(|| ws.target.join("fmu/RailDrive.fmu"));
-    let generated = description::generate();
+    // The FMU crate's own generator: the packaged XML is the one the binary checks GUIDs with.
+    let generated = raildrive::model_description();
     println!("building the FMU binary (cargo build --release --lib -p raildrive)");
     let so = std::fs::read(ws.build_cdylib()?)?;
     let mut contents = archive::Contents {

@@ -17,17 +17,14 @@ pub mod seeds;
 
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::{FmiType, VARIABLES};
+use fmu_interface::FmiType;
+use raildrive::model::variables::VARIABLES;
 use std::cell::RefCell;
 use std::ffi::CStr;
 use std::ptr::null_mut;
 
-/// The 128-bit FNV-1a hash of the serialized state's header, from the crate's own source (it
-/// is std-only and made to be included like this).
-#[path = "../../src/fnv.rs"]
-#[allow(dead_code)] // its tests
-mod fnv;
-pub use fnv::fnv1a_128;
+/// The 128-bit FNV-1a hash of the serialized state's header (the interface crate's).
+pub use fmu_interface::fnv::fnv1a_128;
 
 /// One message of the FMU's logger.
 #[derive(Clone, Debug)]

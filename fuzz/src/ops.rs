@@ -22,7 +22,9 @@ use crate::{
 };
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::{Causality, FmiType, VARIABLES, Variable, by_reference};
+use fmu_interface::{Causality, FmiType};
+use fmu_interface::Variable;
+use raildrive::model::variables::{VARIABLES, by_reference};
 use std::ffi::{CString, c_char};
 use std::ptr::{null, null_mut};
 
@@ -649,7 +651,7 @@ impl Default for Session {
     }
 }
 
-fn variable(vr: u32) -> Option<&'static Variable> {
+fn variable(vr: u32) -> Option<&'static Variable<raildrive::model::Drive>> {
     by_reference(vr)
 }
 
@@ -1331,7 +1333,7 @@ impl Drop for Session {
 /// `fmi2Instantiate` with one bad argument gives NULL.
 fn instantiate_bad(bad: BadInstantiate) {
     let callbacks = crate::callbacks();
-    let guid = CString::new(GUID).expect("no NUL");
+    let guid = CString::new(guid()).expect("no NUL");
     let (mut name, mut kind, mut guid_p, mut cb) = (
         c"bad".as_ptr(),
         fmi2CoSimulation,

@@ -5,7 +5,7 @@ use crate::ops::{At, Kind, Op, encode};
 use crate::{HEADER_LEN, instantiate, serialize};
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::by_name;
+use raildrive::model::variables::by_name;
 use std::ptr::null_mut;
 
 fn vr(name: &str) -> u32 {

@@ -6,126 +6,14 @@ use super::dynamics::{
 };
 use super::inputs::InputFunction;
 use super::modes::decide;
-use super::params::check;
 use super::peaks::{Extrema, Quartic};
-use super::{
-    EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Num, Params, Signal, ValueError, Wheel,
-};
+use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal, Wheel};
+use crate::boundary::{AdvanceError, Settings};
+use fmu_interface::{Rule, ValueError};
 use crate::solver::{
     Attempt, Controller, DIM, Dense, Rhs as _, Tolerance, Vector, bracket_crossing, initial_step,
 };
 use serde::{Deserialize, Serialize};
-use std::fmt;
-
-/// Solver settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Settings {
-    /// Relative tolerance of the step control (the FMU's `tolerance`).
-    pub rel_tol: f64,
-    /// Internal steps one `advance_to` may take before it gives up with
-    /// [`AdvanceError::StepLimit`]; bounds the time of every call.
-    pub max_steps_per_advance: u64,
-}
-
-impl Settings {
-    pub fn validate(&self) -> Result<(), ValueError> {
-        check(
-            "tolerance",
-            self.rel_tol,
-            |v| (1e-13..=0.1).contains(&v),
-            "must lie in [1e-13, 0.1]",
-        )?;
-        if self.max_steps_per_advance == 0 {
-            return Err(ValueError {
-                name: "max_steps_per_advance",
-                value: 0.0,
-                rule: "must be at least 1",
-            });
-        }
-        Ok(())
-    }
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Settings {
-            rel_tol: 1e-10,
-            max_steps_per_advance: 2_000_000,
-        }
-    }
-}
-
-/// Why an advance stopped short. The drive stays valid at [`Drive::time`], the last time it
-/// reached.
-#[derive(Clone, Debug, PartialEq)]
-pub enum AdvanceError {
-    /// `t` is before the current time, not finite, or past the stop time.
-    BadTarget {
-        target: f64,
-        now: f64,
-        reason: &'static str,
-    },
-    /// The step limit of [`Settings::max_steps_per_advance`] was reached.
-    StepLimit { reached: f64, steps: u64 },
-    /// The step size fell below what the time's resolution allows (a stiff or singular case).
-    StepSizeUnderflow { reached: f64, step: f64 },
-    /// The solution stopped being finite.
-    NonFinite { reached: f64 },
-    /// The inputs given for the advance are invalid.
-    BadInput(ValueError),
-    /// The contact modes chatter: more than `MAX_EVENTS_IN_BURST` mode decisions within
-    /// `BURST_WIDTH` of each other (at one instant, when the mode logic finds no consistent
-    /// assignment, or at ever closer instants, a Zeno sequence).
-    Chattering {
-        reached: f64,
-        since: f64,
-        events: u32,
-    },
-}
-
-impl fmt::Display for AdvanceError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            AdvanceError::BadTarget {
-                target,
-                now,
-                reason,
-            } => {
-                let (now, target) = (Num(*now), Num(*target));
-                write!(f, "cannot advance from t = {now} to t = {target}: {reason}")
-            }
-            AdvanceError::StepLimit { reached, steps } => write!(
-                f,
-                "internal step limit of {steps} steps reached at t = {}",
-                Num(*reached)
-            ),
-            AdvanceError::StepSizeUnderflow { reached, step } => write!(
-                f,
-                "step size {} s too small at t = {}",
-                Num(*step),
-                Num(*reached)
-            ),
-            AdvanceError::NonFinite { reached } => {
-                write!(f, "solution is no longer finite at t = {}", Num(*reached))
-            }
-            AdvanceError::BadInput(e) => write!(f, "{e}"),
-            AdvanceError::Chattering {
-                reached,
-                since,
-                events,
-            } => write!(
-                f,
-                "the contact modes chatter: {events} mode decisions between t = {} and \
-                 t = {}, with no consistent assignment that lasts (the inputs' friction \
-                 or rolling limits are out of proportion to the drive's forces)",
-                Num(*since),
-                Num(*reached)
-            ),
-        }
-    }
-}
-
-impl std::error::Error for AdvanceError {}
 
 /// Two events closer than this (s) are one event: their elements are decided together.
 const SIMULTANEOUS: f64 = 1e-9;
@@ -200,12 +88,12 @@ impl Drive {
         params.validate()?;
         inputs.validate()?;
         settings.validate()?;
-        check("startTime", t0, |_| true, "")?;
+        Rule::FINITE.check("startTime", t0)?;
         if let Some(ts) = stop_time {
-            check("stopTime", ts, |_| true, "")?;
+            Rule::FINITE.check("stopTime", ts)?;
             if ts < t0 {
                 return Err(ValueError {
-                    name: "stopTime",
+                    name: "stopTime".into(),
                     value: ts,
                     rule: "must not be before startTime",
                 });
@@ -248,7 +136,7 @@ impl Drive {
         };
         // The start need not be consistent with "all stuck" (a lifted wheel, say).
         drive.settle(&mut |_| {}).map_err(|_| ValueError {
-            name: "startTime",
+            name: "startTime".into(),
             value: t0,
             rule: "no consistent contact mode at the start",
         })?;
@@ -341,9 +229,6 @@ impl Drive {
     }
     pub fn settings(&self) -> &Settings {
         &self.settings
-    }
-    pub fn stop_time(&self) -> Option<f64> {
-        self.stop_time
     }
     /// The inputs in effect now.
     pub fn inputs(&self) -> Inputs {
@@ -496,21 +381,9 @@ impl Drive {
         Signal::ALL.map(|s| self.real(s))
     }
 
-    /// True when every real output and local is finite. (A finite state can still give
-    /// infinite outputs: E_kinetic = J w^2 / 2, the wheel angles.)
-    pub fn outputs_finite(&self) -> bool {
-        self.reals().iter().all(|x| x.is_finite())
-    }
-
     /// Contact mode of a wheel: 0 stick, +1 skid (v_i0 > 0), -1 spin (v_i0 < 0).
     pub fn mode(&self, w: Wheel) -> i32 {
         self.sys.modes[contact(w)].code() as i32
-    }
-
-    /// Rotation mode of a wheel: 0 held by rolling resistance, +1 / -1 turning forward /
-    /// backward.
-    pub fn rotation(&self, w: Wheel) -> i32 {
-        self.sys.modes[contact(w) + 2].code() as i32
     }
 
     /// Number of stick -> slip transitions of a wheel so far.
@@ -535,7 +408,7 @@ impl Drive {
         self.settings.validate()?;
         self.inputs.ramp.validate()?;
         let bad = |name: &'static str, value: f64| ValueError {
-            name,
+            name: name.into(),
             value,
             rule: "inconsistent saved state",
         };
@@ -557,10 +430,10 @@ impl Drive {
                 return Err(bad("state", v));
             }
         }
-        if let Some(ts) = self.stop_time {
-            if !ts.is_finite() || self.t > ts {
-                return Err(bad("stopTime", ts));
-            }
+        if let Some(ts) = self.stop_time
+            && (!ts.is_finite() || self.t > ts)
+        {
+            return Err(bad("stopTime", ts));
         }
         if !(0.0..=1.0).contains(&self.seg_end)
             || self.seg.h < 0.0
@@ -708,12 +581,11 @@ impl Drive {
         let u = self.inputs.at(self.t);
         let old: Modes = self.sys.modes;
         let decision = decide(&self.params, &u, &mut self.y, &old, &self.now, fired);
-        for e in 0..4 {
-            let new = decision.sys.modes[e];
-            if new == old[e] {
+        for (e, (&was, &new)) in old.iter().zip(&decision.sys.modes).enumerate() {
+            if new == was {
                 continue;
             }
-            if e < 2 && old[e] == Mode::Stuck {
+            if e < 2 && was == Mode::Stuck {
                 self.slips[e] = self.slips[e].saturating_add(1);
             }
             // Report the force just before the change and the static limit.
@@ -730,7 +602,7 @@ impl Drive {
                 } else {
                     Wheel::Right
                 },
-                old: old[e].code(),
+                old: was.code(),
                 new: new.code(),
                 force,
                 limit: self.now.limits.stat[e],
@@ -868,6 +740,61 @@ impl Drive {
     }
 }
 
+impl crate::boundary::Model for Drive {
+    type Reals = [f64; Signal::ALL.len()];
+    type Event = ModeEvent;
+    const ZERO_SLOPE: Inputs = Inputs::ZERO;
+
+    fn interface() -> &'static fmu_interface::ModelInterface<Drive> {
+        &super::variables::RAILDRIVE
+    }
+    fn validate_params(p: &Params) -> Result<(), ValueError> {
+        p.validate()
+    }
+    fn new(
+        params: Params,
+        inputs: Inputs,
+        settings: Settings,
+        t0: f64,
+        stop_time: Option<f64>,
+    ) -> Result<Drive, ValueError> {
+        Drive::new(params, inputs, settings, t0, stop_time)
+    }
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn params(&self) -> &Params {
+        &self.params
+    }
+    fn settings(&self) -> &Settings {
+        &self.settings
+    }
+    fn inputs(&self) -> Inputs {
+        Drive::inputs(self)
+    }
+    fn set_inputs(&mut self, ramp: &InputRamp) -> Result<(), ValueError> {
+        Drive::set_inputs(self, ramp)
+    }
+    fn advance_to(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<(), AdvanceError> {
+        Drive::advance_to(self, t, ramp, on_event)
+    }
+    #[inline]
+    fn reals(&self) -> Self::Reals {
+        Drive::reals(self)
+    }
+    fn derivative(&self, signal: usize) -> Option<f64> {
+        Drive::derivative(self, *Signal::ALL.get(signal)?)
+    }
+    fn validate(&self) -> Result<(), ValueError> {
+        Drive::validate(self)
+    }
+}
+
 fn contact(w: Wheel) -> usize {
     match w {
         Wheel::Left => C2,
@@ -938,7 +865,7 @@ mod tests {
             let mut s = d.clone();
             s.burst_start = start;
             s.burst_events = events;
-            s.validate().map_err(|e| e.name)
+            s.validate().map_err(|e| e.name.into_owned())
         };
         assert_eq!(
             guard(0.0, MAX_EVENTS_IN_BURST + 1),
@@ -952,7 +879,7 @@ mod tests {
             (0.0, MAX_EVENTS_IN_BURST + 2),
             (0.0, u32::MAX),
         ] {
-            assert_eq!(guard(start, events), Err("event guard"), "{start} {events}");
+            assert_eq!(guard(start, events), Err("event guard".to_string()), "{start} {events}");
         }
     }
 }

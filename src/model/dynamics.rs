@@ -134,7 +134,10 @@ fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 /// when the parameters make them numerically singular: W = G M⁻¹ Gᵀ cannot be inverted to
 /// working accuracy (a mass or inertia out of all proportion to the others) or a map is not
 /// finite (a reciprocal overflowed).
-fn stuck_maps(p: &Params, stuck: [bool; 4]) -> Option<([[f64; 4]; 4], [[f64; 4]; 4])> {
+/// The maps (acc, lam) of one set of stuck elements.
+type StuckMaps = ([[f64; 4]; 4], [[f64; 4]; 4]);
+
+fn stuck_maps(p: &Params, stuck: [bool; 4]) -> Option<StuckMaps> {
     let minv = Vector4::new(1.0 / p.j1, 1.0 / p.j2, 1.0 / p.j3, 1.0 / p.m);
     // G with zero rows for sliding elements; W = G M⁻¹ Gᵀ padded with 1 on their diagonal so
     // that it stays invertible. λ = -W⁻¹ G M⁻¹ Q, a = M⁻¹ (Q + Gᵀ λ).
@@ -153,7 +156,7 @@ fn stuck_maps(p: &Params, stuck: [bool; 4]) -> Option<([[f64; 4]; 4], [[f64; 4];
     let winv = w.try_inverse()?;
     // W·W⁻¹ is dimensionless: far from I, the reactions would be rounding noise.
     let residual = (w * winv - Matrix4::identity()).amax();
-    if !(residual <= 1e-6) {
+    if residual.is_nan() || residual > 1e-6 {
         return None;
     }
     let l = -(winv * gm);
@@ -221,8 +224,6 @@ pub(crate) struct Eval {
     pub de2: f64,
     pub de3: f64,
     pub m_motor: f64,
-    /// Applied generalized forces (without the stuck elements' reactions).
-    pub q: [f64; 4],
     /// Accelerations (w1', w2', w3', v').
     pub a: [f64; 4],
     /// Element forces λ_e (stuck: the reaction; sliding: -K_e d_e).
@@ -326,7 +327,6 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
         de2,
         de3,
         m_motor,
-        q,
         a,
         lam,
         g,

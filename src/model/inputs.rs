@@ -1,6 +1,6 @@
-//! The time-varying inputs (INTERFACE.md "Inputs"): constant or linear within an advance.
+//! The time-varying inputs: constant or linear within an advance.
 
-use super::params::{ValueError, check, non_negative};
+use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
 
 /// Values of the five inputs (or, in [`InputRamp::slope`], their time derivatives).
@@ -38,29 +38,9 @@ impl Inputs {
         p3: 0.0,
     };
 
-    /// Input values must be finite; friction coefficients and loads must not be negative.
+    /// Every input value under the rule its declaration gives ([`super::variables`]).
     pub fn validate(&self) -> Result<(), ValueError> {
-        const NONNEG: &str = "must be >= 0";
-        check("tau_ext", self.tau_ext, |_| true, "")?;
-        check("f0_2", self.f0_2, non_negative, NONNEG)?;
-        check("f0_3", self.f0_3, non_negative, NONNEG)?;
-        check("P2", self.p2, non_negative, NONNEG)?;
-        check("P3", self.p3, non_negative, NONNEG)?;
-        Ok(())
-    }
-
-    /// Slopes only need to be finite.
-    pub fn validate_slope(&self) -> Result<(), ValueError> {
-        for (name, v) in [
-            ("der(tau_ext)", self.tau_ext),
-            ("der(f0_2)", self.f0_2),
-            ("der(f0_3)", self.f0_3),
-            ("der(P2)", self.p2),
-            ("der(P3)", self.p3),
-        ] {
-            check(name, v, |_| true, "")?;
-        }
-        Ok(())
+        super::variables::RAILDRIVE.validate_inputs(self)
     }
 
     fn axpy(&self, s: f64, d: &Inputs) -> Inputs {
@@ -74,12 +54,8 @@ impl Inputs {
     }
 }
 
-/// Inputs that are linear in time from the start of an advance: u(t) = value + slope*(t - t0).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct InputRamp {
-    pub value: Inputs,
-    pub slope: Inputs,
-}
+/// The drive's inputs as a ramp from the start of an advance (value now, constant slope).
+pub type InputRamp = crate::boundary::InputRamp<Inputs>;
 
 impl InputRamp {
     pub fn constant(value: Inputs) -> InputRamp {
@@ -89,9 +65,10 @@ impl InputRamp {
         }
     }
 
+    /// Values under their rules; slopes need only be finite.
     pub fn validate(&self) -> Result<(), ValueError> {
         self.value.validate()?;
-        self.slope.validate_slope()
+        super::variables::RAILDRIVE.validate_slopes(&self.slope)
     }
 }
 

@@ -1,7 +1,7 @@
-//! Parameters of the drive (MODEL.md §6, INTERFACE.md "Parameters") and their validation.
+//! Parameters of the drive (MODEL.md §6) and their validation.
 
+use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
-use std::fmt;
 
 /// Which transmission connects the rotor to the two wheels (MODEL.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -50,6 +50,10 @@ pub struct Params {
     pub fk_ratio: f64,
     /// Mass carried by this drive (half the vehicle), kg.
     pub m: f64,
+    /// The mechanism as a plain Integer, for importers that ignore Enumerations (libcosim):
+    /// 0 leaves [`Params::mechanism`] as it is set, 1 or 2 sets it (see
+    /// [`Params::set_mechanism_code`]).
+    pub mechanism_code: i32,
 }
 
 impl Default for Params {
@@ -70,95 +74,39 @@ impl Default for Params {
             k: 0.0012,
             fk_ratio: 0.6,
             m: 95000.0,
+            mechanism_code: 0,
         }
     }
 }
 
-/// A parameter (or input) value that breaks a rule: names the variable, its value and the rule.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ValueError {
-    pub name: &'static str,
-    pub value: f64,
-    pub rule: &'static str,
-}
-
-impl fmt::Display for ValueError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is invalid: {}",
-            self.name,
-            super::Num(self.value),
-            self.rule
-        )
-    }
-}
-
-impl std::error::Error for ValueError {}
-
-/// Checks one value against a rule; `ok` is the predicate on finite values.
-pub(crate) fn check(
-    name: &'static str,
-    value: f64,
-    ok: fn(f64) -> bool,
-    rule: &'static str,
-) -> Result<(), ValueError> {
-    if !value.is_finite() {
-        return Err(ValueError {
-            name,
-            value,
-            rule: "must be a finite number",
-        });
-    }
-    if ok(value) {
-        Ok(())
-    } else {
-        Err(ValueError { name, value, rule })
-    }
-}
-
-pub(crate) fn positive(v: f64) -> bool {
-    v > 0.0
-}
-pub(crate) fn non_negative(v: f64) -> bool {
-    v >= 0.0
-}
-fn any(_: f64) -> bool {
-    true
-}
-fn unit_interval(v: f64) -> bool {
-    v > 0.0 && v <= 1.0
-}
-
 impl Params {
-    /// Every parameter with its FMU name, value and rule, in model-description order.
+    /// `mechanism_code = code` (0, 1 or 2; the glue checks the range): 1 or 2 sets the
+    /// mechanism as well, 0 leaves it as `mechanism` says.
+    pub fn set_mechanism_code(&mut self, code: i32) {
+        self.mechanism_code = code;
+        if let Some(m) = Mechanism::from_index(code) {
+            self.mechanism = m;
+        }
+    }
+
+    /// Every parameter under the rule its declaration gives ([`super::variables`]), then
+    /// their proportions.
     pub fn validate(&self) -> Result<(), ValueError> {
-        const POS: &str = "must be > 0";
-        const NONNEG: &str = "must be >= 0";
-        check("J1", self.j1, positive, POS)?;
-        check("J2", self.j2, positive, POS)?;
-        check("J3", self.j3, positive, POS)?;
-        check("c12", self.c12, positive, POS)?;
-        check("c13", self.c13, positive, POS)?;
-        check("b12", self.b12, non_negative, NONNEG)?;
-        check("b13", self.b13, non_negative, NONNEG)?;
-        check("motor.a", self.motor_a, any, "")?;
-        check("motor.b", self.motor_b, non_negative, NONNEG)?;
-        check("r2", self.r2, positive, POS)?;
-        check("r3", self.r3, positive, POS)?;
-        check("k", self.k, non_negative, NONNEG)?;
-        check(
-            "fk_ratio",
-            self.fk_ratio,
-            unit_interval,
-            "must lie in (0, 1]",
-        )?;
-        check("m", self.m, positive, POS)?;
+        super::variables::RAILDRIVE.validate_params(self)?;
+        // Set after mechanism_code, mechanism may contradict it: say so rather than pick one.
+        if self.mechanism_code != 0 && self.mechanism_code != self.mechanism as i32 {
+            return Err(ValueError {
+                name: "mechanism_code".into(),
+                value: f64::from(self.mechanism_code),
+                rule: "contradicts mechanism, set to the other mechanism after it: set one of \
+                       the two (mechanism_code = 0 leaves the choice to mechanism)",
+            });
+        }
         // Each value may be fine and their proportions still leave the stick constraints
         // without an accurate solution (m = 1e308 against J2 = 400, say).
         if !super::dynamics::constraints_solvable(self) {
             return Err(ValueError {
-                name: "m",
+                name: "m".into(),
                 value: self.m,
                 rule: "out of all proportion to J1, J2, J3, r2 and r3: the contact constraints \
                        are numerically singular",

@@ -1,4 +1,8 @@
-//! The real-valued quantities a [`Drive`](super::Drive) reports (MODEL.md §5).
+//! The real-valued quantities a [`Drive`](super::Drive) reports (MODEL.md §5), and the
+//! events it reports as they happen.
+
+use fmu_interface::Num;
+use std::fmt;
 
 /// A real-valued output or inspectable local of the drive, evaluated at the current time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -75,8 +79,18 @@ impl Signal {
 /// Which wheel: 2 (left) or 3 (right), as in the paper's indices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Wheel {
-    Left = 2,
-    Right = 3,
+    Left,
+    Right,
+}
+
+impl Wheel {
+    /// The paper's index: 2 (left) or 3 (right).
+    pub fn number(self) -> u8 {
+        match self {
+            Wheel::Left => 2,
+            Wheel::Right => 3,
+        }
+    }
 }
 
 /// A contact-mode or rolling-direction change, reported as it happens inside an advance
@@ -96,10 +110,58 @@ pub struct ModeEvent {
     pub limit: f64,
 }
 
+impl fmt::Display for ModeEvent {
+    /// `t = 25.31 s: wheel 2 contact stick -> skid (force -103000 N, limit 103000 N)`
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (what, names, unit) = match self.kind {
+            EventKind::Contact => ("contact", ["spin", "stick", "skid"], "N"),
+            EventKind::Rotation => ("rotation", ["backward", "held", "forward"], "N.m"),
+        };
+        let name = |m: i8| {
+            names
+                .get((i32::from(m) + 1) as usize)
+                .copied()
+                .unwrap_or("?")
+        };
+        write!(
+            f,
+            "t = {} s: wheel {} {what} {} -> {} (force {} {unit}, limit {} {unit})",
+            Num(self.time),
+            self.wheel.number(),
+            name(self.old),
+            name(self.new),
+            Num(self.force),
+            Num(self.limit)
+        )
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EventKind {
     /// Wheel-rail contact: stick / skid / spin.
     Contact,
     /// Wheel rotation against rolling resistance: turning forward, backward, or held.
     Rotation,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn events_name_the_wheel_modes_force_and_limit() {
+        let e = ModeEvent {
+            time: 25.3,
+            kind: EventKind::Contact,
+            wheel: Wheel::Left,
+            old: 0,
+            new: 1,
+            force: -103000.0,
+            limit: 103000.0,
+        };
+        assert_eq!(
+            e.to_string(),
+            "t = 25.3 s: wheel 2 contact stick -> skid (force -103000 N, limit 103000 N)"
+        );
+    }
 }

@@ -4,10 +4,11 @@
 //! phases FMI 2.0 allows them in, and the check of a refused call.
 #![allow(dead_code)] // each test binary uses a different part of this module
 
-use crate::packaged::{self, GUID, vr};
+use crate::packaged::{self, guid, vr};
 use fmi_sys::fmi2 as sys;
 use log::Level;
-use raildrive::variables::{Causality, FmiType, VARIABLES};
+use fmu_interface::{Causality, FmiType};
+use raildrive::model::variables::VARIABLES;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::{Mutex, Once, OnceLock};
@@ -98,7 +99,7 @@ pub struct Fmu {
 
 impl Fmu {
     pub fn new(name: &str, logging_on: bool) -> Fmu {
-        let c = instantiate(name, sys::fmi2Type_fmi2CoSimulation, GUID, logging_on);
+        let c = instantiate(name, sys::fmi2Type_fmi2CoSimulation, guid(), logging_on);
         assert!(!c.is_null(), "instantiate {name}");
         Fmu {
             c,

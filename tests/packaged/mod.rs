@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-pub use raildrive::fmi::GUID;
-use raildrive::variables::by_name;
+pub use raildrive::fmi::guid;
+use raildrive::model::variables::by_name;
 
 /// The packaged FMU: built for the tests, apart from the one `fmu-build` writes by default.
 pub fn fmu() -> &'static Path {

@@ -5,7 +5,8 @@
 
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use raildrive::variables::{Causality, FmiType, VARIABLES, by_name};
+use fmu_interface::{Causality, FmiType};
+use raildrive::model::variables::{VARIABLES, by_name};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
@@ -21,7 +22,7 @@ pub unsafe fn instantiate(
     logging_on: bool,
 ) -> fmi2Component {
     let name = CString::new(name).expect("no NUL in the name");
-    let guid = CString::new(GUID).expect("no NUL in the GUID");
+    let guid = CString::new(guid()).expect("no NUL in the GUID");
     // SAFETY: valid strings; the caller vouches for the callbacks.
     let c = unsafe {
         fmi2Instantiate(

@@ -1,4 +1,5 @@
-//! The 34 functions of the FMI 2.0 co-simulation API.
+//! The 34 functions of the FMI 2.0 co-simulation API, as Rust functions generic over the
+//! model; [`export_fmi2!`](crate::export_fmi2) exports them under their C names for one model.
 //!
 //! Every function that takes an instance goes through [`guarded`]: the instance pointer must
 //! be one this binary handed out and has not freed; the instance's phase must be one the
@@ -22,7 +23,8 @@ use super::phase::{
 };
 use super::registry::{INSTANCES, STATES};
 use super::types::*;
-use super::{Error, GUID, Instance, Outcome, Result, snapshot};
+use super::{Error, Instance, Outcome, Result, guid, snapshot};
+use crate::boundary::Model;
 use std::any::Any;
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -38,11 +40,11 @@ fn panic_message(payload: &(dyn Any + Send)) -> &str {
 }
 
 /// Runs `body` on the instance `c` if `c` is a live instance in one of the `allowed` phases.
-fn guarded(
+fn guarded<M: Model>(
     c: fmi2Component,
     function: &str,
     allowed: &[Phase],
-    body: impl FnOnce(&mut Instance) -> Result<Outcome>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Outcome>,
 ) -> fmi2Status {
     if !INSTANCES.contains(c) {
         // Not an instance of this binary (null, freed or foreign): there is no logger to use.
@@ -51,7 +53,7 @@ fn guarded(
     // SAFETY: registered pointers come from `Box::into_raw` in fmi2Instantiate and are removed
     // before the box is freed; FMI 2.0 lets an importer call one instance from one thread at
     // a time, so this is the only reference.
-    let instance = unsafe { &mut *c.cast::<Instance>() };
+    let instance = unsafe { &mut *c.cast::<Instance<M>>() };
     let phase = instance.state.phase;
     if !allowed.contains(&phase) {
         let message = format!(
@@ -157,7 +159,7 @@ unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
 ///
 /// # Safety
 /// None beyond the registry: the pointer is dereferenced only if it is registered.
-unsafe fn fmu_state<'a>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState> {
+unsafe fn fmu_state<'a, M: Model>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState<M>> {
     if p.is_null() {
         return Err(Error(format!("{what} is a null pointer")));
     }
@@ -168,7 +170,7 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState>
     }
     // SAFETY: registered pointers come from `Box::into_raw` of an FmuState and are removed
     // before the box is freed.
-    Ok(unsafe { &mut *p.cast::<FmuState>() })
+    Ok(unsafe { &mut *p.cast::<FmuState<M>>() })
 }
 
 /// Stores `state` in `*slot`: in place if `*slot` is an FMU state already (as FMI 2.0 says for
@@ -176,7 +178,7 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState>
 ///
 /// # Safety
 /// `slot` as for [`out`].
-unsafe fn store_state(slot: *mut fmi2FMUstate, state: FmuState) -> Result<()> {
+unsafe fn store_state<M: Model>(slot: *mut fmi2FMUstate, state: FmuState<M>) -> Result<()> {
     // SAFETY: forwarded.
     let slot = unsafe { out(slot, "FMUstate") }?;
     if slot.is_null() {
@@ -185,7 +187,7 @@ unsafe fn store_state(slot: *mut fmi2FMUstate, state: FmuState) -> Result<()> {
         *slot = p;
     } else {
         // SAFETY: only a registered pointer is dereferenced.
-        *unsafe { fmu_state(*slot, "*FMUstate (pass NULL for a new state)") }? = state;
+        *unsafe { fmu_state::<M>(*slot, "*FMUstate (pass NULL for a new state)") }? = state;
     }
     Ok(())
 }
@@ -213,20 +215,17 @@ fn status_unavailable(s: fmi2StatusKind) -> Result<Outcome> {
     )))
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
 /// # Safety
 /// The arguments as FMI 2.0 defines them; `functions` is only read during the call.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -247,6 +246,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             &callbacks,
             name.unwrap_or_default().to_owned(),
             boolean(loggingOn),
+            M::interface().log_categories,
         );
         let refuse = |why: String| {
             logger.log(Category::StatusError, &format!("fmi2Instantiate: {why}"));
@@ -257,22 +257,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         if fmuType != fmi2CoSimulation {
             return refuse(format!(
-                "fmuType = {fmuType} is not supported: RailDrive is a co-simulation FMU \
-                 (fmuType {fmi2CoSimulation})"
+                "fmuType = {fmuType} is not supported: {} is a co-simulation FMU \
+                 (fmuType {fmi2CoSimulation})",
+                M::interface().name
             ));
         }
         // SAFETY: a non-null fmuGUID is a NUL-terminated string.
         match unsafe { string(fmuGUID, "fmuGUID") } {
             Err(Error(why)) => return refuse(why),
-            Ok(guid) if guid != GUID => {
+            Ok(given) if given != guid::<M>() => {
                 return refuse(format!(
-                    "fmuGUID {guid} does not match the GUID {GUID} of this binary's model \
-                     description: modelDescription.xml and binary come from different builds"
+                    "fmuGUID {given} does not match the GUID {} of this binary's model \
+                     description: modelDescription.xml and binary come from different builds",
+                    guid::<M>()
                 ));
             }
             Ok(_) => {}
         }
-        let instance = Box::new(Instance {
+        let instance = Box::new(Instance::<M> {
             logger,
             state: FmuState::default(),
         });
@@ -288,18 +290,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// # Safety
 /// `c` as FMI 2.0 defines it; a pointer that is not a live instance is ignored.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     if INSTANCES.remove(c) {
-        // SAFETY: it was registered, so it is a live Box<Instance>, and it no longer is.
-        let instance = unsafe { Box::from_raw(c.cast::<Instance>()) };
+        // SAFETY: it was registered, so it is a live Box<Instance<M>>, and it no longer is.
+        let instance = unsafe { Box::from_raw(c.cast::<Instance<M>>()) };
         // Dropping plain data cannot panic in practice; if it did, it must not unwind into C.
         let _ = catch_unwind(AssertUnwindSafe(|| drop(instance)));
     }
 }
 
-/// Declares exported functions that take an instance: the function's phases, then its body,
-/// which runs inside [`guarded`] with `c` resolved to the instance.
+/// Declares the functions that take an instance: the function's phases, then its body, which
+/// runs inside [`guarded`] with `c` resolved to the instance.
 macro_rules! with_instance {
     ($(
         $(#[doc = $doc:literal])*
@@ -309,9 +310,8 @@ macro_rules! with_instance {
         ///
         /// # Safety
         /// The arguments as FMI 2.0 defines them; null pointers are checked.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
-            guarded(c, stringify!($name), $allowed, |$inst: &mut Instance| $body)
+        pub unsafe fn $name<M: Model>(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
+            guarded::<M>(c, stringify!($name), $allowed, |$inst: &mut Instance<M>| $body)
         }
     )*};
 }
@@ -401,7 +401,7 @@ with_instance! {
     fn fmi2GetString(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) in READABLE => |_inst| {
         // SAFETY: FMI 2.0 arguments.
         let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
-        FmuState::check_strings(vr)?;
+        FmuState::<M>::check_strings(vr)?;
         Ok(Outcome::Ok)
     }
 
@@ -431,7 +431,7 @@ with_instance! {
     fn fmi2SetString(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) in SETTABLE => |_inst| {
         // SAFETY: FMI 2.0 arguments.
         let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
-        FmuState::check_strings(vr)?;
+        FmuState::<M>::check_strings(vr)?;
         Ok(Outcome::Ok)
     }
 
@@ -444,7 +444,7 @@ with_instance! {
 
     fn fmi2SetFMUstate(FMUstate: fmi2FMUstate) in ANY => |inst| {
         // SAFETY: checked against the registry.
-        inst.state = unsafe { fmu_state(FMUstate, "FMUstate") }?.clone();
+        inst.state = unsafe { fmu_state::<M>(FMUstate, "FMUstate") }?.clone();
         Ok(Outcome::Ok)
     }
 
@@ -454,10 +454,10 @@ with_instance! {
         let state = *slot;
         if !state.is_null() {
             // SAFETY: checked against the registry, then unregistered before it is freed.
-            unsafe { fmu_state(state, "*FMUstate") }?;
+            unsafe { fmu_state::<M>(state, "*FMUstate") }?;
             STATES.remove(state);
-            // SAFETY: it was registered, so it is a live Box<FmuState>.
-            drop(unsafe { Box::from_raw(state.cast::<FmuState>()) });
+            // SAFETY: it was registered, so it is a live Box<FmuState<M>>.
+            drop(unsafe { Box::from_raw(state.cast::<FmuState<M>>()) });
             *slot = ptr::null_mut();
         }
         Ok(Outcome::Ok)
@@ -465,14 +465,14 @@ with_instance! {
 
     fn fmi2SerializedFMUstateSize(FMUstate: fmi2FMUstate, size: *mut usize) in ANY => |_inst| {
         // SAFETY: FMI 2.0 arguments; the state is checked against the registry.
-        let (state, size) = unsafe { (fmu_state(FMUstate, "FMUstate")?, out(size, "size")?) };
+        let (state, size) = unsafe { (fmu_state::<M>(FMUstate, "FMUstate")?, out(size, "size")?) };
         *size = snapshot::encoded_len(state)?;
         Ok(Outcome::Ok)
     }
 
     fn fmi2SerializeFMUstate(FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) in ANY => |_inst| {
         // SAFETY: FMI 2.0 arguments; the state is checked against the registry.
-        let state = unsafe { fmu_state(FMUstate, "FMUstate") }?;
+        let state = unsafe { fmu_state::<M>(FMUstate, "FMUstate") }?;
         let blob = snapshot::encode(state)?;
         if size != blob.len() {
             return Err(Error(format!(
@@ -490,7 +490,7 @@ with_instance! {
     fn fmi2DeSerializeFMUstate(serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) in ANY => |_inst| {
         // SAFETY: FMI 2.0 arguments.
         let blob = unsafe { array(serializedState.cast::<u8>(), size, "serializedState[]") }?;
-        let state = snapshot::decode(blob)?;
+        let state = snapshot::decode::<M>(blob)?;
         // SAFETY: FMI 2.0 argument.
         unsafe { store_state(FMUstate, state) }?;
         Ok(Outcome::Ok)
@@ -586,14 +586,114 @@ with_instance! {
     }
 }
 
+/// Exports the FMI 2.0 co-simulation functions for the model `$model` under their C names
+/// (one model per binary), with `guid()`: the GUID its model description has. Each exported
+/// function forwards to the generic one of [`crate::glue::exports`]; `tests/abi_types.rs`
+/// checks every signature against the standard's headers.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        use $crate::glue::types::*;
+
+        /// The GUID of the exported model's description.
+        pub fn guid() -> &'static str {
+            $crate::glue::guid::<$model>()
+        }
+
+        #[unsafe(no_mangle)]
+        pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
+            $crate::glue::exports::fmi2GetTypesPlatform()
+        }
+
+        #[unsafe(no_mangle)]
+        pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
+            $crate::glue::exports::fmi2GetVersion()
+        }
+
+        $crate::export_fmi2!(@forward $model;
+            fmi2Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String,
+                fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component;
+            fmi2FreeInstance(c: fmi2Component) -> ();
+            fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
+                categories: *const fmi2String) -> fmi2Status;
+            fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean,
+                tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean,
+                stopTime: fmi2Real) -> fmi2Status;
+            fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status;
+            fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status;
+            fmi2Terminate(c: fmi2Component) -> fmi2Status;
+            fmi2Reset(c: fmi2Component) -> fmi2Status;
+            fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *mut fmi2Real) -> fmi2Status;
+            fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *mut fmi2Integer) -> fmi2Status;
+            fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *mut fmi2Boolean) -> fmi2Status;
+            fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *mut fmi2String) -> fmi2Status;
+            fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *const fmi2Real) -> fmi2Status;
+            fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *const fmi2Integer) -> fmi2Status;
+            fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *const fmi2Boolean) -> fmi2Status;
+            fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                value: *const fmi2String) -> fmi2Status;
+            fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status;
+            fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize)
+                -> fmi2Status;
+            fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate,
+                serializedState: *mut fmi2Byte, size: usize) -> fmi2Status;
+            fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte,
+                size: usize, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2GetDirectionalDerivative(c: fmi2Component, vUnknown: *const fmi2ValueReference,
+                nUnknown: usize, vKnown: *const fmi2ValueReference, nKnown: usize,
+                dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real) -> fmi2Status;
+            fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference,
+                nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status;
+            fmi2GetRealOutputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference,
+                nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status;
+            fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real,
+                communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean)
+                -> fmi2Status;
+            fmi2CancelStep(c: fmi2Component) -> fmi2Status;
+            fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status)
+                -> fmi2Status;
+            fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real)
+                -> fmi2Status;
+            fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer)
+                -> fmi2Status;
+            fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean)
+                -> fmi2Status;
+            fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String)
+                -> fmi2Status;
+        );
+    };
+    (@forward $model:ty; $($name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty;)*) => {$(
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them; the function checks what it can.
+        #[unsafe(no_mangle)]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+            // SAFETY: forwarded unchanged.
+            unsafe { $crate::glue::exports::$name::<$model>($($arg),*) }
+        }
+    )*};
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    type Drive = crate::model::Drive;
+
     /// A registered instance, as fmi2Instantiate makes one (without a logger).
     fn instance() -> fmi2Component {
-        let c = Box::into_raw(Box::new(Instance {
-            logger: crate::fmi::logger::without_callback(c"panic", true),
+        let c = Box::into_raw(Box::new(Instance::<Drive> {
+            logger: crate::glue::logger::without_callback(c"panic", true),
             state: FmuState::default(),
         }))
         .cast();
@@ -603,32 +703,32 @@ mod tests {
 
     fn phase(c: fmi2Component) -> Phase {
         // SAFETY: a live instance of this test.
-        unsafe { &*c.cast::<Instance>() }.state.phase
+        unsafe { &*c.cast::<Instance<Drive>>() }.state.phase
     }
 
     #[test]
     fn a_panic_is_caught_and_puts_the_instance_in_the_error_phase() {
         let c = instance();
-        let status = guarded(c, "fmi2Test", ANY, |_| panic!("a bug"));
+        let status = guarded::<Drive>(c, "fmi2Test", ANY, |_| panic!("a bug"));
         assert_eq!(status, fmi2Error);
         assert_eq!(phase(c), Phase::Error);
         // SAFETY: a live instance; the calls under test.
         unsafe {
             assert_eq!(
-                fmi2EnterInitializationMode(c),
+                fmi2EnterInitializationMode::<Drive>(c),
                 fmi2Error,
                 "only recovery is allowed"
             );
             let mut state: fmi2FMUstate = ptr::null_mut();
             assert_eq!(
-                fmi2GetFMUstate(c, &mut state),
+                fmi2GetFMUstate::<Drive>(c, &mut state),
                 fmi2Error,
                 "no state of a broken instance"
             );
-            assert_eq!(fmi2Reset(c), fmi2OK);
+            assert_eq!(fmi2Reset::<Drive>(c), fmi2OK);
             assert_eq!(phase(c), Phase::Instantiated);
-            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-            fmi2FreeInstance(c);
+            assert_eq!(fmi2EnterInitializationMode::<Drive>(c), fmi2OK);
+            fmi2FreeInstance::<Drive>(c);
         }
         assert!(!INSTANCES.contains(c));
     }

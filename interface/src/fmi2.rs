@@ -1,28 +1,36 @@
-//! Generates the FMI 2.0 `modelDescription.xml`, its GUID and the README's variable table from
-//! [`crate::variables`], so that none of them is ever edited by hand against the code.
+//! The FMI 2.0 `modelDescription.xml` of a model's interface, and its GUID.
 //!
 //! The GUID is the 128-bit FNV-1a hash of the description rendered with an empty GUID: any
-//! change to the interface changes it, and `fmi2Instantiate` refuses a description that does not
-//! belong to the binary. Std-only: `build.rs` and `fmu-build` include this file with `#[path]`.
+//! change to the interface changes it, and `fmi2Instantiate` refuses a description that does
+//! not belong to the binary.
 
 use crate::fnv::fnv1a_128;
-use crate::variables::{
-    Causality, DEFAULT_EXPERIMENT, FmiType, LOG_CATEGORIES, MECHANISM_ITEMS, MECHANISM_TYPE,
-    MODEL_DESCRIPTION, MODEL_NAME, UNITS, VARIABLES, Variable, by_name,
-};
+use crate::interface::ModelInterface;
+use crate::variable::{Causality, FmiType, Quantities, Variable};
 use std::fmt::Write;
 
-/// The generated model description.
+/// The co-simulation capabilities the FMI 2.0 glue implements (the `CoSimulation` element).
+pub struct CoSimulation {
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// A generated model description.
 pub struct Generated {
     pub xml: String,
     /// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`
     pub guid: String,
 }
 
-pub fn generate() -> Generated {
-    let guid = format_guid(fnv1a_128(render("").as_bytes()));
+/// The model description of `m` with the capabilities `cs`.
+pub fn model_description<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation) -> Generated {
+    let guid = format_guid(fnv1a_128(render(m, cs, "").as_bytes()));
     Generated {
-        xml: render(&guid),
+        xml: render(m, cs, &guid),
         guid,
     }
 }
@@ -40,7 +48,7 @@ fn format_guid(h: u128) -> String {
 }
 
 /// XML attribute-value escaping.
-fn esc(s: &str) -> String {
+pub fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
@@ -54,28 +62,9 @@ fn esc(s: &str) -> String {
     out
 }
 
-pub fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-/// Parameters are fixed; inputs and real outputs continuous; integer and boolean outputs
-/// change only at events.
-pub fn variability_name(v: &Variable) -> &'static str {
-    match (v.causality(), v.fmi_type()) {
-        (Causality::Parameter, _) => "fixed",
-        (_, FmiType::Real) => "continuous",
-        _ => "discrete",
-    }
-}
-
 /// `initial` as FMI 2.0 requires it: parameters `exact`, computed variables `calculated`,
 /// inputs none.
-fn initial_name(v: &Variable) -> Option<&'static str> {
+fn initial_name<Q: Quantities>(v: &Variable<Q>) -> Option<&'static str> {
     match v.causality() {
         Causality::Parameter => Some("exact"),
         Causality::Input => None,
@@ -83,30 +72,25 @@ fn initial_name(v: &Variable) -> Option<&'static str> {
     }
 }
 
-pub fn type_name(t: FmiType) -> &'static str {
-    match t {
-        FmiType::Real => "Real",
-        FmiType::Integer => "Integer",
-        FmiType::Boolean => "Boolean",
-        FmiType::Enumeration => "Enumeration",
-    }
-}
-
 /// A start value as the model description writes it (integers without a fraction).
-pub fn format_start(v: &Variable) -> Option<String> {
-    v.start.map(|s| match v.fmi_type() {
+pub fn format_start<Q: Quantities>(
+    v: &Variable<Q>,
+    params: &Q::Params,
+    inputs: &Q::Inputs,
+) -> Option<String> {
+    v.start(params, inputs).map(|s| match v.fmi_type() {
         FmiType::Real => format!("{s}"),
         _ => format!("{}", s as i64),
     })
 }
 
 /// 1-based `ModelVariables` indices of the named variables, space separated. Panics on an
-/// unknown name: a typo in the table fails the build.
-fn indices(names: &[&str]) -> String {
+/// unknown name: a typo in a dependency list fails every test that generates the description.
+fn indices<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> String {
     let mut ix: Vec<u32> = names
         .iter()
         .map(|n| {
-            by_name(n)
+            m.by_name(n)
                 .unwrap_or_else(|| panic!("unknown variable {n:?} in a dependency list"))
                 .0
                 + 1
@@ -116,34 +100,44 @@ fn indices(names: &[&str]) -> String {
     ix.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
 }
 
-fn render(guid: &str) -> String {
+fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -> String {
+    let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
     let mut x = String::new();
     let w = &mut x;
     w.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     // (An XML comment cannot hold a double hyphen, hence no command line.)
     w.push_str(
-        "<!-- Generated from src/variables.rs; do not edit. Regenerate it with fmu-build\n     \
-         and its option write-model-description (see README.md). -->\n",
+        "<!-- Generated from the model's variable declarations; do not edit. Regenerate it\n     \
+         with fmu-build and its option write-model-description (see README.md). -->\n",
     );
+    let name = m.name;
     let _ = writeln!(
         w,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{MODEL_NAME}\"\n  guid=\"{guid}\"\n  \
-         description=\"{}\"\n  generationTool=\"RailDrive (src/description.rs)\"\n  \
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{name}\"\n  guid=\"{guid}\"\n  \
+         description=\"{}\"\n  version=\"{}\"\n  generationTool=\"RailDrive (fmu-interface)\"\n  \
          variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
-        esc(MODEL_DESCRIPTION)
+        esc(m.description),
+        esc(m.version),
     );
+    let b = |x: bool| if x { "true" } else { "false" };
     let _ = writeln!(
         w,
-        "  <CoSimulation\n    modelIdentifier=\"{MODEL_NAME}\"\n    needsExecutionTool=\"false\"\n    \
-         canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"true\"\n    \
-         maxOutputDerivativeOrder=\"1\"\n    canRunAsynchronuously=\"false\"\n    \
+        "  <CoSimulation\n    modelIdentifier=\"{name}\"\n    needsExecutionTool=\"false\"\n    \
+         canHandleVariableCommunicationStepSize=\"{}\"\n    canInterpolateInputs=\"{}\"\n    \
+         maxOutputDerivativeOrder=\"{}\"\n    canRunAsynchronuously=\"false\"\n    \
          canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
-         canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    \
-         canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
+         canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"{}\"\n    \
+         canSerializeFMUstate=\"{}\"\n    providesDirectionalDerivative=\"{}\"/>",
+        b(cs.can_handle_variable_communication_step_size),
+        b(cs.can_interpolate_inputs),
+        cs.max_output_derivative_order,
+        b(cs.can_get_and_set_fmu_state),
+        b(cs.can_serialize_fmu_state),
+        b(cs.provides_directional_derivative),
     );
 
     w.push_str("  <UnitDefinitions>\n");
-    for u in UNITS {
+    for u in m.units {
         let _ = writeln!(w, "    <Unit name=\"{}\">", esc(u.name));
         let base: String = u
             .base
@@ -162,30 +156,36 @@ fn render(guid: &str) -> String {
     }
     w.push_str("  </UnitDefinitions>\n");
 
-    let _ = writeln!(
-        w,
-        "  <TypeDefinitions>\n    <SimpleType name=\"{MECHANISM_TYPE}\">\n      <Enumeration>"
-    );
-    for (name, value, description) in MECHANISM_ITEMS {
+    w.push_str("  <TypeDefinitions>\n");
+    for t in m.enumerations {
         let _ = writeln!(
             w,
-            "        <Item name=\"{name}\" value=\"{value}\" description=\"{}\"/>",
-            esc(description)
+            "    <SimpleType name=\"{}\">\n      <Enumeration>",
+            esc(t.name)
         );
+        for (name, value, description) in t.items {
+            let _ = writeln!(
+                w,
+                "        <Item name=\"{name}\" value=\"{value}\" description=\"{}\"/>",
+                esc(description)
+            );
+        }
+        w.push_str("      </Enumeration>\n    </SimpleType>\n");
     }
-    w.push_str("      </Enumeration>\n    </SimpleType>\n  </TypeDefinitions>\n");
+    w.push_str("  </TypeDefinitions>\n");
 
     w.push_str("  <LogCategories>\n");
-    for (name, description) in LOG_CATEGORIES {
+    for c in m.log_categories {
         let _ = writeln!(
             w,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            esc(description)
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            c.name,
+            esc(c.description)
         );
     }
     w.push_str("  </LogCategories>\n");
 
-    let e = &DEFAULT_EXPERIMENT;
+    let e = &m.experiment;
     let _ = writeln!(
         w,
         "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
@@ -193,7 +193,7 @@ fn render(guid: &str) -> String {
     );
 
     w.push_str("  <ModelVariables>\n");
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for (vr, v) in m.variables.iter().enumerate() {
         let _ = writeln!(w, "    <!-- index {} -->", vr + 1);
         let _ = write!(
             w,
@@ -201,16 +201,22 @@ fn render(guid: &str) -> String {
              causality=\"{}\" variability=\"{}\"",
             esc(v.name),
             esc(v.description),
-            causality_name(v.causality()),
-            variability_name(v),
+            v.causality().name(),
+            v.variability().name(),
         );
         if let Some(initial) = initial_name(v) {
             let _ = write!(w, " initial=\"{initial}\"");
         }
         w.push_str(">\n      <");
-        w.push_str(type_name(v.fmi_type()));
-        if v.fmi_type() == FmiType::Enumeration {
-            let _ = write!(w, " declaredType=\"{MECHANISM_TYPE}\"");
+        w.push_str(v.fmi_type().name());
+        match &v.access {
+            crate::Access::EnumParameter { ty, .. } => {
+                let _ = write!(w, " declaredType=\"{}\"", esc(ty.name));
+            }
+            crate::Access::IntegerParameter { min, max, .. } => {
+                let _ = write!(w, " min=\"{min}\" max=\"{max}\"");
+            }
+            _ => {}
         }
         if let Some(unit) = v.unit {
             let _ = write!(w, " unit=\"{}\"", esc(unit));
@@ -218,25 +224,21 @@ fn render(guid: &str) -> String {
         if let Some(display) = v.display_unit {
             let _ = write!(w, " displayUnit=\"{}\"", esc(display));
         }
-        if let Some(start) = format_start(v) {
+        if let Some(start) = format_start(v, &params, &inputs) {
             let _ = write!(w, " start=\"{start}\"");
         }
         w.push_str("/>\n    </ScalarVariable>\n");
     }
     w.push_str("  </ModelVariables>\n");
 
-    let outputs: Vec<(usize, &Variable)> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality() == Causality::Output)
-        .collect();
+    let outputs: Vec<(u32, &Variable<Q>)> = m.of(Causality::Output).collect();
     w.push_str("  <ModelStructure>\n    <Outputs>\n");
     for (i, v) in &outputs {
         let _ = writeln!(
             w,
             "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
             i + 1,
-            indices(v.depends_on)
+            indices(m, v.depends_on)
         );
     }
     // Outputs are the only initial unknowns: a co-simulation FMU without exposed states or
@@ -247,35 +249,9 @@ fn render(guid: &str) -> String {
             w,
             "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
             i + 1,
-            indices(v.initially_depends_on)
+            indices(m, v.initially_depends_on)
         );
     }
     w.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     x
-}
-
-/// The variable table as Markdown, as README.md shows it between the markers
-/// `<!-- variables:begin (generated from src/variables.rs) -->` and `<!-- variables:end -->`
-/// (`fmu-build --write-model-description` writes it there).
-pub fn markdown_table() -> String {
-    let mut t = String::from(
-        "| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n",
-    );
-    for v in VARIABLES {
-        let ty = match v.fmi_type() {
-            FmiType::Enumeration => MECHANISM_TYPE,
-            other => type_name(other),
-        };
-        let _ = writeln!(
-            t,
-            "| `{}` | {} | {} | {} | {} | {} |",
-            v.name,
-            causality_name(v.causality()),
-            ty,
-            v.unit.unwrap_or("-"),
-            format_start(v).unwrap_or_default(),
-            v.description
-        );
-    }
-    t
 }

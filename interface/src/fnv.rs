@@ -1,6 +1,5 @@
 //! The 128-bit FNV-1a hash: the model description's GUID and the checksum of a serialized FMU
 //! state. Not cryptographic; it detects changes and corruption, which is all either needs.
-//! Std-only: `build.rs` and `fmu-build` include this file with `#[path]`.
 
 const OFFSET_BASIS: u128 = 0x6c62272e07bb014262b821756295c58d;
 const PRIME: u128 = 0x0000000001000000000000000000013b;

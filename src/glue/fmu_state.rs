@@ -3,10 +3,9 @@
 //! initialization, steps, termination) as safe Rust.
 
 use super::phase::Phase;
-use super::values::non_finite_output;
 use super::{Error, Outcome, Result};
-use crate::model::{AdvanceError, Drive, InputRamp, Inputs, ModeEvent, Num, Params, Settings};
-use crate::variables::DEFAULT_EXPERIMENT;
+use crate::boundary::{AdvanceError, InputRamp, Model, Settings};
+use fmu_interface::{Access, Num};
 use serde::{Deserialize, Serialize};
 
 /// Two times closer than this, relative to max(1, |t|), are the same communication point.
@@ -39,39 +38,60 @@ pub struct Failure {
     pub terminal: bool,
 }
 
-/// The state of one simulation: FMI phase, experiment, parameters, inputs, drive.
+/// The state of one simulation: FMI phase, experiment, parameters, inputs, model.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct FmuState {
+#[serde(bound = "")]
+pub struct FmuState<M: Model> {
     pub phase: Phase,
     pub experiment: Experiment,
-    /// Set before initialization; after it, equal to the drive's.
-    pub params: Params,
+    /// Set before initialization; after it, equal to the model's.
+    pub params: M::Params,
     /// The inputs at the current time and their first derivatives: the ramp every step uses.
-    pub ramp: InputRamp,
-    /// The simulated drive, from `fmi2ExitInitializationMode` on.
-    pub drive: Option<Drive>,
+    pub ramp: InputRamp<M::Inputs>,
+    /// The simulated model, from `fmi2ExitInitializationMode` on.
+    pub model: Option<M>,
     pub failure: Option<Failure>,
 }
 
-impl Default for FmuState {
-    /// The state after `fmi2Instantiate` or `fmi2Reset`: the paper case, not yet initialized.
+impl<M: Model> Default for FmuState<M> {
+    /// The state after `fmi2Instantiate` or `fmi2Reset`: the start values, not yet initialized.
     fn default() -> Self {
+        let m = M::interface();
         FmuState {
             phase: Phase::Instantiated,
             experiment: Experiment {
-                tolerance: DEFAULT_EXPERIMENT.tolerance,
-                start_time: DEFAULT_EXPERIMENT.start_time,
+                tolerance: m.experiment.tolerance,
+                start_time: m.experiment.start_time,
                 stop_time: None,
             },
-            params: Params::default(),
-            ramp: InputRamp::constant(Inputs::default()),
-            drive: None,
+            params: (m.default_params)(),
+            ramp: InputRamp {
+                value: (m.default_inputs)(),
+                slope: M::ZERO_SLOPE,
+            },
+            model: None,
             failure: None,
         }
     }
 }
 
-impl FmuState {
+/// The first output or local of `model` whose value is not finite, with the value. All real
+/// signals are computed in one pass; the table is searched only for a name.
+pub fn non_finite_output<M: Model>(model: &M) -> Option<(&'static str, f64)> {
+    let reals = model.reals();
+    let (signal, x) = reals
+        .as_ref()
+        .iter()
+        .enumerate()
+        .find(|(_, x)| !x.is_finite())?;
+    let name = M::interface().variables.iter().find_map(|v| match v.access {
+        Access::Output(s) | Access::Local(s) if s == signal => Some(v.name),
+        _ => None,
+    });
+    Some((name.unwrap_or("(an internal signal)"), *x))
+}
+
+impl<M: Model> FmuState<M> {
     /// The solver settings of this experiment.
     pub fn settings(&self) -> Settings {
         Settings {
@@ -82,9 +102,9 @@ impl FmuState {
 
     /// The current simulation time.
     pub fn time(&self) -> f64 {
-        self.drive
+        self.model
             .as_ref()
-            .map_or(self.experiment.start_time, Drive::time)
+            .map_or(self.experiment.start_time, M::time)
     }
 
     pub fn setup_experiment(
@@ -108,7 +128,7 @@ impl FmuState {
                 Num(start_time)
             )));
         }
-        let tolerance = tolerance.unwrap_or(DEFAULT_EXPERIMENT.tolerance);
+        let tolerance = tolerance.unwrap_or(M::interface().experiment.tolerance);
         let settings = Settings {
             rel_tol: tolerance,
             ..self.settings()
@@ -126,13 +146,11 @@ impl FmuState {
         self.phase = Phase::InitializationMode;
     }
 
-    /// A drive at the start of the experiment with the parameters and inputs set so far.
-    pub fn initial_drive(&self) -> Result<Drive> {
-        self.params
-            .validate()
-            .map_err(|e| Error(format!("parameter {e}")))?;
+    /// A model at the start of the experiment with the parameters and inputs set so far.
+    pub fn initial_model(&self) -> Result<M> {
+        M::validate_params(&self.params).map_err(|e| Error(format!("parameter {e}")))?;
         let e = &self.experiment;
-        Drive::new(
+        M::new(
             self.params.clone(),
             self.ramp.value,
             self.settings(),
@@ -142,13 +160,13 @@ impl FmuState {
         .map_err(|e| Error(format!("{e}")))
     }
 
-    /// Validates the parameters and starts the drive; on an error the instance stays in
+    /// Validates the parameters and starts the model; on an error the instance stays in
     /// initialization mode, so the importer can correct the values.
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        let drive = self
-            .initial_drive()
+        let model = self
+            .initial_model()
             .map_err(|Error(e)| Error(format!("{e}; the instance stays in initialization mode")))?;
-        self.drive = Some(drive);
+        self.model = Some(model);
         self.phase = Phase::StepComplete;
         Ok(())
     }
@@ -163,14 +181,14 @@ impl FmuState {
         &mut self,
         t: f64,
         h: f64,
-        on_event: &mut dyn FnMut(&ModeEvent),
+        on_event: &mut dyn FnMut(&M::Event),
     ) -> Result<Outcome> {
-        let Some(drive) = self.drive.as_mut() else {
+        let Some(model) = self.model.as_mut() else {
             return Err(Error(
-                "the instance has no drive; initialize it first".into(),
+                "the instance has no model; initialize it first".into(),
             ));
         };
-        let now = drive.time();
+        let now = model.time();
         if !(h > 0.0 && h.is_finite()) {
             return Err(Error(format!(
                 "communicationStepSize = {h} must be a finite number > 0",
@@ -212,20 +230,16 @@ impl FmuState {
                 now = Num(now)
             )));
         }
-        let result = drive.advance_to(target, &self.ramp, on_event);
-        // Wherever the drive stopped, the ramp's value is now the input there.
-        self.ramp.value = drive.inputs();
+        let result = model.advance_to(target, &self.ramp, on_event);
+        // Wherever the model stopped, the ramp's value is now the input there.
+        self.ramp.value = model.inputs();
         // A finite state can still give outputs that overflow (E_kinetic = J w^2 / 2, dense
         // output between step ends): they would be garbage, so the step cannot go on either.
         let (why, terminal) = match result {
-            Ok(()) if drive.outputs_finite() => return Ok(Outcome::Ok),
-            Ok(()) => {
-                let (name, x) = non_finite_output(drive).expect("an output is not finite");
-                (
-                    format!("output {name} = {x} is not finite (overflow)"),
-                    true,
-                )
-            }
+            Ok(()) => match non_finite_output(model) {
+                None => return Ok(Outcome::Ok),
+                Some((name, x)) => (format!("output {name} = {x} is not finite (overflow)"), true),
+            },
             Err(e @ (AdvanceError::BadTarget { .. } | AdvanceError::BadInput(_))) => {
                 return Err(Error(format!("{e}")));
             }
@@ -241,7 +255,7 @@ impl FmuState {
         Ok(Outcome::Discard(format!(
             "the step to {} stopped at t = {}: {why}; {next}",
             Num(target),
-            Num(drive.time())
+            Num(model.time())
         )))
     }
 
@@ -254,6 +268,9 @@ impl FmuState {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::variables::{DEFAULT_EXPERIMENT, RAILDRIVE};
+
+    type FmuState = super::FmuState<crate::model::Drive>;
 
     fn stepping() -> FmuState {
         let mut s = FmuState::default();
@@ -298,7 +315,7 @@ mod tests {
         let Error(e) = s.exit_initialization_mode().unwrap_err();
         assert!(e.contains("fk_ratio = 1.5") && e.contains("(0, 1]"), "{e}");
         assert_eq!(s.phase, Phase::InitializationMode);
-        assert!(s.drive.is_none());
+        assert!(s.model.is_none());
         s.params.fk_ratio = 0.6;
         s.exit_initialization_mode().unwrap();
         assert_eq!(s.phase, Phase::StepComplete);
@@ -352,7 +369,7 @@ mod tests {
         s.ramp.slope.p2 = -1000.0;
         s.exit_initialization_mode().unwrap();
         assert!(matches!(step(&mut s, 0.0, 2.0), Ok(Outcome::Discard(_))));
-        let e_motor = crate::variables::by_name("E_motor").unwrap().0;
+        let e_motor = RAILDRIVE.by_name("E_motor").unwrap().0;
         let Error(e) = s.get_reals(&[e_motor], &mut [0.0]).unwrap_err();
         assert!(
             e.contains("E_motor = -inf at t = ") && e.contains("is not finite"),

@@ -13,9 +13,9 @@ use super::types::{
     fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error,
     fmi2OK, fmi2Status,
 };
-use crate::model::{EventKind, ModeEvent, Num, Wheel};
-use crate::variables::LOG_CATEGORIES;
+use fmu_interface::LogCategory;
 use std::ffi::{CStr, CString};
+use std::fmt::Display;
 
 /// The categories the FMU writes messages under (`logAll` only switches them).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,17 +42,9 @@ impl Category {
         }
     }
 
-    fn index(self) -> usize {
-        let name = self.name().to_str().unwrap_or_default();
-        category_index(name).expect("every Category is one of LOG_CATEGORIES")
-    }
 }
 
 const LOG_ALL: &str = "logAll";
-
-fn category_index(name: &str) -> Option<usize> {
-    LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
-}
 
 /// The importer's logger and what it wants to hear, for one instance.
 pub struct Logger {
@@ -60,7 +52,9 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     /// The instance's own copy: the importer's string need not outlive `fmi2Instantiate`.
     instance_name: CString,
-    /// Parallel to [`LOG_CATEGORIES`].
+    /// The model description's categories.
+    categories: &'static [LogCategory],
+    /// Parallel to `categories`.
     enabled: Vec<bool>,
 }
 
@@ -69,24 +63,30 @@ impl Logger {
         callbacks: &fmi2CallbackFunctions,
         instance_name: CString,
         logging_on: bool,
+        categories: &'static [LogCategory],
     ) -> Logger {
-        let enabled = LOG_CATEGORIES
+        let enabled = categories
             .iter()
-            .map(|(name, _)| logging_on || name.starts_with("logStatus"))
+            .map(|c| logging_on || c.name.starts_with("logStatus"))
             .collect();
         Logger {
             callback: callbacks.logger,
             environment: callbacks.componentEnvironment,
             instance_name,
+            categories,
             enabled,
         }
+    }
+
+    fn index(&self, name: &str) -> Option<usize> {
+        self.categories.iter().position(|c| c.name == name)
     }
 
     /// `fmi2SetDebugLogging`: all categories when `categories` is empty, else the named ones.
     /// An unknown name changes nothing and is an error.
     pub fn set_categories(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
-        if let Some(unknown) = categories.iter().find(|c| category_index(c).is_none()) {
-            let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+        if let Some(unknown) = categories.iter().find(|c| self.index(c).is_none()) {
+            let known: Vec<&str> = self.categories.iter().map(|c| c.name).collect();
             return Err(format!(
                 "unknown log category {unknown:?}; the categories are {}",
                 known.join(", ")
@@ -96,13 +96,16 @@ impl Logger {
             self.enabled.iter_mut().for_each(|e| *e = on);
         }
         for c in categories {
-            self.enabled[category_index(c).expect("checked above")] = on;
+            let i = self.index(c).expect("checked above");
+            self.enabled[i] = on;
         }
         Ok(())
     }
 
     pub fn is_enabled(&self, category: Category) -> bool {
-        self.enabled[category.index()]
+        let name = category.name().to_str().unwrap_or_default();
+        // A model without the category never writes under it.
+        self.index(name).is_some_and(|i| self.enabled[i])
     }
 
     /// Sends `message` to the importer if `category` is on.
@@ -130,38 +133,12 @@ impl Logger {
         }
     }
 
-    /// A contact-mode or rolling-direction change, under `logEvents`.
-    pub fn event(&self, e: &ModeEvent) {
+    /// An event of the model, under `logEvents`.
+    pub fn event(&self, e: &impl Display) {
         if self.is_enabled(Category::Events) {
-            self.log(Category::Events, &describe_event(e));
+            self.log(Category::Events, &e.to_string());
         }
     }
-}
-
-/// `t = 25.31 s: wheel 2 contact stick -> skid (force -103000 N, limit 103000 N)`
-pub fn describe_event(e: &ModeEvent) -> String {
-    let wheel = match e.wheel {
-        Wheel::Left => 2,
-        Wheel::Right => 3,
-    };
-    let (what, names, unit) = match e.kind {
-        EventKind::Contact => ("contact", ["spin", "stick", "skid"], "N"),
-        EventKind::Rotation => ("rotation", ["backward", "held", "forward"], "N.m"),
-    };
-    let name = |m: i8| {
-        names
-            .get((i32::from(m) + 1) as usize)
-            .copied()
-            .unwrap_or("?")
-    };
-    format!(
-        "t = {} s: wheel {wheel} {what} {} -> {} (force {} {unit}, limit {} {unit})",
-        Num(e.time),
-        name(e.old),
-        name(e.new),
-        Num(e.force),
-        Num(e.limit)
-    )
 }
 
 /// For tests: a logger of an importer that gave no logger callback.
@@ -174,7 +151,8 @@ pub fn without_callback(instance_name: &CStr, logging_on: bool) -> Logger {
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut(),
     };
-    Logger::new(&callbacks, instance_name.to_owned(), logging_on)
+    let categories = crate::model::variables::RAILDRIVE.log_categories;
+    Logger::new(&callbacks, instance_name.to_owned(), logging_on, categories)
 }
 
 #[cfg(test)]
@@ -187,17 +165,15 @@ mod tests {
 
     #[test]
     fn categories_are_those_of_the_model_description() {
+        let l = logger(false);
         for c in [
             Category::Events,
             Category::StatusDiscard,
             Category::StatusError,
         ] {
-            assert!(
-                category_index(c.name().to_str().unwrap()).is_some(),
-                "{c:?}"
-            );
+            assert!(l.index(c.name().to_str().unwrap()).is_some(), "{c:?}");
         }
-        assert!(category_index(LOG_ALL).is_some());
+        assert!(l.index(LOG_ALL).is_some());
     }
 
     #[test]
@@ -225,23 +201,6 @@ mod tests {
         assert!(
             l.is_enabled(Category::Events),
             "an invalid call changes nothing"
-        );
-    }
-
-    #[test]
-    fn events_name_the_wheel_modes_force_and_limit() {
-        let e = ModeEvent {
-            time: 25.3,
-            kind: EventKind::Contact,
-            wheel: Wheel::Left,
-            old: 0,
-            new: 1,
-            force: -103000.0,
-            limit: 103000.0,
-        };
-        assert_eq!(
-            describe_event(&e),
-            "t = 25.3 s: wheel 2 contact stick -> skid (force -103000 N, limit 103000 N)"
         );
     }
 }

@@ -13,20 +13,21 @@
 //! A blob that fails any check (or whose decoded state is inconsistent) is refused with a
 //! message; nothing is ever taken from it half-way.
 
-use super::fmu_state::FmuState;
+use super::fmu_state::{FmuState, non_finite_output};
 use super::phase::Phase;
-use super::values::non_finite_output;
-use super::{Error, Result};
-use crate::fnv::fnv1a_128;
+use super::{Error, Result, guid};
+use crate::boundary::Model;
 use bincode::Options;
+use fmu_interface::fnv::fnv1a_128;
 
 const MAGIC: &[u8; 8] = b"RDFMUST\0";
-/// Bump when the layout of [`FmuState`] (or of the model's `Drive`) changes.
-const FORMAT_VERSION: u32 = 1;
+/// Bump when the layout of [`FmuState`] (or of a model's state) changes. (2: the drive's
+/// evaluation no longer keeps the applied forces.)
+const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 52;
 
-fn interface_hash() -> u128 {
-    fnv1a_128(super::GUID.as_bytes())
+fn interface_hash<M: Model>() -> u128 {
+    fnv1a_128(guid::<M>().as_bytes())
 }
 
 fn options() -> impl Options {
@@ -34,21 +35,21 @@ fn options() -> impl Options {
 }
 
 /// The serialized size of `state`.
-pub fn encoded_len(state: &FmuState) -> Result<usize> {
+pub fn encoded_len<M: Model>(state: &FmuState<M>) -> Result<usize> {
     let payload = options()
         .serialized_size(state)
         .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
     Ok(HEADER_LEN + payload as usize)
 }
 
-pub fn encode(state: &FmuState) -> Result<Vec<u8>> {
+pub fn encode<M: Model>(state: &FmuState<M>) -> Result<Vec<u8>> {
     let payload = options()
         .serialize(state)
         .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&interface_hash().to_le_bytes());
+    out.extend_from_slice(&interface_hash::<M>().to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&fnv1a_128(&payload).to_le_bytes());
     out.extend_from_slice(&payload);
@@ -62,7 +63,7 @@ fn field<const N: usize>(blob: &[u8], at: usize) -> [u8; N] {
         .expect("the header is long enough")
 }
 
-pub fn decode(blob: &[u8]) -> Result<FmuState> {
+pub fn decode<M: Model>(blob: &[u8]) -> Result<FmuState<M>> {
     let refuse = |why: String| Err(Error(format!("refused the serialized FMU state: {why}")));
     if blob.len() < HEADER_LEN {
         return refuse(format!(
@@ -71,7 +72,10 @@ pub fn decode(blob: &[u8]) -> Result<FmuState> {
         ));
     }
     if &field::<8>(blob, 0) != MAGIC {
-        return refuse("it is not a RailDrive FMU state (wrong magic bytes)".into());
+        return refuse(format!(
+            "it is not a {} FMU state (wrong magic bytes)",
+            M::interface().name
+        ));
     }
     let version = u32::from_le_bytes(field(blob, 8));
     if version != FORMAT_VERSION {
@@ -79,8 +83,11 @@ pub fn decode(blob: &[u8]) -> Result<FmuState> {
             "format version {version} is not supported (this binary reads version {FORMAT_VERSION})"
         ));
     }
-    if u128::from_le_bytes(field(blob, 12)) != interface_hash() {
-        return refuse("it belongs to another version of the RailDrive interface (GUID)".into());
+    if u128::from_le_bytes(field(blob, 12)) != interface_hash::<M>() {
+        return refuse(format!(
+            "it belongs to another version of the {} interface (GUID)",
+            M::interface().name
+        ));
     }
     let payload = &blob[HEADER_LEN..];
     let declared = u64::from_le_bytes(field(blob, 28));
@@ -93,7 +100,7 @@ pub fn decode(blob: &[u8]) -> Result<FmuState> {
     if u128::from_le_bytes(field(blob, 36)) != fnv1a_128(payload) {
         return refuse("checksum mismatch: the serialized state is corrupt".into());
     }
-    let state: FmuState = match options().with_limit(declared).deserialize(payload) {
+    let state: FmuState<M> = match options().with_limit(declared).deserialize(payload) {
         Ok(state) => state,
         Err(e) => return refuse(format!("the payload does not decode: {e}")),
     };
@@ -104,7 +111,7 @@ pub fn decode(blob: &[u8]) -> Result<FmuState> {
 }
 
 /// The invariants of every state `fmi2GetFMUstate` can produce.
-fn validate(s: &FmuState) -> std::result::Result<(), String> {
+fn validate<M: Model>(s: &FmuState<M>) -> std::result::Result<(), String> {
     let e = &s.experiment;
     let finite = e.tolerance.is_finite()
         && e.start_time.is_finite()
@@ -113,40 +120,40 @@ fn validate(s: &FmuState) -> std::result::Result<(), String> {
     if !finite {
         return Err(format!("experiment {e:?}"));
     }
-    s.ramp.validate().map_err(|e| format!("input {e}"))?;
+    M::validate_ramp(&s.ramp).map_err(|e| format!("input {e}"))?;
     let initialized = matches!(
         s.phase,
         Phase::StepComplete | Phase::StepFailed | Phase::Terminated
     );
-    match &s.drive {
-        Some(drive) if initialized => {
-            s.params.validate().map_err(|e| format!("parameter {e}"))?;
-            drive.validate().map_err(|e| format!("drive: {e}"))?;
-            if drive.params() != &s.params {
-                return Err("the drive's parameters differ from the instance's".into());
+    match &s.model {
+        Some(model) if initialized => {
+            M::validate_params(&s.params).map_err(|e| format!("parameter {e}"))?;
+            model.validate().map_err(|e| format!("model: {e}"))?;
+            if model.params() != &s.params {
+                return Err("the model's parameters differ from the instance's".into());
             }
-            if let Some((name, x)) = non_finite_output(drive) {
+            if let Some((name, x)) = non_finite_output(model) {
                 return Err(format!("output {name} = {x} is not finite"));
             }
             // The step limit bounds the time of every fmi2DoStep: a blob must not raise it.
-            if drive.settings() != &s.settings() {
+            if model.settings() != &s.settings() {
                 return Err(format!(
-                    "the drive's solver settings {:?} are not the experiment's {:?}",
-                    drive.settings(),
+                    "the model's solver settings {:?} are not the experiment's {:?}",
+                    model.settings(),
                     s.settings()
                 ));
             }
         }
         None if matches!(s.phase, Phase::Instantiated | Phase::InitializationMode) => {
-            if let Some(bad) = s.params_not_finite() {
+            if let Some(bad) = M::interface().non_finite_param(&s.params) {
                 return Err(format!("parameter {bad} is not finite"));
             }
         }
         _ => {
             return Err(format!(
-                "phase {:?} with drive {}",
+                "phase {:?} with model {}",
                 s.phase,
-                s.drive.is_some()
+                s.model.is_some()
             ));
         }
     }
@@ -160,6 +167,12 @@ fn validate(s: &FmuState) -> std::result::Result<(), String> {
 mod tests {
     use super::*;
     use crate::model::{Drive, Settings};
+
+    type FmuState = super::FmuState<Drive>;
+
+    fn decode(blob: &[u8]) -> Result<FmuState> {
+        super::decode(blob)
+    }
 
     fn blob() -> Vec<u8> {
         let mut s = FmuState::default();
@@ -220,8 +233,8 @@ mod tests {
             max_steps_per_advance: u64::MAX,
             ..s.settings()
         };
-        let drive = s.drive.as_ref().unwrap();
-        s.drive = Some(Drive::new(s.params.clone(), drive.inputs(), unbounded, 0.0, None).unwrap());
+        let drive = s.model.as_ref().unwrap();
+        s.model = Some(Drive::new(s.params.clone(), drive.inputs(), unbounded, 0.0, None).unwrap());
         refused(&encode(&s).unwrap(), "solver settings");
     }
 

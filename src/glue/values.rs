@@ -1,5 +1,5 @@
 //! Getting and setting variables by value reference, with FMI 2.0's type and causality rules,
-//! and the mapping of the variable table's bindings onto the model.
+//! through the model's variable declarations ([`fmu_interface::Access`]).
 //!
 //! Sets are all-or-nothing: every value of a call is checked on a copy before any is applied.
 //! A set of an input resets that input's derivative to zero: a master that interpolates calls
@@ -9,77 +9,9 @@
 use super::fmu_state::FmuState;
 use super::phase::Phase;
 use super::{Error, Result};
-use crate::description::type_name;
-use crate::model::{Drive, InputRamp, Inputs, Mechanism, Num, Params, Signal, Wheel as ModelWheel};
-use crate::variables::{
-    Binding, Causality, FmiType, Input, Param, Real, VARIABLES, Variable, Wheel, by_reference,
-};
+use crate::boundary::{InputRamp, Model};
+use fmu_interface::{Access, Causality, FmiType, Num, Variable};
 use std::cell::OnceCell;
-
-/// Generates, for a struct of f64 fields and an enum naming them, a getter and a `&mut` slot;
-/// variants listed after `;` have no f64 field.
-macro_rules! real_fields {
-    ($get:ident, $slot:ident, $S:ty, $E:ident { $($v:ident => $f:ident),* $(,)? } $(; $($other:ident),*)?) => {
-        fn $get(s: &$S, e: $E) -> Option<f64> {
-            match e {
-                $($E::$v => Some(s.$f),)*
-                $($($E::$other)|* => None,)?
-            }
-        }
-        fn $slot(s: &mut $S, e: $E) -> Option<&mut f64> {
-            match e {
-                $($E::$v => Some(&mut s.$f),)*
-                $($($E::$other)|* => None,)?
-            }
-        }
-    };
-}
-
-real_fields!(param_value, param_slot, Params, Param {
-    J1 => j1, J2 => j2, J3 => j3, C12 => c12, C13 => c13, B12 => b12, B13 => b13,
-    MotorA => motor_a, MotorB => motor_b, R2 => r2, R3 => r3, K => k, FkRatio => fk_ratio, M => m,
-}; Mechanism);
-
-real_fields!(input_value, input_slot, Inputs, Input {
-    TauExt => tau_ext, F0_2 => f0_2, F0_3 => f0_3, P2 => p2, P3 => p3,
-});
-
-fn signal(r: Real) -> Signal {
-    match r {
-        Real::M12 => Signal::M12,
-        Real::M13 => Signal::M13,
-        Real::V20 => Signal::V20,
-        Real::V30 => Signal::V30,
-        Real::W1 => Signal::W1,
-        Real::W2 => Signal::W2,
-        Real::W3 => Signal::W3,
-        Real::V => Signal::V,
-        Real::X => Signal::X,
-        Real::F2 => Signal::F2,
-        Real::F3 => Signal::F3,
-        Real::MMotor => Signal::MMotor,
-        Real::M12Peak => Signal::M12Peak,
-        Real::M13Peak => Signal::M13Peak,
-        Real::WSlip2 => Signal::WSlip2,
-        Real::WSlip3 => Signal::WSlip3,
-        Real::EMotor => Signal::EMotor,
-        Real::EKinetic => Signal::EKinetic,
-        Real::EElastic => Signal::EElastic,
-        Real::EDamping => Signal::EDamping,
-        Real::ERolling => Signal::ERolling,
-        Real::Phi1 => Signal::Phi1,
-        Real::Phi2 => Signal::Phi2,
-        Real::Phi3 => Signal::Phi3,
-        Real::Delta => Signal::Delta,
-    }
-}
-
-fn wheel(w: Wheel) -> ModelWheel {
-    match w {
-        Wheel::Left => ModelWheel::Left,
-        Wheel::Right => ModelWheel::Right,
-    }
-}
 
 /// Under the test-only feature `panic-probe` (never in the shipped FMU), the value reference
 /// whose look-up panics: no input makes the FMU panic, so the test of its panic boundary
@@ -89,15 +21,15 @@ pub const PANIC_PROBE: u32 = 0xDEAD;
 
 /// The variable behind `vr`, which must have type `ty` (Integer accepts Enumeration).
 #[inline]
-fn variable(vr: u32, ty: FmiType) -> Result<&'static Variable> {
+fn variable<M: Model>(vr: u32, ty: FmiType) -> Result<&'static Variable<M>> {
     #[cfg(feature = "panic-probe")]
     if vr == PANIC_PROBE {
         panic!("panic probe: value reference {vr}");
     }
-    match by_reference(vr) {
+    match M::interface().by_reference(vr) {
         Some(v) if v.fmi_type() == ty => Ok(v),
         Some(v) if ty == FmiType::Integer && v.fmi_type() == FmiType::Enumeration => Ok(v),
-        _ => Err(wrong_reference(vr, ty)),
+        _ => Err(wrong_reference::<M>(vr, ty)),
     }
 }
 
@@ -105,58 +37,46 @@ fn variable(vr: u32, ty: FmiType) -> Result<&'static Variable> {
 /// get and set.)
 #[cold]
 #[inline(never)]
-fn wrong_reference(vr: u32, ty: FmiType) -> Error {
-    match by_reference(vr) {
+fn wrong_reference<M: Model>(vr: u32, ty: FmiType) -> Error {
+    match M::interface().by_reference(vr) {
         None => Error(format!("unknown value reference {vr}")),
         Some(v) => Error(format!(
             "{} (value reference {vr}) is of type {}, not {}",
             v.name,
-            type_name(v.fmi_type()),
-            type_name(ty)
+            v.fmi_type().name(),
+            ty.name()
         )),
     }
 }
 
-/// The drive `get` computed because a computed variable was asked for.
-fn computed(drive: Option<&Drive>) -> &Drive {
-    drive.expect("get() computes the drive for outputs and locals")
-}
-
-/// The first output or local of `drive` whose value is not finite, with the value.
-pub fn non_finite_output(drive: &Drive) -> Option<(&'static str, f64)> {
-    let signals = drive.reals();
-    VARIABLES.iter().find_map(|v| match v.binding {
-        Binding::Output(r) | Binding::Local(r) => {
-            let x = signals[signal(r) as usize];
-            (!x.is_finite()).then_some((v.name, x))
-        }
-        _ => None,
-    })
+/// The model `get` made because a computed variable was asked for.
+fn computed<M>(model: Option<&M>) -> &M {
+    model.expect("get() makes the model for outputs and locals")
 }
 
 fn pairs<'a, T: Copy>(vrs: &'a [u32], values: &'a [T]) -> impl Iterator<Item = (u32, T)> + 'a {
     vrs.iter().copied().zip(values.iter().copied())
 }
 
-impl FmuState {
-    /// Runs `f` on the drive as outputs see it now: after initialization the drive itself,
+impl<M: Model> FmuState<M> {
+    /// Runs `f` on the model as outputs see it now: after initialization the model itself,
     /// which has the inputs set since the last step (see `set`); in initialization mode one
     /// made from the values set so far, and not kept. (No `Cow` here: moving one copies a
-    /// whole `Drive` on every call.)
-    fn with_drive<R>(&self, f: impl FnOnce(&Drive) -> Result<R>) -> Result<R> {
-        match &self.drive {
-            Some(drive) => f(drive),
+    /// whole model on every call.)
+    fn with_model<R>(&self, f: impl FnOnce(&M) -> Result<R>) -> Result<R> {
+        match &self.model {
+            Some(model) => f(model),
             None => f(&self
-                .initial_drive()
+                .initial_model()
                 .map_err(|Error(e)| Error(format!("cannot compute the outputs: {e}")))?),
         }
     }
 
-    /// Makes `ramp` the instance's input ramp; a running drive takes it at once, so that
-    /// outputs with direct feedthrough (M_motor, the rail forces) show it before the next step.
-    fn apply_ramp(&mut self, ramp: InputRamp) -> Result<()> {
-        if let Some(drive) = &mut self.drive {
-            drive
+    /// Makes `ramp` the instance's input ramp; a running model takes it at once, so that
+    /// outputs with direct feedthrough show it before the next step.
+    fn apply_ramp(&mut self, ramp: InputRamp<M::Inputs>) -> Result<()> {
+        if let Some(model) = &mut self.model {
+            model
                 .set_inputs(&ramp)
                 .map_err(|e| Error(format!("input {e}")))?;
         }
@@ -164,30 +84,31 @@ impl FmuState {
         Ok(())
     }
 
-    /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`, with the drive
-    /// of [`Self::with_drive`]; in initialization mode that one is made only if a computed
-    /// variable is asked for.
+    /// Reads through `read` each variable of `vrs` (all of type `ty`) into `out`, with the
+    /// model of [`Self::with_model`]; in initialization mode that one is made only if a
+    /// computed variable is asked for.
     fn get<T>(
         &self,
         vrs: &[u32],
         out: &mut [T],
         ty: FmiType,
-        read: impl Fn(&FmuState, Binding, Option<&Drive>) -> T,
+        read: impl Fn(&FmuState<M>, &Access<M>, Option<&M>) -> T,
     ) -> Result<()> {
-        let mut read_all = |drive: Option<&Drive>| -> Result<()> {
+        let mut read_all = |model: Option<&M>| -> Result<()> {
             for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-                *slot = read(self, variable(*vr, ty)?.binding, drive);
+                *slot = read(self, &variable::<M>(*vr, ty)?.access, model);
             }
             Ok(())
         };
         let computed = |vr: &u32| {
-            by_reference(*vr)
-                .is_some_and(|v| matches!(v.causality(), Causality::Output | Causality::Local))
+            M::interface()
+                .by_reference(*vr)
+                .is_some_and(Variable::is_computed)
         };
-        if self.drive.is_none() && !vrs.iter().any(computed) {
+        if self.model.is_none() && !vrs.iter().any(computed) {
             return read_all(None);
         }
-        self.with_drive(|drive| read_all(Some(drive)))
+        self.with_model(|model| read_all(Some(model)))
     }
 
     /// Reals; a value that is not finite (an output of a simulation that overflowed, after
@@ -195,13 +116,13 @@ impl FmuState {
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         // A master reads many outputs at once: all of them are computed in one pass, once.
         let signals = OnceCell::new();
-        self.get(vrs, out, FmiType::Real, |s, binding, drive| match binding {
-            Binding::Param(p) => param_value(&s.params, p).expect("a Real parameter"),
-            Binding::Input(i) => input_value(&s.ramp.value, i).expect("every input is Real"),
-            Binding::Output(r) | Binding::Local(r) => {
-                signals.get_or_init(|| computed(drive).reals())[signal(r) as usize]
+        self.get(vrs, out, FmiType::Real, |s, access, model| match access {
+            Access::Parameter(f) => (f.get)(&s.params),
+            Access::Input(f) => (f.get)(&s.ramp.value),
+            Access::Output(i) | Access::Local(i) => {
+                signals.get_or_init(|| computed(model).reals()).as_ref()[*i]
             }
-            _ => unreachable!("only the bindings above are of type Real"),
+            _ => unreachable!("only the accesses above are of type Real"),
         })?;
         self.finite(vrs, out, "")
     }
@@ -212,7 +133,7 @@ impl FmuState {
             None => Ok(()),
             Some((vr, x)) => Err(Error(format!(
                 "{der}{}{} = {x} at t = {} is not finite: the simulation overflowed",
-                VARIABLES[*vr as usize].name,
+                M::interface().variables[*vr as usize].name,
                 if der.is_empty() { "" } else { ")" },
                 Num(self.time())
             ))),
@@ -220,33 +141,24 @@ impl FmuState {
     }
 
     pub fn get_integers(&self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        self.get(
-            vrs,
-            out,
-            FmiType::Integer,
-            |s, binding, drive| match binding {
-                Binding::Param(Param::Mechanism) => s.params.mechanism as i32,
-                Binding::Mode(w) => computed(drive).mode(wheel(w)),
-                Binding::Slips(w) => computed(drive).slips(wheel(w)) as i32,
-                _ => unreachable!("only the bindings above are of type Integer"),
-            },
-        )
+        self.get(vrs, out, FmiType::Integer, |s, access, model| match access {
+            Access::EnumParameter { get, .. } | Access::IntegerParameter { get, .. } => {
+                get(&s.params)
+            }
+            Access::IntegerOutput(get) => get(computed(model)),
+            _ => unreachable!("only the accesses above are of type Integer"),
+        })
     }
 
     pub fn get_booleans(&self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
-        self.get(
-            vrs,
-            out,
-            FmiType::Boolean,
-            |_, binding, drive| match binding {
-                Binding::AtRest => computed(drive).at_rest(),
-                _ => unreachable!("only at_rest is of type Boolean"),
-            },
-        )
+        self.get(vrs, out, FmiType::Boolean, |_, access, model| match access {
+            Access::BooleanOutput(get) => get(computed(model)),
+            _ => unreachable!("only the accesses above are of type Boolean"),
+        })
     }
 
     /// Checks that `v` may be set in the current phase.
-    fn settable(&self, v: &Variable) -> Result<()> {
+    fn settable(&self, v: &Variable<M>) -> Result<()> {
         match (v.causality(), self.phase) {
             (Causality::Parameter, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
             (Causality::Parameter, _) => Err(Error(format!(
@@ -258,7 +170,7 @@ impl FmuState {
             (Causality::Output | Causality::Local, _) => Err(Error(format!(
                 "{} is computed by the FMU (causality {}): only parameters and inputs can be set",
                 v.name,
-                crate::description::causality_name(v.causality())
+                v.causality().name()
             ))),
         }
     }
@@ -269,34 +181,36 @@ impl FmuState {
         vrs: &[u32],
         values: &[T],
         ty: FmiType,
-        mut write: impl FnMut(&Variable, T, &mut Params, &mut Inputs, &mut Inputs) -> Result<()>,
+        mut write: impl FnMut(&Variable<M>, T, &mut M::Params, &mut InputRamp<M::Inputs>) -> Result<()>,
     ) -> Result<()> {
         let mut params = self.params.clone();
-        let (mut value, mut slope) = (self.ramp.value, self.ramp.slope);
+        let mut ramp = self.ramp;
         for (vr, x) in pairs(vrs, values) {
-            let v = variable(vr, ty)?;
+            let v = variable::<M>(vr, ty)?;
             self.settable(v)?;
-            write(v, x, &mut params, &mut value, &mut slope)?;
+            write(v, x, &mut params, &mut ramp)?;
         }
-        value.validate().map_err(|e| Error(format!("input {e}")))?;
-        self.apply_ramp(InputRamp { value, slope })?;
+        M::interface()
+            .validate_inputs(&ramp.value)
+            .map_err(|e| Error(format!("input {e}")))?;
+        self.apply_ramp(ramp)?;
         self.params = params;
         Ok(())
     }
 
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        self.set(vrs, values, FmiType::Real, |v, x, params, value, slope| {
+        self.set(vrs, values, FmiType::Real, |v, x, params, ramp| {
             if !x.is_finite() {
                 return Err(Error(format!(
                     "{} = {x} is invalid: must be a finite number",
                     v.name
                 )));
             }
-            match v.binding {
-                Binding::Param(p) => *param_slot(params, p).expect("a Real parameter") = x,
-                Binding::Input(i) => {
-                    *input_slot(value, i).expect("every input is Real") = x;
-                    *input_slot(slope, i).expect("every input is Real") = 0.0;
+            match &v.access {
+                Access::Parameter(f) => *(f.slot)(params) = x,
+                Access::Input(f) => {
+                    *(f.slot)(&mut ramp.value) = x;
+                    *(f.slot)(&mut ramp.slope) = 0.0;
                 }
                 _ => unreachable!("settable() admits only parameters and inputs"),
             }
@@ -305,20 +219,24 @@ impl FmuState {
     }
 
     pub fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        self.set(vrs, values, FmiType::Integer, |v, x, params, _, _| {
-            params.mechanism = Mechanism::from_index(x).ok_or_else(|| {
-                Error(format!(
-                    "{} = {x} is invalid: must be 1 (rigid_axle) or 2 (differential)",
-                    v.name
-                ))
-            })?;
-            Ok(())
+        self.set(vrs, values, FmiType::Integer, |v, x, params, _| {
+            let rule = match &v.access {
+                Access::EnumParameter { ty, set, .. } if set(params, x) => return Ok(()),
+                Access::EnumParameter { ty, .. } => ty.choices(),
+                Access::IntegerParameter { min, max, set, .. } if (*min..=*max).contains(&x) => {
+                    set(params, x);
+                    return Ok(());
+                }
+                Access::IntegerParameter { min, max, .. } => format!("an integer in [{min}, {max}]"),
+                _ => unreachable!("settable() admits only parameters of type Integer here"),
+            };
+            Err(Error(format!("{} = {x} is invalid: must be {rule}", v.name)))
         })
     }
 
     /// There is no settable Boolean: this only reports why a set is refused.
     pub fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
-        self.set(vrs, values, FmiType::Boolean, |_, _, _, _, _| {
+        self.set(vrs, values, FmiType::Boolean, |_, _, _, _| {
             unreachable!("no settable Boolean")
         })
     }
@@ -332,8 +250,8 @@ impl FmuState {
     ) -> Result<()> {
         let mut slope = self.ramp.slope;
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
-            let v = variable(*vr, FmiType::Real)?;
-            let Binding::Input(i) = v.binding else {
+            let v = variable::<M>(*vr, FmiType::Real)?;
+            let Access::Input(f) = &v.access else {
                 return Err(Error(format!("{} is not an input", v.name)));
             };
             if *order != 1 {
@@ -349,7 +267,7 @@ impl FmuState {
                     v.name
                 )));
             }
-            *input_slot(&mut slope, i).expect("every input is Real") = *x;
+            *(f.slot)(&mut slope) = *x;
         }
         self.apply_ramp(InputRamp { slope, ..self.ramp })
     }
@@ -361,10 +279,10 @@ impl FmuState {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<()> {
-        self.with_drive(|drive| {
+        self.with_model(|model| {
             for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-                let v = variable(*vr, FmiType::Real)?;
-                let Binding::Output(r) = v.binding else {
+                let v = variable::<M>(*vr, FmiType::Real)?;
+                let Access::Output(signal) = v.access else {
                     return Err(Error(format!("{} is not a Real output", v.name)));
                 };
                 if *order != 1 {
@@ -373,11 +291,11 @@ impl FmuState {
                         v.name
                     )));
                 }
-                *slot = drive.derivative(signal(r)).ok_or_else(|| {
+                *slot = model.derivative(signal).ok_or_else(|| {
                     Error(format!(
                         "der({}) is not defined at t = {}",
                         v.name,
-                        Num(drive.time())
+                        Num(model.time())
                     ))
                 })?;
             }
@@ -386,24 +304,13 @@ impl FmuState {
         self.finite(vrs, out, "der(")
     }
 
-    /// The first parameter whose value is not finite (a set never lets one in; a decoded state
-    /// might).
-    pub fn params_not_finite(&self) -> Option<&'static str> {
-        VARIABLES.iter().find_map(|v| match v.binding {
-            Binding::Param(p) => param_value(&self.params, p)
-                .filter(|x| !x.is_finite())
-                .map(|_| v.name),
-            _ => None,
-        })
-    }
-
     /// `fmi2GetString` / `fmi2SetString`: there are no String variables, so any value
     /// reference is an error.
     pub fn check_strings(vrs: &[u32]) -> Result<()> {
         let Some(&vr) = vrs.first() else {
             return Ok(());
         };
-        Err(Error(match by_reference(vr) {
+        Err(Error(match M::interface().by_reference(vr) {
             None => format!("unknown value reference {vr}"),
             Some(v) => format!("{} (value reference {vr}) is not of type String", v.name),
         }))
@@ -413,8 +320,15 @@ impl FmuState {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variables::by_name;
+    use crate::model::variables::{RAILDRIVE, VARIABLES};
+    use crate::model::{Drive, Mechanism, Signal, Wheel as ModelWheel};
     use std::collections::{BTreeMap, BTreeSet};
+
+    type FmuState = super::FmuState<Drive>;
+
+    fn by_name(name: &str) -> Option<(u32, &'static Variable<Drive>)> {
+        RAILDRIVE.by_name(name)
+    }
 
     fn vr(name: &str) -> u32 {
         by_name(name).unwrap().0
@@ -430,8 +344,11 @@ mod tests {
     #[test]
     fn start_values_are_the_model_defaults() {
         let s = FmuState::default();
+        let (params, inputs) = (crate::model::Params::default(), crate::model::Inputs::default());
         for (i, v) in VARIABLES.iter().enumerate() {
-            let Some(start) = v.start else { continue };
+            let Some(start) = v.start(&params, &inputs) else {
+                continue;
+            };
             let got = match v.fmi_type() {
                 FmiType::Real => {
                     let mut x = [0.0];
@@ -452,8 +369,8 @@ mod tests {
     fn every_signal_is_exposed_once() {
         let exposed: Vec<Signal> = VARIABLES
             .iter()
-            .filter_map(|v| match v.binding {
-                Binding::Output(r) | Binding::Local(r) => Some(signal(r)),
+            .filter_map(|v| match v.access {
+                Access::Output(i) | Access::Local(i) => Some(Signal::ALL[i]),
                 _ => None,
             })
             .collect();
@@ -575,7 +492,7 @@ mod tests {
     fn perturbed(base: &FmuState, name: &str) -> FmuState {
         let mut s = base.clone();
         let (i, v) = by_name(name).unwrap();
-        if v.fmi_type() == FmiType::Enumeration {
+        if matches!(v.fmi_type(), FmiType::Enumeration | FmiType::Integer) {
             s.set_integers(&[i], &[2]).unwrap();
         } else {
             let mut x = [0.0];
@@ -606,7 +523,7 @@ mod tests {
     }
 
     fn declared(
-        deps: fn(&Variable) -> &'static [&'static str],
+        deps: fn(&Variable<Drive>) -> &'static [&'static str],
     ) -> BTreeMap<&'static str, BTreeSet<&'static str>> {
         VARIABLES
             .iter()
@@ -642,7 +559,7 @@ mod tests {
     }
 
     fn slipping(s: &FmuState, w: ModelWheel) -> bool {
-        s.drive.as_ref().unwrap().mode(w) != 0
+        s.model.as_ref().unwrap().mode(w) != 0
     }
 
     /// ModelStructure/Outputs: each output depends on exactly the inputs the table says, in

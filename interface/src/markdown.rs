@@ -1,0 +1,32 @@
+//! The variable table as Markdown, as the README shows it between the markers
+//! `<!-- variables:begin (generated from the variable declarations) -->` and
+//! `<!-- variables:end -->` (`fmu-build --write-model-description` writes it there).
+
+use crate::fmi2::format_start;
+use crate::interface::ModelInterface;
+use crate::variable::{Access, Quantities};
+use std::fmt::Write;
+
+pub fn variable_table<Q: Quantities>(m: &ModelInterface<Q>) -> String {
+    let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
+    let mut t = String::from(
+        "| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n",
+    );
+    for v in m.variables {
+        let ty = match &v.access {
+            Access::EnumParameter { ty, .. } => ty.name,
+            _ => v.fmi_type().name(),
+        };
+        let _ = writeln!(
+            t,
+            "| `{}` | {} | {} | {} | {} | {} |",
+            v.name,
+            v.causality().name(),
+            ty,
+            v.unit.unwrap_or("-"),
+            format_start(v, &params, &inputs).unwrap_or_default(),
+            v.description
+        );
+    }
+    t
+}

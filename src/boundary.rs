@@ -1,0 +1,202 @@
+//! The model boundary: what the FMI glue asks of a model, as the Reference-FMUs keep
+//! `model.h` apart from `fmi2Functions.c`.
+//!
+//! A model is plain data (it is its own FMU state: clone it to save it, serialize it with
+//! serde) with start values, get and set through its variable declarations
+//! ([`fmu_interface`]), initialization ([`Model::new`]), an advance to a time with every event
+//! reported as it happens ([`Model::advance_to`]), its outputs and their derivatives, and the
+//! validation of a restored state. The glue (state machine, pointer registry, logging,
+//! serialization, panics) is generic over it, so that a second model or a second FMI version
+//! plugs in without a copy of the glue.
+
+use fmu_interface::{ModelInterface, Num, Quantities, Rule, ValueError};
+use serde::{Deserialize, Serialize, de::DeserializeOwned};
+use std::fmt;
+
+/// A model the FMI glue can run.
+pub trait Model:
+    Quantities<
+        Model = Self,
+        Params: Clone + fmt::Debug + PartialEq + Serialize + DeserializeOwned,
+        Inputs: Copy + fmt::Debug + PartialEq + Serialize + DeserializeOwned,
+    > + Clone
+    + fmt::Debug
+    + Serialize
+    + DeserializeOwned
+{
+    /// The real signals at one instant; [`fmu_interface::Access::Output`] and `Local` index
+    /// into them.
+    type Reals: AsRef<[f64]>;
+    /// What the model reports as it happens inside an advance (logged under `logEvents`).
+    type Event: fmt::Display;
+
+    /// The variable declarations and what the model description states besides.
+    fn interface() -> &'static ModelInterface<Self>;
+
+    /// Input slopes of zero: the inputs held constant.
+    const ZERO_SLOPE: Self::Inputs;
+
+    /// Checks parameters before a model is made of them: every declared rule, and whatever
+    /// holds only between parameters.
+    fn validate_params(p: &Self::Params) -> Result<(), ValueError>;
+
+    /// The model at time `t0` with `params` and the start inputs `inputs`. `stop_time`, when
+    /// given, is a horizon the integration never steps past.
+    fn new(
+        params: Self::Params,
+        inputs: Self::Inputs,
+        settings: Settings,
+        t0: f64,
+        stop_time: Option<f64>,
+    ) -> Result<Self, ValueError>;
+
+    fn time(&self) -> f64;
+    fn params(&self) -> &Self::Params;
+    fn settings(&self) -> &Settings;
+    /// The inputs in effect now.
+    fn inputs(&self) -> Self::Inputs;
+
+    /// Sets the inputs from now on; the outputs reflect them at once.
+    fn set_inputs(&mut self, ramp: &InputRamp<Self::Inputs>) -> Result<(), ValueError>;
+
+    /// Advances to `t` with the inputs `ramp`, passing every event to `on_event` at the time
+    /// it happens. On an error the model stays valid at [`Model::time`], where it stopped.
+    fn advance_to(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp<Self::Inputs>,
+        on_event: &mut dyn FnMut(&Self::Event),
+    ) -> Result<(), AdvanceError>;
+
+    /// Every real signal now, in one pass.
+    fn reals(&self) -> Self::Reals;
+
+    /// The first time derivative of real signal `signal` now, where it is defined.
+    fn derivative(&self, signal: usize) -> Option<f64>;
+
+    /// Checks a deserialized model before it is used: a foreign or tampered state is refused.
+    fn validate(&self) -> Result<(), ValueError>;
+
+    /// Input values under their declared rules; slopes need only be finite.
+    fn validate_ramp(ramp: &InputRamp<Self::Inputs>) -> Result<(), ValueError> {
+        let m = Self::interface();
+        m.validate_inputs(&ramp.value)?;
+        m.validate_slopes(&ramp.slope)
+    }
+}
+
+/// Inputs that are linear in time from the start of an advance: u(t) = value + slope*(t - t0).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InputRamp<I> {
+    pub value: I,
+    pub slope: I,
+}
+
+/// Solver settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Settings {
+    /// Relative tolerance of the step control (the FMU's `tolerance`).
+    pub rel_tol: f64,
+    /// Internal steps one `advance_to` may take before it gives up with
+    /// [`AdvanceError::StepLimit`]; bounds the time of every call.
+    pub max_steps_per_advance: u64,
+}
+
+impl Settings {
+    const TOLERANCE: Rule = Rule {
+        ok: |v| (1e-13..=0.1).contains(&v),
+        text: "must lie in [1e-13, 0.1]",
+    };
+
+    pub fn validate(&self) -> Result<(), ValueError> {
+        Settings::TOLERANCE.check("tolerance", self.rel_tol)?;
+        if self.max_steps_per_advance == 0 {
+            return Err(ValueError {
+                name: "max_steps_per_advance".into(),
+                value: 0.0,
+                rule: "must be at least 1",
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            rel_tol: 1e-10,
+            max_steps_per_advance: 2_000_000,
+        }
+    }
+}
+
+/// Why an advance stopped short. The model stays valid at the last time it reached.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AdvanceError {
+    /// `t` is before the current time, not finite, or past the stop time.
+    BadTarget {
+        target: f64,
+        now: f64,
+        reason: &'static str,
+    },
+    /// The step limit of [`Settings::max_steps_per_advance`] was reached.
+    StepLimit { reached: f64, steps: u64 },
+    /// The step size fell below what the time's resolution allows (a stiff or singular case).
+    StepSizeUnderflow { reached: f64, step: f64 },
+    /// The solution stopped being finite.
+    NonFinite { reached: f64 },
+    /// The inputs given for the advance are invalid.
+    BadInput(ValueError),
+    /// The contact modes chatter: too many mode decisions within a burst of each other (at
+    /// one instant, when the mode logic finds no consistent assignment, or at ever closer
+    /// instants, a Zeno sequence).
+    Chattering {
+        reached: f64,
+        since: f64,
+        events: u32,
+    },
+}
+
+impl fmt::Display for AdvanceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AdvanceError::BadTarget {
+                target,
+                now,
+                reason,
+            } => {
+                let (now, target) = (Num(*now), Num(*target));
+                write!(f, "cannot advance from t = {now} to t = {target}: {reason}")
+            }
+            AdvanceError::StepLimit { reached, steps } => write!(
+                f,
+                "internal step limit of {steps} steps reached at t = {}",
+                Num(*reached)
+            ),
+            AdvanceError::StepSizeUnderflow { reached, step } => write!(
+                f,
+                "step size {} s too small at t = {}",
+                Num(*step),
+                Num(*reached)
+            ),
+            AdvanceError::NonFinite { reached } => {
+                write!(f, "solution is no longer finite at t = {}", Num(*reached))
+            }
+            AdvanceError::BadInput(e) => write!(f, "{e}"),
+            AdvanceError::Chattering {
+                reached,
+                since,
+                events,
+            } => write!(
+                f,
+                "the contact modes chatter: {events} mode decisions between t = {} and \
+                 t = {}, with no consistent assignment that lasts (the inputs' friction \
+                 or rolling limits are out of proportion to the drive's forces)",
+                Num(*since),
+                Num(*reached)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for AdvanceError {}

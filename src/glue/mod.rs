@@ -1,0 +1,84 @@
+//! The FMI glue, generic over the model ([`crate::boundary::Model`]), and the only module
+//! with `unsafe` code: the raw pointers of the C calls are checked and turned into safe
+//! values in [`exports`], everything else is safe Rust.
+//!
+//! - [`types`]: the C types of the FMI 2.0 headers.
+//! - [`exports`]: the 34 `fmi2*` functions as generic Rust functions, each guarded by the
+//!   phases it is allowed in (`phase`), with panics caught at the boundary; the macro
+//!   [`export_fmi2!`](crate::export_fmi2) exports them for one model under their C names.
+//! - `fmu_state`: what an instance simulates (the FMU state), and its life cycle.
+//! - `values`: getting and setting variables by value reference, through the model's
+//!   variable declarations.
+//! - `snapshot`: the serialized FMU state.
+//! - `logger`: the importer's logger and the log categories.
+//! - `registry`: the pointers handed out, so that a bad one is an error, not a crash.
+
+pub mod exports;
+mod fmu_state;
+mod logger;
+mod phase;
+mod registry;
+mod snapshot;
+pub mod types;
+mod values;
+
+#[cfg(feature = "panic-probe")]
+pub use values::PANIC_PROBE;
+
+use crate::boundary::Model;
+use fmu_interface::fmi2::{CoSimulation, Generated, model_description};
+use fmu_state::FmuState;
+use logger::Logger;
+
+/// What the FMI 2.0 co-simulation glue implements, as its model description states it.
+pub const CAPABILITIES: CoSimulation = CoSimulation {
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: true,
+    max_output_derivative_order: 1,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: false,
+};
+
+/// The FMI 2.0 model description of model `M`, as the glue implements it.
+pub fn fmi2_description<M: Model>() -> Generated {
+    model_description(M::interface(), &CAPABILITIES)
+}
+
+/// Why a call failed (`fmi2Error`); logged under `logStatusError`, prefixed with the
+/// function's name.
+#[derive(Debug)]
+struct Error(String);
+
+type Result<T> = std::result::Result<T, Error>;
+
+/// How a call that did not fail ended.
+#[derive(Debug, PartialEq)]
+enum Outcome {
+    Ok,
+    /// `fmi2Discard`, with the reason (logged under `logStatusDiscard`).
+    Discard(String),
+}
+
+/// One FMU instance: the importer's logger and the state it simulates.
+struct Instance<M: Model> {
+    logger: Logger,
+    state: FmuState<M>,
+}
+
+/// The GUID of model `M`'s FMI 2.0 model description: the hash of the description the glue
+/// generates from the variable declarations, made once per process and model.
+pub fn guid<M: Model>() -> &'static str {
+    use std::any::TypeId;
+    use std::sync::{Mutex, PoisonError};
+    static GUIDS: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
+    let mut known = GUIDS.lock().unwrap_or_else(PoisonError::into_inner);
+    let id = TypeId::of::<M>();
+    if let Some((_, g)) = known.iter().find(|(t, _)| *t == id) {
+        return g;
+    }
+    // Leaked once per model: it lives as long as the process, like the binary's code.
+    let g: &'static str = Box::leak(fmi2_description::<M>().guid.into_boxed_str());
+    known.push((id, g));
+    g
+}

@@ -1,0 +1,162 @@
+//! RailDrive's interface: one declaration per variable (name, binding, unit, rule,
+//! description, dependencies), in value-reference order, and what the model description says
+//! besides (units, the `Mechanism` enumeration, log categories, the default experiment).
+//!
+//! Start values are the model's defaults ([`Params::default`], [`Inputs::default`]); the
+//! checks of parameters and inputs are the rules declared here. Adding a parameter therefore
+//! touches the model (a field of [`Params`] and its default) and one line of [`VARIABLES`].
+
+use super::{Drive, Inputs, Mechanism, Params, Signal, Wheel};
+use fmu_interface::{
+    DefaultExperiment, EnumType, LogCategory, ModelInterface, Quantities, Rule, Unit, Variable,
+    field,
+};
+
+impl Quantities for Drive {
+    type Params = Params;
+    type Inputs = Inputs;
+    type Model = Drive;
+}
+
+/// The interface of the RailDrive FMU.
+pub static RAILDRIVE: ModelInterface<Drive> = ModelInterface {
+    name: "RailDrive",
+    description: "Rail vehicle drive with a redundant frictional constraint (rigid axle, \
+                  self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014",
+    version: env!("CARGO_PKG_VERSION"),
+    units: UNITS,
+    enumerations: &[&MECHANISM],
+    log_categories: LOG_CATEGORIES,
+    experiment: DEFAULT_EXPERIMENT,
+    variables: VARIABLES,
+    default_params: Params::default,
+    default_inputs: Inputs::default,
+};
+
+/// Every unit a variable uses.
+const UNITS: &[Unit] = &[
+    Unit { name: "1", base: &[], display: &[] },
+    Unit { name: "m", base: &[("m", 1)], display: &[] },
+    Unit { name: "kg", base: &[("kg", 1)], display: &[] },
+    Unit { name: "kg.m2", base: &[("kg", 1), ("m", 2)], display: &[] },
+    Unit { name: "m/s", base: &[("m", 1), ("s", -1)], display: &[("km/h", 3.6)] },
+    Unit { name: "rad", base: &[("rad", 1)], display: &[] },
+    Unit {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: &[("rpm", 60.0 / (2.0 * std::f64::consts::PI))],
+    },
+    Unit { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)], display: &[("kN", 0.001)] },
+    Unit { name: "N.m", base: &[("kg", 1), ("m", 2), ("s", -2)], display: &[("kN.m", 0.001)] },
+    Unit { name: "N.m/rad", base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)], display: &[] },
+    Unit { name: "N.m.s/rad", base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)], display: &[] },
+    Unit { name: "J", base: &[("kg", 1), ("m", 2), ("s", -2)], display: &[("kJ", 0.001)] },
+];
+
+/// The `Mechanism` enumeration; its values are [`Mechanism`]'s discriminants.
+pub static MECHANISM: EnumType = EnumType {
+    name: "Mechanism",
+    items: &[
+        ("rigid_axle", Mechanism::RigidAxle as i32, "both branches driven from one rotor angle: statically indeterminate (paper eq. 2)"),
+        ("differential", Mechanism::Differential as i32, "ideal massless differential: M12 = M13 at every instant (paper eq. 7)"),
+    ],
+};
+
+/// Log categories; `logAll` switches all of them.
+#[rustfmt::skip]
+const LOG_CATEGORIES: &[LogCategory] = &[
+    LogCategory { name: "logEvents", description: "every contact-mode and rolling-direction change: time, wheel, old and new mode, force and limit" },
+    LogCategory { name: "logStatusWarning", description: "warnings (fmi2Warning)" },
+    LogCategory { name: "logStatusDiscard", description: "steps the FMU could not complete (fmi2Discard)" },
+    LogCategory { name: "logStatusError", description: "errors (fmi2Error): the function, the variable and the offending value" },
+    LogCategory { name: "logAll", description: "all of the above" },
+];
+
+/// The `DefaultExperiment`: the paper case. Its tolerance, 1e-10, puts the slip events within
+/// about 1e-8 s of the converged solution (at 1e-6 they drift by up to 0.3 ms over three
+/// wind-up cycles, at 1e-8 by 2 us) for 30 % more integration work than 1e-8 (the paper case's
+/// step is mostly limited by stability, not accuracy).
+pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 60.0,
+    tolerance: 1e-10,
+    step_size: 0.001,
+};
+
+/// The kinetic / static friction ratio lies in (0, 1].
+const FRACTION: Rule = Rule { ok: |v| v > 0.0 && v <= 1.0, text: "must lie in (0, 1]" };
+const POS: Rule = Rule::POSITIVE;
+const NONNEG: Rule = Rule::NON_NEGATIVE;
+const ANY: Rule = Rule::FINITE;
+
+/// The inputs the rail forces depend on directly. (The contact modes they decide change only
+/// inside steps: the model decides them when time next advances.)
+const FRICTION_INPUTS: &[&str] = &["f0_2", "f0_3", "P2", "P3"];
+
+type V = Variable<Drive>;
+
+/// All variables; a value reference is an index into this table.
+#[rustfmt::skip]
+pub static VARIABLES: &[V] = &[
+    V::enumeration("mechanism", &MECHANISM, |p| p.mechanism as i32, |p, x| Mechanism::from_index(x).map(|m| p.mechanism = m).is_some(), "1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)"),
+    V::parameter("J1", field!(Params, j1), "kg.m2", POS, "rotor moment of inertia, reduced to the wheel axis"),
+    V::parameter("J2", field!(Params, j2), "kg.m2", POS, "moment of inertia of the left branch (wheel 2)"),
+    V::parameter("J3", field!(Params, j3), "kg.m2", POS, "moment of inertia of the right branch (wheel 3)"),
+    V::parameter("c12", field!(Params, c12), "N.m/rad", POS, "torsional stiffness of the left branch"),
+    V::parameter("c13", field!(Params, c13), "N.m/rad", POS, "torsional stiffness of the right branch"),
+    V::parameter("b12", field!(Params, b12), "N.m.s/rad", NONNEG, "damping of the left branch"),
+    V::parameter("b13", field!(Params, b13), "N.m.s/rad", NONNEG, "damping of the right branch"),
+    V::parameter("motor.a", field!(Params, motor_a), "N.m", ANY, "motor characteristic M = a - b*w1: stall torque a"),
+    V::parameter("motor.b", field!(Params, motor_b), "N.m.s/rad", NONNEG, "motor characteristic M = a - b*w1: slope b"),
+    V::parameter("r2", field!(Params, r2), "m", POS, "radius of wheel 2 (left)"),
+    V::parameter("r3", field!(Params, r3), "m", POS, "radius of wheel 3 (right)"),
+    V::parameter("k", field!(Params, k), "m", NONNEG, "coefficient of rolling friction (a length)"),
+    V::parameter("fk_ratio", field!(Params, fk_ratio), "1", FRACTION, "kinetic / static friction coefficient, in (0, 1]"),
+    V::parameter("m", field!(Params, m), "kg", POS, "mass carried by this drive (half the vehicle)"),
+    V::input("tau_ext", field!(Inputs, tau_ext), "N.m", ANY, "external motor torque, added to the characteristic").display("kN.m"),
+    V::input("f0_2", field!(Inputs, f0_2), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel 2"),
+    V::input("f0_3", field!(Inputs, f0_3), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel 3"),
+    V::input("P2", field!(Inputs, p2), "N", NONNEG, "vertical load on wheel 2; 0 = wheel lifted off the rail"),
+    V::input("P3", field!(Inputs, p3), "N", NONNEG, "vertical load on wheel 3; 0 = wheel lifted off the rail"),
+    V::output("M12", Signal::M12 as usize, "N.m", "moment in the left branch, elastic plus dissipative (paper M12R)").display("kN.m"),
+    V::output("M13", Signal::M13 as usize, "N.m", "moment in the right branch, elastic plus dissipative (paper M13R)").display("kN.m"),
+    V::output("v20", Signal::V20 as usize, "m/s", "slip velocity of contact 2: v - r2*w2 (> 0 skid, < 0 spin)"),
+    V::output("v30", Signal::V30 as usize, "m/s", "slip velocity of contact 3: v - r3*w3 (> 0 skid, < 0 spin)"),
+    V::output("w1", Signal::W1 as usize, "rad/s", "rotor speed, reduced to the wheel axis").display("rpm"),
+    V::output("w2", Signal::W2 as usize, "rad/s", "speed of wheel 2").display("rpm"),
+    V::output("w3", Signal::W3 as usize, "rad/s", "speed of wheel 3").display("rpm"),
+    V::output("v", Signal::V as usize, "m/s", "vehicle velocity, forward positive"),
+    V::output("x", Signal::X as usize, "m", "vehicle position"),
+    V::output("F2", Signal::F2 as usize, "N", "tangential rail force on the vehicle at wheel 2, forward positive").depends_on(FRICTION_INPUTS),
+    V::output("F3", Signal::F3 as usize, "N", "tangential rail force on the vehicle at wheel 3, forward positive").depends_on(FRICTION_INPUTS),
+    V::output("M_motor", Signal::MMotor as usize, "N.m", "total motor torque a - b*w1 + tau_ext").display("kN.m").depends_on(&["tau_ext"]).initially_depends_on(&["motor.a", "tau_ext"]),
+    V::integer_output("mode_2", |d| d.mode(Wheel::Left), "contact mode of wheel 2: 0 stick, +1 skid (v20 > 0), -1 spin (v20 < 0)"),
+    V::integer_output("mode_3", |d| d.mode(Wheel::Right), "contact mode of wheel 3: 0 stick, +1 skid (v30 > 0), -1 spin (v30 < 0)"),
+    V::boolean_output("at_rest", Drive::at_rest, "the vehicle is held at rest by rolling resistance"),
+    V::output("M12_peak", Signal::M12Peak as usize, "N.m", "running maximum of abs(M12) over the internal solution").display("kN.m"),
+    V::output("M13_peak", Signal::M13Peak as usize, "N.m", "running maximum of abs(M13) over the internal solution").display("kN.m"),
+    V::integer_output("slips_2", |d| d.slips(Wheel::Left) as i32, "number of stick -> slip transitions of wheel 2"),
+    V::integer_output("slips_3", |d| d.slips(Wheel::Right) as i32, "number of stick -> slip transitions of wheel 3"),
+    V::output("W_slip_2", Signal::WSlip2 as usize, "J", "friction work dissipated at contact 2 (a wear indicator)"),
+    V::output("W_slip_3", Signal::WSlip3 as usize, "J", "friction work dissipated at contact 3 (a wear indicator)"),
+    V::output("E_motor", Signal::EMotor as usize, "J", "work done by the motor"),
+    V::output("E_kinetic", Signal::EKinetic as usize, "J", "kinetic energy of rotor, wheels and vehicle"),
+    V::output("E_elastic", Signal::EElastic as usize, "J", "elastic energy stored in the two branches"),
+    V::output("E_damping", Signal::EDamping as usize, "J", "energy dissipated by the branch damping"),
+    V::output("E_rolling", Signal::ERolling as usize, "J", "energy dissipated by rolling resistance"),
+    V::local("phi1", Signal::Phi1 as usize, "rad", "rotor angle, reduced to the wheel axis"),
+    V::local("phi2", Signal::Phi2 as usize, "rad", "angle of wheel 2"),
+    V::local("phi3", Signal::Phi3 as usize, "rad", "angle of wheel 3"),
+    V::local("delta", Signal::Delta as usize, "rad", "differential: half the angle between its output shafts (0 for the rigid axle)"),
+    V::integer_parameter("mechanism_code", (0, 2), |p| p.mechanism_code, Params::set_mechanism_code, "mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential"),
+];
+
+/// The value reference and declaration of the variable named `name`, if any.
+pub fn by_name(name: &str) -> Option<(u32, &'static Variable<Drive>)> {
+    RAILDRIVE.by_name(name)
+}
+
+/// The declaration of the variable with value reference `vr`, if any.
+pub fn by_reference(vr: u32) -> Option<&'static Variable<Drive>> {
+    RAILDRIVE.by_reference(vr)
+}
