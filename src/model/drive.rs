@@ -1,8 +1,8 @@
 //! [`Drive`]: parameters, state and solver in one plain-data value.
 
 use super::dynamics::{
-    self, C2, C3, Eval, Mode, ModeSystem, Modes, R2, R3, evaluate, ix, moment_functionals,
-    switching,
+    self, C2, C3, DIM, Eval, Mode, ModeSystem, Modes, R2, R3, Vector, evaluate, ix,
+    moment_functionals, switching,
 };
 use super::inputs::InputFunction;
 use super::modes::decide;
@@ -12,7 +12,7 @@ use super::{
     EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Num, Params, Signal, ValueError, Wheel,
 };
 use crate::solver::{
-    Attempt, Controller, DIM, Dense, Rhs as _, Tolerance, Vector, bracket_crossing, initial_step,
+    Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -150,7 +150,7 @@ pub struct Drive {
     params: Params,
     settings: Settings,
     stop_time: Option<f64>,
-    tol: Tolerance,
+    tol: Tolerance<DIM>,
     /// M12 = l[0]·y, M13 = l[1]·y.
     moments: [Vector; 2],
     inputs: InputFunction,
@@ -158,7 +158,7 @@ pub struct Drive {
 
     /// The current segment of the solution: the dense output of the last step, from its start
     /// to `seg_end` (θ; below 1 when the step was cut at an event).
-    seg: Dense,
+    seg: Dense<DIM>,
     seg_end: f64,
     /// Elements whose switching function fired at the end of the segment.
     seg_event: Option<[bool; 4]>,
@@ -880,7 +880,7 @@ fn contact(w: Wheel) -> usize {
 /// quadratures of controlled quantities and left out.
 /// Scales: a moment Ms (the largest of motor torque, friction and rolling moments), twist
 /// Ms/c, speed Ms/(b + b12 + b13) (or Ms/J1 in one second without damping), v = speed * r.
-fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance {
+fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance<DIM> {
     let ms = [
         p.motor_a.abs(),
         u.tau_ext.abs(),

@@ -18,9 +18,14 @@
 
 use super::inputs::Inputs;
 use super::params::{Mechanism, Params};
-use crate::solver::Vector;
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
+
+/// Length of the state vector (the components in [`ix`]).
+pub(crate) const DIM: usize = 14;
+
+/// The drive's state vector.
+pub(crate) type Vector = crate::solver::Vector<DIM>;
 
 /// Indices into the state vector.
 pub(crate) mod ix {
@@ -362,7 +367,7 @@ pub(crate) struct Rhs<'a> {
     pub inputs: &'a super::inputs::InputFunction,
 }
 
-impl crate::solver::Rhs for Rhs<'_> {
+impl crate::solver::Rhs<DIM> for Rhs<'_> {
     fn eval(&self, t: f64, y: &Vector, dy: &mut Vector) {
         let u = self.inputs.at(t);
         let ev = evaluate(self.p, self.sys, y, &u);
@@ -389,10 +394,10 @@ pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; 8] {
 /// Linear functionals l·y giving M12 and M13 (both are linear in the state), for the peak
 /// search on a dense-output segment.
 pub(crate) fn moment_functionals(p: &Params) -> [Vector; 2] {
-    let mut l12 = [0.0; crate::solver::DIM];
-    let mut l13 = [0.0; crate::solver::DIM];
+    let mut l12 = [0.0; DIM];
+    let mut l13 = [0.0; DIM];
     // de2 = w1 + delta' - w2, de3 = w1 - delta' - w3, delta' = d·y (differential).
-    let mut dd = [0.0; crate::solver::DIM];
+    let mut dd = [0.0; DIM];
     if p.mechanism == Mechanism::Differential {
         let bsum = p.b12 + p.b13;
         if bsum > 0.0 {
@@ -408,7 +413,7 @@ pub(crate) fn moment_functionals(p: &Params) -> [Vector; 2] {
             dd[ix::W2] = p.c12 / csum;
         }
     }
-    for i in 0..crate::solver::DIM {
+    for i in 0..DIM {
         l12[i] = p.b12 * dd[i];
         l13[i] = -p.b13 * dd[i];
     }

@@ -15,10 +15,9 @@
 //! fallback (the enumeration of all assignments) when it does not; at most 3^4 = 81
 //! small solves per event.
 
-use super::dynamics::{Eval, Mode, ModeSystem, Modes, evaluate, project};
+use super::dynamics::{Eval, Mode, ModeSystem, Modes, Vector, evaluate, project};
 use super::inputs::Inputs;
 use super::params::Params;
-use crate::solver::Vector;
 
 /// The outcome of a mode decision.
 pub(crate) struct Decision {
