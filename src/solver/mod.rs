@@ -11,6 +11,9 @@
 //! - [`roots`]: [`bracket_crossing`], a downward zero crossing of a scalar function;
 //! - `serde_array`: serde for `[T; N]` at any N, so that [`Dense<N>`] and
 //!   [`Tolerance<N>`] serialize exactly as fixed arrays always did.
+//!
+//! The tests in `tests.rs` check the method alone against known solutions: its order, the
+//! accuracy of the dense output, the rejection path and event location.
 
 pub mod dense;
 pub mod dopri5;
@@ -19,6 +22,9 @@ pub mod roots;
 mod serde_array;
 mod tableau;
 pub mod tolerance;
+
+#[cfg(test)]
+mod tests;
 
 pub use dense::Dense;
 pub use dopri5::{Attempt, Controller, initial_step};

@@ -40,3 +40,32 @@ impl<const N: usize> Tolerance<N> {
         self.norm(v, y, y)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_norm_is_the_rms_over_the_controlled_components() {
+        let tol = Tolerance {
+            rtol: 0.5,
+            atol: [1.0, 1.0, 1.0],
+            controlled: [true, true, false],
+        };
+        // sc = 1 + 0.5 * max(|y0|, |y1|) = [2, 3, 1]; the third component is left out.
+        let (y0, y1) = ([2.0, -4.0, 0.0], [-1.0, 2.0, 0.0]);
+        let e = tol.norm(&[2.0, 6.0, 1e300], &y0, &y1);
+        // sqrt(((2/2)² + (6/3)²) / 2) = sqrt(5/2)
+        assert_eq!(e, (2.5f64).sqrt());
+    }
+
+    #[test]
+    fn no_controlled_component_gives_a_zero_norm() {
+        let tol = Tolerance {
+            rtol: 1e-6,
+            atol: [1e-9; 2],
+            controlled: [false; 2],
+        };
+        assert_eq!(tol.norm1(&[1.0, 1.0], &[0.0, 0.0]), 0.0);
+    }
+}
