@@ -9,8 +9,8 @@ mod capi;
 mod packaged;
 
 use capi::*;
-use packaged::vr;
 use fmu_interface::{Causality, FmiType};
+use packaged::vr;
 use raildrive::model::variables::{VARIABLES, by_name};
 use std::ffi::c_char;
 use std::ptr::{null, null_mut};
@@ -325,7 +325,8 @@ fn null_rows(rows: &mut Vec<Row>) {
         f.free_state(s);
         status
     };
-    let nulls: Vec<(&'static str, &'static str, &'static str, Box<dyn Fn(&Fmu) -> fmi2Status>)> = vec![
+    type NullRow = (&'static str, &'static str, &'static str, Box<dyn Fn(&Fmu) -> fmi2Status>);
+    let nulls: Vec<NullRow> = vec![
         ("fmi2GetReal", "step complete", "vr[]", Box::new(|f| { let mut v = 0.0; unsafe { lib().fmi2GetReal(f.c, null(), 1, &mut v) } })),
         ("fmi2GetReal", "step complete", "value[]", Box::new(|f| unsafe { lib().fmi2GetReal(f.c, &vr("M12"), 1, null_mut()) })),
         ("fmi2GetInteger", "step complete", "vr[]", Box::new(|f| { let mut v = 0; unsafe { lib().fmi2GetInteger(f.c, null(), 1, &mut v) } })),
@@ -390,7 +391,9 @@ fn null_rows(rows: &mut Vec<Row>) {
 /// communication point that is not the instance's time, a step past the stop time, a step
 /// too small to advance the time or so large that the time overflows.
 fn step_rows(rows: &mut Vec<Row>) {
-    let experiments: &[((i32, f64), f64, (i32, f64), &str)] = &[
+    /// (tolerance defined and value, start, stop defined and value, why)
+    type ExperimentRow<'a> = ((i32, f64), f64, (i32, f64), &'a str);
+    let experiments: &[ExperimentRow] = &[
         (
             (1, f64::NAN),
             0.0,
@@ -438,7 +441,8 @@ fn step_rows(rows: &mut Vec<Row>) {
     }
     let to_one =
         || -> Box<dyn Fn(&str) -> Fmu> { Box::new(|n| Fmu::initialized(n, &[], Some(1.0))) };
-    let mut steps: Vec<(Box<dyn Fn(&str) -> Fmu>, f64, f64, String)> = vec![];
+    type StepRow = (Box<dyn Fn(&str) -> Fmu>, f64, f64, String);
+    let mut steps: Vec<StepRow> = vec![];
     for h in [0.0, -0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         steps.push((
             to_one(),

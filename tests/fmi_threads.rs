@@ -7,8 +7,8 @@ mod capi;
 mod packaged;
 
 use capi::*;
-use packaged::vr;
 use fmu_interface::{Causality, FmiType};
+use packaged::vr;
 use raildrive::model::variables::VARIABLES;
 
 const INSTANCES: usize = 8;

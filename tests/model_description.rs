@@ -37,8 +37,16 @@ fn readme_variable_table_is_the_generated_one() {
 fn the_binary_checks_the_guid_of_the_description_it_ships() {
     let generated = raildrive::model_description();
     assert_eq!(generated.guid, raildrive::fmi::guid());
-    assert!(generated.xml.contains(&format!("guid=\"{}\"", generated.guid)));
-    assert!(generated.xml.contains(&format!("version=\"{}\"", env!("CARGO_PKG_VERSION"))));
+    assert!(
+        generated
+            .xml
+            .contains(&format!("guid=\"{}\"", generated.guid))
+    );
+    assert!(
+        generated
+            .xml
+            .contains(&format!("version=\"{}\"", env!("CARGO_PKG_VERSION")))
+    );
 }
 
 /// RailDrive's interface with some of its parts replaced.
@@ -77,16 +85,29 @@ fn shallow() -> ModelInterface<Drive> {
 fn guid_changes_with_the_interface() {
     let guid = |m: &ModelInterface<Drive>| model_description(m, &CAPABILITIES).guid;
     let original = guid(&RAILDRIVE);
-    assert_eq!(guid(&shallow()), original, "the same interface, the same GUID");
+    assert_eq!(
+        guid(&shallow()),
+        original,
+        "the same interface, the same GUID"
+    );
     let n = VARIABLES.len();
     let heavier = || Params {
         m: 96000.0,
         ..Params::default()
     };
     for (what, changed) in [
-        ("another description", variant("another", VARIABLES, Params::default)),
-        ("a variable less", variant(RAILDRIVE.description, &VARIABLES[..n - 1], Params::default)),
-        ("another start value", variant(RAILDRIVE.description, VARIABLES, heavier)),
+        (
+            "another description",
+            variant("another", VARIABLES, Params::default),
+        ),
+        (
+            "a variable less",
+            variant(RAILDRIVE.description, &VARIABLES[..n - 1], Params::default),
+        ),
+        (
+            "another start value",
+            variant(RAILDRIVE.description, VARIABLES, heavier),
+        ),
     ] {
         let g = model_description(&changed, &CAPABILITIES);
         assert_ne!(g.guid, original, "{what}");

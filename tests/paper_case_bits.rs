@@ -98,7 +98,10 @@ fn record(mechanism: i32) -> String {
 #[test]
 fn the_paper_case_is_bit_for_bit_what_it_was_before_the_architecture_change() {
     let now = format!("{}{}", record(1), record(2));
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/paper_case_bits.txt");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/paper_case_bits.txt"
+    );
     if std::env::var_os("RAILDRIVE_RECORD_BITS").is_some() {
         std::fs::write(path, &now).unwrap();
     }

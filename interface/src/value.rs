@@ -125,7 +125,10 @@ mod tests {
         let e = Rule::POSITIVE.check("J1", -1.0).unwrap_err();
         assert_eq!(e.to_string(), "J1 = -1 is invalid: must be > 0");
         let e = Rule::NON_NEGATIVE.check("P2", f64::NAN).unwrap_err();
-        assert_eq!(e.to_string(), "P2 = NaN is invalid: must be a finite number");
+        assert_eq!(
+            e.to_string(),
+            "P2 = NaN is invalid: must be a finite number"
+        );
         assert!(Rule::FINITE.check("x", f64::INFINITY).is_err());
     }
 }

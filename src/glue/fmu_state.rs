@@ -84,10 +84,13 @@ pub fn non_finite_output<M: Model>(model: &M) -> Option<(&'static str, f64)> {
         .iter()
         .enumerate()
         .find(|(_, x)| !x.is_finite())?;
-    let name = M::interface().variables.iter().find_map(|v| match v.access {
-        Access::Output(s) | Access::Local(s) if s == signal => Some(v.name),
-        _ => None,
-    });
+    let name = M::interface()
+        .variables
+        .iter()
+        .find_map(|v| match v.access {
+            Access::Output(s) | Access::Local(s) if s == signal => Some(v.name),
+            _ => None,
+        });
     Some((name.unwrap_or("(an internal signal)"), *x))
 }
 
@@ -238,7 +241,10 @@ impl<M: Model> FmuState<M> {
         let (why, terminal) = match result {
             Ok(()) => match non_finite_output(model) {
                 None => return Ok(Outcome::Ok),
-                Some((name, x)) => (format!("output {name} = {x} is not finite (overflow)"), true),
+                Some((name, x)) => (
+                    format!("output {name} = {x} is not finite (overflow)"),
+                    true,
+                ),
             },
             Err(e @ (AdvanceError::BadTarget { .. } | AdvanceError::BadInput(_))) => {
                 return Err(Error(format!("{e}")));

@@ -41,7 +41,6 @@ impl Category {
             Category::StatusError => fmi2Error,
         }
     }
-
 }
 
 const LOG_ALL: &str = "logAll";

@@ -141,20 +141,30 @@ impl<M: Model> FmuState<M> {
     }
 
     pub fn get_integers(&self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        self.get(vrs, out, FmiType::Integer, |s, access, model| match access {
-            Access::EnumParameter { get, .. } | Access::IntegerParameter { get, .. } => {
-                get(&s.params)
-            }
-            Access::IntegerOutput(get) => get(computed(model)),
-            _ => unreachable!("only the accesses above are of type Integer"),
-        })
+        self.get(
+            vrs,
+            out,
+            FmiType::Integer,
+            |s, access, model| match access {
+                Access::EnumParameter { get, .. } | Access::IntegerParameter { get, .. } => {
+                    get(&s.params)
+                }
+                Access::IntegerOutput(get) => get(computed(model)),
+                _ => unreachable!("only the accesses above are of type Integer"),
+            },
+        )
     }
 
     pub fn get_booleans(&self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
-        self.get(vrs, out, FmiType::Boolean, |_, access, model| match access {
-            Access::BooleanOutput(get) => get(computed(model)),
-            _ => unreachable!("only the accesses above are of type Boolean"),
-        })
+        self.get(
+            vrs,
+            out,
+            FmiType::Boolean,
+            |_, access, model| match access {
+                Access::BooleanOutput(get) => get(computed(model)),
+                _ => unreachable!("only the accesses above are of type Boolean"),
+            },
+        )
     }
 
     /// Checks that `v` may be set in the current phase.
@@ -227,10 +237,15 @@ impl<M: Model> FmuState<M> {
                     set(params, x);
                     return Ok(());
                 }
-                Access::IntegerParameter { min, max, .. } => format!("an integer in [{min}, {max}]"),
+                Access::IntegerParameter { min, max, .. } => {
+                    format!("an integer in [{min}, {max}]")
+                }
                 _ => unreachable!("settable() admits only parameters of type Integer here"),
             };
-            Err(Error(format!("{} = {x} is invalid: must be {rule}", v.name)))
+            Err(Error(format!(
+                "{} = {x} is invalid: must be {rule}",
+                v.name
+            )))
         })
     }
 
@@ -344,7 +359,10 @@ mod tests {
     #[test]
     fn start_values_are_the_model_defaults() {
         let s = FmuState::default();
-        let (params, inputs) = (crate::model::Params::default(), crate::model::Inputs::default());
+        let (params, inputs) = (
+            crate::model::Params::default(),
+            crate::model::Inputs::default(),
+        );
         for (i, v) in VARIABLES.iter().enumerate() {
             let Some(start) = v.start(&params, &inputs) else {
                 continue;

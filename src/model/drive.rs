@@ -9,10 +9,10 @@ use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
 use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal, Wheel};
 use crate::boundary::{AdvanceError, Settings};
-use fmu_interface::{Rule, ValueError};
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
+use fmu_interface::{Rule, ValueError};
 use serde::{Deserialize, Serialize};
 
 /// Two events closer than this (s) are one event: their elements are decided together.
@@ -879,7 +879,11 @@ mod tests {
             (0.0, MAX_EVENTS_IN_BURST + 2),
             (0.0, u32::MAX),
         ] {
-            assert_eq!(guard(start, events), Err("event guard".to_string()), "{start} {events}");
+            assert_eq!(
+                guard(start, events),
+                Err("event guard".to_string()),
+                "{start} {events}"
+            );
         }
     }
 }

@@ -35,30 +35,82 @@ pub static RAILDRIVE: ModelInterface<Drive> = ModelInterface {
 
 /// Every unit a variable uses.
 const UNITS: &[Unit] = &[
-    Unit { name: "1", base: &[], display: &[] },
-    Unit { name: "m", base: &[("m", 1)], display: &[] },
-    Unit { name: "kg", base: &[("kg", 1)], display: &[] },
-    Unit { name: "kg.m2", base: &[("kg", 1), ("m", 2)], display: &[] },
-    Unit { name: "m/s", base: &[("m", 1), ("s", -1)], display: &[("km/h", 3.6)] },
-    Unit { name: "rad", base: &[("rad", 1)], display: &[] },
+    Unit {
+        name: "1",
+        base: &[],
+        display: &[],
+    },
+    Unit {
+        name: "m",
+        base: &[("m", 1)],
+        display: &[],
+    },
+    Unit {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: &[],
+    },
+    Unit {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+        display: &[],
+    },
+    Unit {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        display: &[("km/h", 3.6)],
+    },
+    Unit {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: &[],
+    },
     Unit {
         name: "rad/s",
         base: &[("s", -1), ("rad", 1)],
         display: &[("rpm", 60.0 / (2.0 * std::f64::consts::PI))],
     },
-    Unit { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)], display: &[("kN", 0.001)] },
-    Unit { name: "N.m", base: &[("kg", 1), ("m", 2), ("s", -2)], display: &[("kN.m", 0.001)] },
-    Unit { name: "N.m/rad", base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)], display: &[] },
-    Unit { name: "N.m.s/rad", base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)], display: &[] },
-    Unit { name: "J", base: &[("kg", 1), ("m", 2), ("s", -2)], display: &[("kJ", 0.001)] },
+    Unit {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: &[("kN", 0.001)],
+    },
+    Unit {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: &[("kN.m", 0.001)],
+    },
+    Unit {
+        name: "N.m/rad",
+        base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)],
+        display: &[],
+    },
+    Unit {
+        name: "N.m.s/rad",
+        base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)],
+        display: &[],
+    },
+    Unit {
+        name: "J",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: &[("kJ", 0.001)],
+    },
 ];
 
 /// The `Mechanism` enumeration; its values are [`Mechanism`]'s discriminants.
 pub static MECHANISM: EnumType = EnumType {
     name: "Mechanism",
     items: &[
-        ("rigid_axle", Mechanism::RigidAxle as i32, "both branches driven from one rotor angle: statically indeterminate (paper eq. 2)"),
-        ("differential", Mechanism::Differential as i32, "ideal massless differential: M12 = M13 at every instant (paper eq. 7)"),
+        (
+            "rigid_axle",
+            Mechanism::RigidAxle as i32,
+            "both branches driven from one rotor angle: statically indeterminate (paper eq. 2)",
+        ),
+        (
+            "differential",
+            Mechanism::Differential as i32,
+            "ideal massless differential: M12 = M13 at every instant (paper eq. 7)",
+        ),
     ],
 };
 
@@ -84,7 +136,10 @@ pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
 };
 
 /// The kinetic / static friction ratio lies in (0, 1].
-const FRACTION: Rule = Rule { ok: |v| v > 0.0 && v <= 1.0, text: "must lie in (0, 1]" };
+const FRACTION: Rule = Rule {
+    ok: |v| v > 0.0 && v <= 1.0,
+    text: "must lie in (0, 1]",
+};
 const POS: Rule = Rule::POSITIVE;
 const NONNEG: Rule = Rule::NON_NEGATIVE;
 const ANY: Rule = Rule::FINITE;

@@ -6,8 +6,8 @@
 
 use crate::packaged::{self, guid, vr};
 use fmi_sys::fmi2 as sys;
-use log::Level;
 use fmu_interface::{Causality, FmiType};
+use log::Level;
 use raildrive::model::variables::VARIABLES;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};

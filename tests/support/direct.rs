@@ -3,9 +3,9 @@
 //! `benches/fmi.rs` and the fuzz targets (`fuzz/src/lib.rs`).
 #![allow(dead_code)] // each user takes a different part
 
+use fmu_interface::{Causality, FmiType};
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use fmu_interface::{Causality, FmiType};
 use raildrive::model::variables::{VARIABLES, by_name};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
