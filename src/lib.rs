@@ -25,6 +25,8 @@ pub mod solver;
 /// The RailDrive FMU's C API: every `fmi2*` function for [`model::Drive`], and its GUID.
 #[allow(unsafe_code)]
 pub mod fmi {
+    #[cfg(feature = "panic-probe")]
+    pub use crate::glue::PANIC_PROBE;
     pub use crate::glue::types;
     crate::export_fmi2!(crate::model::Drive);
 }
