@@ -106,6 +106,17 @@ class Case:
         return [e for e in self.events if e.kind == "contact"]
 
 
+
+def fmu_or_fail() -> str:
+    """The FMU under test in a pytest test, or a loud failure saying how to build it (never a
+    skip)."""
+    import pytest
+
+    try:
+        return fmu_path()
+    except FmuMissing as e:
+        pytest.fail(str(e), pytrace=False)
+
 def on_grid(trace: np.ndarray, start: float, stop: float, step: float) -> np.ndarray:
     """A lean trace (its times a subset of the grid start + k*step, first and last included)
     on the whole grid, every column interpolated linearly between the trace's rows. The

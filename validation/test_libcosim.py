@@ -58,12 +58,7 @@ pytestmark = pytest.mark.filterwarnings(
     "ignore:Please import .* from the `scipy.ndimage` namespace:DeprecationWarning")
 
 
-def fmu():
-    """The FMU path, or a loud failure saying how to build it (never a skip)."""
-    try:
-        return fs.fmu_path()
-    except fs.FmuMissing as e:
-        pytest.fail(str(e), pytrace=False)
+fmu = fs.fmu_or_fail
 
 
 class LibcosimRun:

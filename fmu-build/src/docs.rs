@@ -5,7 +5,6 @@
 use crate::Result;
 use crate::experiment::Results;
 use crate::plot::{self, Series};
-use fmu_interface::Access;
 use fmu_interface::fmi2::format_start;
 use fmu_interface::markdown::variable_table as markdown_table;
 use raildrive::model::variables::RAILDRIVE;
@@ -33,16 +32,13 @@ fn variable_table() -> String {
     );
     let (params, inputs) = (Params::default(), Inputs::default());
     for v in RAILDRIVE.variables {
-        let ty = match &v.access {
-            Access::EnumParameter { ty, .. } => ty.name,
-            _ => v.fmi_type().name(),
-        };
         let _ = writeln!(
             t,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{ty}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             v.name,
             v.causality().name(),
             v.variability().name(),
+            v.type_name(),
             v.unit.unwrap_or(""),
             format_start(v, &params, &inputs).unwrap_or_default(),
             html_escape(v.description)

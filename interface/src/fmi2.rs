@@ -231,27 +231,22 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
     }
     w.push_str("  </ModelVariables>\n");
 
-    let outputs: Vec<(u32, &Variable<Q>)> = m.of(Causality::Output).collect();
-    w.push_str("  <ModelStructure>\n    <Outputs>\n");
-    for (i, v) in &outputs {
-        let _ = writeln!(
-            w,
-            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
-            i + 1,
-            indices(m, v.depends_on)
-        );
-    }
     // Outputs are the only initial unknowns: a co-simulation FMU without exposed states or
     // calculated parameters (FMI 2.0, 2.2.8).
+    let unknowns = |w: &mut String, deps: fn(&Variable<Q>) -> &'static [&'static str]| {
+        for (i, v) in m.of(Causality::Output) {
+            let _ = writeln!(
+                w,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                indices(m, deps(v))
+            );
+        }
+    };
+    w.push_str("  <ModelStructure>\n    <Outputs>\n");
+    unknowns(w, |v| v.depends_on);
     w.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (i, v) in &outputs {
-        let _ = writeln!(
-            w,
-            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
-            i + 1,
-            indices(m, v.initially_depends_on)
-        );
-    }
+    unknowns(w, |v| v.initially_depends_on);
     w.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     x
 }

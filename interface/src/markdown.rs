@@ -4,7 +4,7 @@
 
 use crate::fmi2::format_start;
 use crate::interface::ModelInterface;
-use crate::variable::{Access, Quantities};
+use crate::variable::Quantities;
 use std::fmt::Write;
 
 pub fn variable_table<Q: Quantities>(m: &ModelInterface<Q>) -> String {
@@ -13,16 +13,12 @@ pub fn variable_table<Q: Quantities>(m: &ModelInterface<Q>) -> String {
         "| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n",
     );
     for v in m.variables {
-        let ty = match &v.access {
-            Access::EnumParameter { ty, .. } => ty.name,
-            _ => v.fmi_type().name(),
-        };
         let _ = writeln!(
             t,
             "| `{}` | {} | {} | {} | {} | {} |",
             v.name,
             v.causality().name(),
-            ty,
+            v.type_name(),
             v.unit.unwrap_or("-"),
             format_start(v, &params, &inputs).unwrap_or_default(),
             v.description

@@ -152,6 +152,21 @@ impl<Q: Quantities> Variable<Q> {
         }
     }
 
+    /// A Real variable with its unit and rule.
+    const fn real(
+        name: &'static str,
+        access: Access<Q>,
+        unit: &'static str,
+        rule: Rule,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            unit: Some(unit),
+            rule,
+            ..Self::new(name, access, description)
+        }
+    }
+
     /// A Real parameter.
     pub const fn parameter(
         name: &'static str,
@@ -160,11 +175,7 @@ impl<Q: Quantities> Variable<Q> {
         rule: Rule,
         description: &'static str,
     ) -> Self {
-        Variable {
-            unit: Some(unit),
-            rule,
-            ..Self::new(name, Access::Parameter(field), description)
-        }
+        Self::real(name, Access::Parameter(field), unit, rule, description)
     }
 
     /// An Enumeration parameter of type `ty`.
@@ -201,11 +212,7 @@ impl<Q: Quantities> Variable<Q> {
         rule: Rule,
         description: &'static str,
     ) -> Self {
-        Variable {
-            unit: Some(unit),
-            rule,
-            ..Self::new(name, Access::Input(field), description)
-        }
+        Self::real(name, Access::Input(field), unit, rule, description)
     }
 
     /// A Real output: the model's real signal `signal`.
@@ -215,10 +222,13 @@ impl<Q: Quantities> Variable<Q> {
         unit: &'static str,
         description: &'static str,
     ) -> Self {
-        Variable {
-            unit: Some(unit),
-            ..Self::new(name, Access::Output(signal), description)
-        }
+        Self::real(
+            name,
+            Access::Output(signal),
+            unit,
+            Rule::FINITE,
+            description,
+        )
     }
 
     /// A Real local: the model's real signal `signal`.
@@ -228,10 +238,7 @@ impl<Q: Quantities> Variable<Q> {
         unit: &'static str,
         description: &'static str,
     ) -> Self {
-        Variable {
-            unit: Some(unit),
-            ..Self::new(name, Access::Local(signal), description)
-        }
+        Self::real(name, Access::Local(signal), unit, Rule::FINITE, description)
     }
 
     pub const fn integer_output(
@@ -282,6 +289,14 @@ impl<Q: Quantities> Variable<Q> {
             }
             Access::IntegerParameter { .. } | Access::IntegerOutput(_) => FmiType::Integer,
             Access::BooleanOutput(_) => FmiType::Boolean,
+        }
+    }
+
+    /// The type a table shows: the declared type of an enumeration, else the FMI type.
+    pub fn type_name(&self) -> &'static str {
+        match &self.access {
+            Access::EnumParameter { ty, .. } => ty.name,
+            _ => self.fmi_type().name(),
         }
     }
 

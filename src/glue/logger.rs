@@ -26,6 +26,12 @@ pub enum Category {
 }
 
 impl Category {
+    const ALL: [Category; 3] = [
+        Category::Events,
+        Category::StatusDiscard,
+        Category::StatusError,
+    ];
+
     fn name(self) -> &'static CStr {
         match self {
             Category::Events => c"logEvents",
@@ -55,6 +61,13 @@ pub struct Logger {
     categories: &'static [LogCategory],
     /// Parallel to `categories`.
     enabled: Vec<bool>,
+    /// Where each [`Category`] stands in `categories` (None: the model has no such category).
+    written: [Option<usize>; Category::ALL.len()],
+}
+
+/// The position of the category `name` in `categories`.
+fn position(categories: &[LogCategory], name: &str) -> Option<usize> {
+    categories.iter().position(|c| c.name == name)
 }
 
 impl Logger {
@@ -74,11 +87,12 @@ impl Logger {
             instance_name,
             categories,
             enabled,
+            written: Category::ALL.map(|c| position(categories, c.name().to_str().unwrap_or(""))),
         }
     }
 
     fn index(&self, name: &str) -> Option<usize> {
-        self.categories.iter().position(|c| c.name == name)
+        position(self.categories, name)
     }
 
     /// `fmi2SetDebugLogging`: all categories when `categories` is empty, else the named ones.
@@ -102,9 +116,8 @@ impl Logger {
     }
 
     pub fn is_enabled(&self, category: Category) -> bool {
-        let name = category.name().to_str().unwrap_or_default();
         // A model without the category never writes under it.
-        self.index(name).is_some_and(|i| self.enabled[i])
+        self.written[category as usize].is_some_and(|i| self.enabled[i])
     }
 
     /// Sends `message` to the importer if `category` is on.
@@ -165,11 +178,7 @@ mod tests {
     #[test]
     fn categories_are_those_of_the_model_description() {
         let l = logger(false);
-        for c in [
-            Category::Events,
-            Category::StatusDiscard,
-            Category::StatusError,
-        ] {
+        for c in Category::ALL {
             assert!(l.index(c.name().to_str().unwrap()).is_some(), "{c:?}");
         }
         assert!(l.index(LOG_ALL).is_some());

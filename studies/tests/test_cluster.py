@@ -105,14 +105,19 @@ def test_worker_without_fmpy_fails_before_any_run(processes, model, tmp_path):
     assert not out.exists()  # nothing ran, nothing written
 
 
+def _run_small_grid(tmp_path, model, scheduler, timeout):
+    """The small grid study run in this process against `scheduler`; its exit status."""
+    study_file = tmp_path / "small_grid.toml"
+    study_file.write_text(GRID)
+    return main(["run", str(study_file), "--out", str(tmp_path / "out"), "--fmu", str(model.path),
+                 "--scheduler", scheduler, "--no-progress", "--timeout", str(timeout)])
+
+
 def test_worker_with_other_fmpy_version_is_named(processes, model, tmp_path, capsys):
     processes.scheduler()
     processes.worker("worker-old-fmpy", pythonpath=fake_fmpy_version(tmp_path / "old-fmpy", "0.0.1"))
     processes.wait_for_workers(1)
-    study_file = tmp_path / "small_grid.toml"
-    study_file.write_text(GRID)
-    code = main(["run", str(study_file), "--out", str(tmp_path / "out"), "--fmu", str(model.path),
-                 "--scheduler", processes.address, "--no-progress", "--timeout", "20"])
+    code = _run_small_grid(tmp_path, model, processes.address, timeout=20)
     assert code == 1
     (line,) = _error_lines(capsys.readouterr().err)
     assert "version mismatch" in line and "has fmpy 0.0.1, this client" in line and "pip install" in line
@@ -122,10 +127,7 @@ def test_unreachable_scheduler(model, tmp_path, capsys):
     with socket.socket() as s:  # a port nobody listens on (closed again before the run)
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    study_file = tmp_path / "small_grid.toml"
-    study_file.write_text(GRID)
-    code = main(["run", str(study_file), "--out", str(tmp_path / "out"), "--fmu", str(model.path),
-                 "--scheduler", f"tcp://127.0.0.1:{port}", "--no-progress", "--timeout", "2"])
+    code = _run_small_grid(tmp_path, model, f"tcp://127.0.0.1:{port}", timeout=2)
     assert code == 1
     (line,) = _error_lines(capsys.readouterr().err)
     assert f"cannot reach a Dask scheduler at tcp://127.0.0.1:{port} within 2 s" in line
@@ -133,10 +135,7 @@ def test_unreachable_scheduler(model, tmp_path, capsys):
 
 def test_scheduler_without_workers(processes, model, tmp_path, capsys):
     processes.scheduler()
-    study_file = tmp_path / "small_grid.toml"
-    study_file.write_text(GRID)
-    code = main(["run", str(study_file), "--out", str(tmp_path / "out"), "--fmu", str(model.path),
-                 "--scheduler", processes.address, "--no-progress", "--timeout", "2"])
+    code = _run_small_grid(tmp_path, model, processes.address, timeout=2)
     assert code == 1
     (line,) = _error_lines(capsys.readouterr().err)
     assert "no Dask worker joined the scheduler" in line and "dask worker" in line
