@@ -1,14 +1,16 @@
-//! [`Drive`]: parameters, state and solver in one plain-data value.
+//! [`Drive`]: parameters, state and solver in one plain-data value, and its event loop: the
+//! model boundary ([`Model`]) and the integration from event to event. What it reports is in
+//! `outputs`, the checks of a restored state in `restore`.
 
 use super::dynamics::{
-    self, C2, C3, DIM, Eval, Mode, ModeSystem, Modes, R2, R3, Vector, evaluate, ix,
-    moment_functionals, switching,
+    self, DIM, Eval, Mode, ModeSystem, Modes, Vector, element_of_switch, evaluate, is_contact, ix,
+    moment_functionals, switches_of, switching, wheel_of,
 };
 use super::inputs::InputFunction;
 use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
-use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal, Wheel};
-use crate::boundary::{AdvanceError, Settings};
+use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal};
+use crate::boundary::{AdvanceError, Model, Settings};
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
@@ -23,7 +25,7 @@ const EVENT_WIDTH: f64 = 1e-12;
 /// one burst; a burst of more than [`MAX_EVENTS_IN_BURST`] ends the advance. A physical
 /// stick-slip cycle takes milliseconds; a burst is the mode logic chattering.
 const BURST_WIDTH: f64 = 1e-9;
-const MAX_EVENTS_IN_BURST: u32 = 32;
+pub(super) const MAX_EVENTS_IN_BURST: u32 = 32;
 
 /// The simulated drive: parameters, inputs, continuous state, contact modes, counters and the
 /// solver's own state, all plain data. `Clone` it (or serialize it with serde) to save a state;
@@ -35,460 +37,48 @@ const MAX_EVENTS_IN_BURST: u32 = 32;
 /// communication step, and small steps cost little.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Drive {
-    params: Params,
-    settings: Settings,
-    stop_time: Option<f64>,
-    tol: Tolerance<DIM>,
+    pub(super) params: Params,
+    pub(super) settings: Settings,
+    pub(super) stop_time: Option<f64>,
+    pub(super) tol: Tolerance<DIM>,
     /// M12 = l[0]·y, M13 = l[1]·y.
-    moments: [Vector; 2],
-    inputs: InputFunction,
-    sys: ModeSystem,
+    pub(super) moments: [Vector; 2],
+    pub(super) inputs: InputFunction,
+    pub(super) sys: ModeSystem,
 
     /// The current segment of the solution: the dense output of the last step, from its start
     /// to `seg_end` (θ; below 1 when the step was cut at an event).
-    seg: Dense<DIM>,
-    seg_end: f64,
+    pub(super) seg: Dense<DIM>,
+    pub(super) seg_end: f64,
     /// Elements whose switching function fired at the end of the segment.
-    seg_event: Option<[bool; 4]>,
+    pub(super) seg_event: Option<[bool; 4]>,
     /// f(t, y) and the switching functions at the end of the segment.
-    f_end: Vector,
-    h_end: [f64; 8],
+    pub(super) f_end: Vector,
+    pub(super) h_end: [f64; 8],
     /// None until the first step.
-    ctrl: Option<Controller>,
+    pub(super) ctrl: Option<Controller>,
     /// M12, M13 on the segment and their interior extrema (when they may exceed the peak).
-    seg_moment: [Quartic; 2],
-    seg_extrema: [Extrema; 2],
+    pub(super) seg_moment: [Quartic; 2],
+    pub(super) seg_extrema: [Extrema; 2],
     /// Peaks of |M12|, |M13| up to the start of the segment.
-    peak_base: [f64; 2],
+    pub(super) peak_base: [f64; 2],
 
     /// The present: time, state, evaluation, peaks and counters at `t`.
-    t: f64,
-    y: Vector,
-    now: Eval,
-    peaks: [f64; 2],
-    slips: [u32; 2],
+    pub(super) t: f64,
+    pub(super) y: Vector,
+    pub(super) now: Eval,
+    pub(super) peaks: [f64; 2],
+    pub(super) slips: [u32; 2],
     /// The inputs changed at `t`: the integration restarts there before it goes on.
-    restart_pending: bool,
+    pub(super) restart_pending: bool,
     /// Guard against chattering modes: the time of the first mode change of the current
     /// burst and the changes since (see [`BURST_WIDTH`]).
-    burst_start: f64,
-    burst_events: u32,
+    pub(super) burst_start: f64,
+    pub(super) burst_events: u32,
 }
 
 impl Drive {
-    /// A drive at rest with untwisted shafts at time `t0`, with the given start inputs.
-    /// `stop_time`, when given, is a horizon the integrator never steps past.
-    pub fn new(
-        params: Params,
-        inputs: Inputs,
-        settings: Settings,
-        t0: f64,
-        stop_time: Option<f64>,
-    ) -> Result<Drive, ValueError> {
-        params.validate()?;
-        inputs.validate()?;
-        settings.validate()?;
-        Rule::FINITE.check("startTime", t0)?;
-        if let Some(ts) = stop_time {
-            Rule::FINITE.check("stopTime", ts)?;
-            if ts < t0 {
-                return Err(ValueError {
-                    name: "stopTime".into(),
-                    value: ts,
-                    rule: "must not be before startTime",
-                });
-            }
-        }
-        let tol = tolerance(&params, &inputs, settings.rel_tol);
-        let moments = moment_functionals(&params);
-        let sys = ModeSystem::new(&params, [Mode::Stuck; 4]);
-        let y = [0.0; DIM];
-        let u = InputFunction {
-            t0,
-            ramp: InputRamp::constant(inputs),
-        };
-        let now = evaluate(&params, &sys, &y, &inputs);
-        let mut drive = Drive {
-            params,
-            settings,
-            stop_time,
-            tol,
-            moments,
-            inputs: u,
-            sys,
-            seg: Dense::point(t0, &y),
-            seg_end: 0.0,
-            seg_event: None,
-            f_end: [0.0; DIM],
-            h_end: [0.0; 8],
-            ctrl: None,
-            seg_moment: [Quartic::from_dense([0.0; 5]); 2],
-            seg_extrema: [Extrema::NONE; 2],
-            peak_base: [0.0; 2],
-            t: t0,
-            y,
-            now,
-            peaks: [0.0; 2],
-            slips: [0; 2],
-            restart_pending: false,
-            burst_start: f64::NAN,
-            burst_events: 0,
-        };
-        // The start need not be consistent with "all stuck" (a lifted wheel, say).
-        drive.settle(&mut |_| {}).map_err(|_| ValueError {
-            name: "startTime".into(),
-            value: t0,
-            rule: "no consistent contact mode at the start",
-        })?;
-        Ok(drive)
-    }
-
-    /// Advances to `t` with the inputs `ramp` (value at the current time, constant slope).
-    /// Every mode change on the way is passed to `on_event` at the time it happens.
-    /// On an error the drive stays valid at [`Drive::time`], the furthest time it reached.
-    pub fn advance_to(
-        &mut self,
-        t: f64,
-        ramp: &InputRamp,
-        on_event: &mut dyn FnMut(&ModeEvent),
-    ) -> Result<(), AdvanceError> {
-        if !t.is_finite() || t < self.t {
-            let reason = if t.is_nan() {
-                "the target is not a number"
-            } else {
-                "the target is before the current time"
-            };
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason,
-            });
-        }
-        if self.stop_time.is_some_and(|ts| t > ts) {
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason: "the target is past the stop time",
-            });
-        }
-        self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
-        if self.restart_pending {
-            self.restart_pending = false;
-            self.settle(on_event)?;
-        }
-        let mut steps = 0u64;
-        loop {
-            let t_end = self.seg_t_end();
-            if t < t_end || (t == t_end && self.seg_event.is_none()) {
-                self.serve(t);
-                return Ok(());
-            }
-            self.close_segment();
-            if let Some(fired) = self.seg_event.take() {
-                self.serve(t_end);
-                self.on_event_at_now(fired, on_event)?;
-                if t == self.t {
-                    return Ok(());
-                }
-            }
-            if let Err(e) = self.step(&mut steps) {
-                let t_reached = self.seg_t_end();
-                self.serve(t_reached);
-                return Err(e);
-            }
-        }
-    }
-
-    /// Sets the inputs from the current time on (value now, constant slope). The outputs
-    /// reflect them at once (M_motor, the rail forces); the contact modes are decided for them
-    /// when time next advances, so that several inputs set one after another at one instant are
-    /// decided together. Setting the function already in use changes nothing.
-    pub fn set_inputs(&mut self, ramp: &InputRamp) -> Result<(), ValueError> {
-        // Fast path: the same constant inputs as before (validated when they were set).
-        if ramp.slope == Inputs::ZERO && *ramp == self.inputs.ramp {
-            return Ok(());
-        }
-        ramp.validate()?;
-        if !self.inputs.continues(self.t, ramp) {
-            self.inputs = InputFunction {
-                t0: self.t,
-                ramp: *ramp,
-            };
-            self.now = evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t));
-            self.restart_pending = true;
-        }
-        Ok(())
-    }
-
-    /// Current time.
-    pub fn time(&self) -> f64 {
-        self.t
-    }
-    pub fn params(&self) -> &Params {
-        &self.params
-    }
-    pub fn settings(&self) -> &Settings {
-        &self.settings
-    }
-    /// The inputs in effect now.
-    pub fn inputs(&self) -> Inputs {
-        self.inputs.at(self.t)
-    }
-
-    /// A real output or local at the current time.
-    #[inline]
-    pub fn real(&self, s: Signal) -> f64 {
-        let (p, y, ev) = (&self.params, &self.y, &self.now);
-        match s {
-            Signal::M12 => ev.m12,
-            Signal::M13 => ev.m13,
-            Signal::V20 => ev.g[C2],
-            Signal::V30 => ev.g[C3],
-            Signal::W1 => y[ix::W1],
-            Signal::W2 => y[ix::W2],
-            Signal::W3 => y[ix::W3],
-            Signal::V => y[ix::V],
-            Signal::X => y[ix::X],
-            Signal::F2 => ev.force(C2),
-            Signal::F3 => ev.force(C3),
-            Signal::MMotor => ev.m_motor,
-            Signal::M12Peak => self.peaks[0],
-            Signal::M13Peak => self.peaks[1],
-            Signal::WSlip2 => y[ix::W_SLIP2],
-            Signal::WSlip3 => y[ix::W_SLIP3],
-            Signal::EMotor => y[ix::E_MOTOR],
-            Signal::Phi1 => y[ix::PHI1],
-            Signal::Phi2 => y[ix::PHI1] + y[ix::DELTA] - y[ix::E2],
-            Signal::Phi3 => y[ix::PHI1] - y[ix::DELTA] - y[ix::E3],
-            Signal::Delta => y[ix::DELTA],
-            Signal::EKinetic => {
-                0.5 * (p.j1 * y[ix::W1].powi(2)
-                    + p.j2 * y[ix::W2].powi(2)
-                    + p.j3 * y[ix::W3].powi(2)
-                    + p.m * y[ix::V].powi(2))
-            }
-            Signal::EElastic => 0.5 * (p.c12 * y[ix::E2].powi(2) + p.c13 * y[ix::E3].powi(2)),
-            Signal::EDamping => y[ix::E_DAMP],
-            Signal::ERolling => y[ix::E_ROLL],
-        }
-    }
-
-    /// The first time derivative of `s` at the current time, where it is defined: not for the
-    /// peaks, and not for the rail forces while the vehicle is at rest on both wheels (where
-    /// they are statically indeterminate). At an event instant it is the derivative after it.
-    pub fn derivative(&self, s: Signal) -> Option<f64> {
-        let (p, y, ev) = (&self.params, &self.y, &self.now);
-        let a = ev.a;
-        let slope = self.inputs.ramp.slope;
-        // Second derivatives of the twists: de_i' = w1' ± delta'' - w_i'.
-        let dddelta = match p.mechanism {
-            Mechanism::RigidAxle => 0.0,
-            Mechanism::Differential => {
-                let bsum = p.b12 + p.b13;
-                if bsum > 0.0 {
-                    (p.c13 * ev.de3 - p.c12 * ev.de2 + p.b13 * (a[0] - a[2])
-                        - p.b12 * (a[0] - a[1]))
-                        / bsum
-                } else {
-                    (p.c13 * (a[0] - a[2]) - p.c12 * (a[0] - a[1])) / (p.c12 + p.c13)
-                }
-            }
-        };
-        let dm12 = p.c12 * ev.de2 + p.b12 * (a[0] + dddelta - a[1]);
-        let dm13 = p.c13 * ev.de3 + p.b13 * (a[0] - dddelta - a[2]);
-        let dm_motor = -p.motor_b * a[0] + slope.tau_ext;
-        let mut dy = [0.0; DIM];
-        self.rhs().eval(self.t, y, &mut dy);
-        let force_rate = |e: usize| -> Option<f64> {
-            let u = self.inputs.at(self.t);
-            // d(f0 P)/dt of contact e's static limit.
-            let dlimit = |e: usize| match e {
-                C2 => slope.f0_2 * u.p2 + u.f0_2 * slope.p2,
-                C3 => slope.f0_3 * u.p3 + u.f0_3 * slope.p3,
-                R2 => p.k * slope.p2,
-                _ => p.k * slope.p3,
-            };
-            let kin_rate = |e: usize| {
-                if e < 2 {
-                    p.fk_ratio * dlimit(e)
-                } else {
-                    dlimit(e)
-                }
-            };
-            match self.sys.modes[e] {
-                Mode::Stuck if self.sys.rest => None,
-                Mode::Stuck => {
-                    let mut dq = [dm_motor - dm12 - dm13, dm12, dm13, 0.0];
-                    for k in 0..4 {
-                        let d = self.sys.modes[k].dir();
-                        if d != 0.0 {
-                            let dl = -kin_rate(k) * d;
-                            match k {
-                                C2 => {
-                                    dq[1] -= p.r2 * dl;
-                                    dq[3] += dl;
-                                }
-                                C3 => {
-                                    dq[2] -= p.r3 * dl;
-                                    dq[3] += dl;
-                                }
-                                R2 => dq[1] += dl,
-                                _ => dq[2] += dl,
-                            }
-                        }
-                    }
-                    Some(self.sys.reaction(e, &dq))
-                }
-                m => Some(-kin_rate(e) * m.dir()),
-            }
-        };
-        Some(match s {
-            Signal::M12 => dm12,
-            Signal::M13 => dm13,
-            Signal::V20 => a[3] - p.r2 * a[1],
-            Signal::V30 => a[3] - p.r3 * a[2],
-            Signal::W1 => a[0],
-            Signal::W2 => a[1],
-            Signal::W3 => a[2],
-            Signal::V => a[3],
-            Signal::X => y[ix::V],
-            Signal::F2 => return force_rate(C2),
-            Signal::F3 => return force_rate(C3),
-            Signal::MMotor => dm_motor,
-            Signal::M12Peak | Signal::M13Peak => return None,
-            Signal::WSlip2 => dy[ix::W_SLIP2],
-            Signal::WSlip3 => dy[ix::W_SLIP3],
-            Signal::EMotor => dy[ix::E_MOTOR],
-            Signal::Phi1 => y[ix::W1],
-            Signal::Phi2 => y[ix::W2],
-            Signal::Phi3 => y[ix::W3],
-            Signal::Delta => ev.ddelta,
-            Signal::EKinetic => {
-                p.j1 * y[ix::W1] * a[0]
-                    + p.j2 * y[ix::W2] * a[1]
-                    + p.j3 * y[ix::W3] * a[2]
-                    + p.m * y[ix::V] * a[3]
-            }
-            Signal::EElastic => p.c12 * y[ix::E2] * ev.de2 + p.c13 * y[ix::E3] * ev.de3,
-            Signal::EDamping => dy[ix::E_DAMP],
-            Signal::ERolling => dy[ix::E_ROLL],
-        })
-    }
-
-    /// Every real output and local at the current time, in the order of [`Signal::ALL`]
-    /// (index `s as usize`): one pass without a match per signal, for readers of many.
-    pub fn reals(&self) -> [f64; Signal::ALL.len()] {
-        Signal::ALL.map(|s| self.real(s))
-    }
-
-    /// Contact mode of a wheel: 0 stick, +1 skid (v_i0 > 0), -1 spin (v_i0 < 0).
-    pub fn mode(&self, w: Wheel) -> i32 {
-        self.sys.modes[contact(w)].code() as i32
-    }
-
-    /// Number of stick -> slip transitions of a wheel so far.
-    pub fn slips(&self, w: Wheel) -> u32 {
-        self.slips[contact(w)]
-    }
-
-    /// True while the vehicle is held at rest: some wheel sticks to its rail and is held by
-    /// rolling resistance, so v = 0 is kept by the constraints.
-    pub fn at_rest(&self) -> bool {
-        let m = &self.sys.modes;
-        (m[C2] == Mode::Stuck && m[R2] == Mode::Stuck)
-            || (m[C3] == Mode::Stuck && m[R3] == Mode::Stuck)
-    }
-
-    /// Checks a deserialized drive before it is used: parameters, settings and inputs valid,
-    /// every number finite, and everything derived from the parameters (tolerances, mode
-    /// matrices, the present evaluation) equal to what they give. A foreign or tampered
-    /// state is refused here.
-    pub fn validate(&self) -> Result<(), ValueError> {
-        self.params.validate()?;
-        self.settings.validate()?;
-        self.inputs.ramp.validate()?;
-        let bad = |name: &'static str, value: f64| ValueError {
-            name: name.into(),
-            value,
-            rule: "inconsistent saved state",
-        };
-        let numbers = [
-            self.t,
-            self.inputs.t0,
-            self.seg.t0,
-            self.seg.h,
-            self.seg_end,
-        ]
-        .into_iter()
-        .chain(self.y)
-        .chain(self.f_end)
-        .chain(self.seg.r.iter().flatten().copied())
-        .chain(self.peaks)
-        .chain(self.peak_base);
-        for v in numbers {
-            if !v.is_finite() {
-                return Err(bad("state", v));
-            }
-        }
-        if let Some(ts) = self.stop_time
-            && (!ts.is_finite() || self.t > ts)
-        {
-            return Err(bad("stopTime", ts));
-        }
-        if !(0.0..=1.0).contains(&self.seg_end)
-            || self.seg.h < 0.0
-            || self.t < self.seg.t0
-            || self.t > self.seg_t_end()
-        {
-            return Err(bad("time", self.t));
-        }
-        // The absolute tolerances depend on the start inputs; they must be positive exactly
-        // where the mechanism's controlled components are.
-        let expected = tolerance(&self.params, &Inputs::default(), self.settings.rel_tol);
-        let atol_ok = (0..DIM).all(|i| {
-            let a = self.tol.atol[i];
-            a.is_finite()
-                && if expected.controlled[i] {
-                    a > 0.0
-                } else {
-                    a == 0.0
-                }
-        });
-        if self.tol.rtol != self.settings.rel_tol
-            || self.tol.controlled != expected.controlled
-            || !atol_ok
-        {
-            return Err(bad("tolerance", self.tol.rtol));
-        }
-        if self.moments != moment_functionals(&self.params) {
-            return Err(bad("moments", f64::NAN));
-        }
-        if self.sys != ModeSystem::new(&self.params, self.sys.modes) {
-            return Err(bad("mode", f64::NAN));
-        }
-        if self.now != evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t)) {
-            return Err(bad("state", self.t));
-        }
-        let peaks_ok = self.seg_moment.iter().all(Quartic::is_finite)
-            && self.seg_extrema.iter().all(Extrema::is_valid);
-        if !peaks_ok {
-            return Err(bad("peaks", f64::NAN));
-        }
-        // No burst yet, or one that began by now and ended an advance at the most.
-        let burst_ok = if self.burst_start.is_nan() {
-            self.burst_events == 0
-        } else {
-            self.burst_start <= self.t && self.burst_events <= MAX_EVENTS_IN_BURST + 1
-        };
-        if !burst_ok {
-            return Err(bad("event guard", self.burst_start));
-        }
-        Ok(())
-    }
-
-    // ---- integration ----
-
-    fn rhs(&self) -> dynamics::Rhs<'_> {
+    pub(super) fn rhs(&self) -> dynamics::Rhs<'_> {
         dynamics::Rhs {
             p: &self.params,
             sys: &self.sys,
@@ -496,7 +86,7 @@ impl Drive {
         }
     }
 
-    fn seg_t_end(&self) -> f64 {
+    pub(super) fn seg_t_end(&self) -> f64 {
         if self.seg_end == 1.0 {
             self.seg.t1()
         } else {
@@ -548,7 +138,7 @@ impl Drive {
     /// there.
     fn settle(&mut self, on_event: &mut dyn FnMut(&ModeEvent)) -> Result<(), AdvanceError> {
         let h = switching(&self.sys, &self.now);
-        let fired: [bool; 4] = std::array::from_fn(|e| h[2 * e] < 0.0 || h[2 * e + 1] < 0.0);
+        let fired: [bool; 4] = std::array::from_fn(|e| switches_of(e).iter().any(|&j| h[j] < 0.0));
         if fired.iter().any(|&f| f) {
             self.on_event_at_now(fired, on_event)
         } else {
@@ -585,11 +175,11 @@ impl Drive {
             if new == was {
                 continue;
             }
-            if e < 2 && was == Mode::Stuck {
+            if is_contact(e) && was == Mode::Stuck {
                 self.slips[e] = self.slips[e].saturating_add(1);
             }
             // Report the force just before the change and the static limit.
-            let (kind, force) = if e < 2 {
+            let (kind, force) = if is_contact(e) {
                 (EventKind::Contact, self.now.lam[e])
             } else {
                 (EventKind::Rotation, -self.now.lam[e])
@@ -597,11 +187,7 @@ impl Drive {
             on_event(&ModeEvent {
                 time: self.t,
                 kind,
-                wheel: if e % 2 == 0 {
-                    Wheel::Left
-                } else {
-                    Wheel::Right
-                },
+                wheel: wheel_of(e),
                 old: was.code(),
                 new: new.code(),
                 force,
@@ -732,7 +318,7 @@ impl Drive {
         let mut theta = first;
         for j in 0..8 {
             if hi_theta[j] <= first + window {
-                fired[j / 2] = true;
+                fired[element_of_switch(j)] = true;
                 theta = theta.max(hi_theta[j]);
             }
         }
@@ -740,7 +326,7 @@ impl Drive {
     }
 }
 
-impl crate::boundary::Model for Drive {
+impl Model for Drive {
     type Reals = [f64; Signal::ALL.len()];
     type Event = ModeEvent;
     const ZERO_SLOPE: Inputs = Inputs::ZERO;
@@ -748,9 +334,13 @@ impl crate::boundary::Model for Drive {
     fn interface() -> &'static fmu_interface::ModelInterface<Drive> {
         &super::variables::RAILDRIVE
     }
+
     fn validate_params(p: &Params) -> Result<(), ValueError> {
         p.validate()
     }
+
+    /// A drive at rest with untwisted shafts at time `t0`, with the given start inputs.
+    /// `stop_time`, when given, is a horizon the integrator never steps past.
     fn new(
         params: Params,
         inputs: Inputs,
@@ -758,8 +348,64 @@ impl crate::boundary::Model for Drive {
         t0: f64,
         stop_time: Option<f64>,
     ) -> Result<Drive, ValueError> {
-        Drive::new(params, inputs, settings, t0, stop_time)
+        params.validate()?;
+        inputs.validate()?;
+        settings.validate()?;
+        Rule::FINITE.check("startTime", t0)?;
+        if let Some(ts) = stop_time {
+            Rule::FINITE.check("stopTime", ts)?;
+            if ts < t0 {
+                return Err(ValueError {
+                    name: "stopTime".into(),
+                    value: ts,
+                    rule: "must not be before startTime",
+                });
+            }
+        }
+        let tol = tolerance(&params, &inputs, settings.rel_tol);
+        let moments = moment_functionals(&params);
+        let sys = ModeSystem::new(&params, [Mode::Stuck; 4]);
+        let y = [0.0; DIM];
+        let u = InputFunction {
+            t0,
+            ramp: InputRamp::constant(inputs),
+        };
+        let now = evaluate(&params, &sys, &y, &inputs);
+        let mut drive = Drive {
+            params,
+            settings,
+            stop_time,
+            tol,
+            moments,
+            inputs: u,
+            sys,
+            seg: Dense::point(t0, &y),
+            seg_end: 0.0,
+            seg_event: None,
+            f_end: [0.0; DIM],
+            h_end: [0.0; 8],
+            ctrl: None,
+            seg_moment: [Quartic::from_dense([0.0; 5]); 2],
+            seg_extrema: [Extrema::NONE; 2],
+            peak_base: [0.0; 2],
+            t: t0,
+            y,
+            now,
+            peaks: [0.0; 2],
+            slips: [0; 2],
+            restart_pending: false,
+            burst_start: f64::NAN,
+            burst_events: 0,
+        };
+        // The start need not be consistent with "all stuck" (a lifted wheel, say).
+        drive.settle(&mut |_| {}).map_err(|_| ValueError {
+            name: "startTime".into(),
+            value: t0,
+            rule: "no consistent contact mode at the start",
+        })?;
+        Ok(drive)
     }
+
     fn time(&self) -> f64 {
         self.t
     }
@@ -769,36 +415,101 @@ impl crate::boundary::Model for Drive {
     fn settings(&self) -> &Settings {
         &self.settings
     }
+    /// The inputs in effect now.
     fn inputs(&self) -> Inputs {
-        Drive::inputs(self)
+        self.inputs.at(self.t)
     }
+
+    /// Sets the inputs from the current time on (value now, constant slope). The outputs
+    /// reflect them at once (M_motor, the rail forces); the contact modes are decided for them
+    /// when time next advances, so that several inputs set one after another at one instant are
+    /// decided together. Setting the function already in use changes nothing.
     fn set_inputs(&mut self, ramp: &InputRamp) -> Result<(), ValueError> {
-        Drive::set_inputs(self, ramp)
+        // Fast path: the same constant inputs as before (validated when they were set).
+        if ramp.slope == Inputs::ZERO && *ramp == self.inputs.ramp {
+            return Ok(());
+        }
+        ramp.validate()?;
+        if !self.inputs.continues(self.t, ramp) {
+            self.inputs = InputFunction {
+                t0: self.t,
+                ramp: *ramp,
+            };
+            self.now = evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(self.t));
+            self.restart_pending = true;
+        }
+        Ok(())
     }
+
+    /// Advances to `t` with the inputs `ramp` (value at the current time, constant slope).
+    /// Every mode change on the way is passed to `on_event` at the time it happens.
+    /// On an error the drive stays valid at [`Drive::time`], the furthest time it reached.
     fn advance_to(
         &mut self,
         t: f64,
         ramp: &InputRamp,
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
-        Drive::advance_to(self, t, ramp, on_event)
+        if !t.is_finite() || t < self.t {
+            let reason = if t.is_nan() {
+                "the target is not a number"
+            } else {
+                "the target is before the current time"
+            };
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason,
+            });
+        }
+        if self.stop_time.is_some_and(|ts| t > ts) {
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason: "the target is past the stop time",
+            });
+        }
+        self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
+        if self.restart_pending {
+            self.restart_pending = false;
+            self.settle(on_event)?;
+        }
+        let mut steps = 0u64;
+        loop {
+            let t_end = self.seg_t_end();
+            if t < t_end || (t == t_end && self.seg_event.is_none()) {
+                self.serve(t);
+                return Ok(());
+            }
+            self.close_segment();
+            if let Some(fired) = self.seg_event.take() {
+                self.serve(t_end);
+                self.on_event_at_now(fired, on_event)?;
+                if t == self.t {
+                    return Ok(());
+                }
+            }
+            if let Err(e) = self.step(&mut steps) {
+                let t_reached = self.seg_t_end();
+                self.serve(t_reached);
+                return Err(e);
+            }
+        }
     }
+
+    /// Every real output and local at the current time, in the order of [`Signal::ALL`]
+    /// (index `s as usize`): one pass without a match per signal, for readers of many.
     #[inline]
-    fn reals(&self) -> Self::Reals {
-        Drive::reals(self)
+    fn reals(&self) -> [f64; Signal::ALL.len()] {
+        Signal::ALL.map(|s| self.real(s))
     }
+
     fn derivative(&self, signal: usize) -> Option<f64> {
         Drive::derivative(self, *Signal::ALL.get(signal)?)
     }
-    fn validate(&self) -> Result<(), ValueError> {
-        Drive::validate(self)
-    }
-}
 
-fn contact(w: Wheel) -> usize {
-    match w {
-        Wheel::Left => C2,
-        Wheel::Right => C3,
+    fn validate(&self) -> Result<(), ValueError> {
+        self.check_restored()
     }
 }
 
@@ -807,7 +518,7 @@ fn contact(w: Wheel) -> usize {
 /// quadratures of controlled quantities and left out.
 /// Scales: a moment Ms (the largest of motor torque, friction and rolling moments), twist
 /// Ms/c, speed Ms/(b + b12 + b13) (or Ms/J1 in one second without damping), v = speed * r.
-fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance<DIM> {
+pub(super) fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance<DIM> {
     let ms = [
         p.motor_a.abs(),
         u.tau_ext.abs(),
@@ -843,47 +554,5 @@ fn tolerance(p: &Params, u: &Inputs, rtol: f64) -> Tolerance<DIM> {
         rtol,
         atol,
         controlled,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn validate_refuses_an_event_guard_no_advance_can_leave() {
-        let d = Drive::new(
-            Params::default(),
-            Inputs::default(),
-            Settings::default(),
-            0.0,
-            None,
-        )
-        .unwrap();
-        assert_eq!(d.validate(), Ok(()));
-        let guard = |start: f64, events: u32| {
-            let mut s = d.clone();
-            s.burst_start = start;
-            s.burst_events = events;
-            s.validate().map_err(|e| e.name.into_owned())
-        };
-        assert_eq!(
-            guard(0.0, MAX_EVENTS_IN_BURST + 1),
-            Ok(()),
-            "a burst that ended an advance"
-        );
-        for (start, events) in [
-            (f64::NAN, 1),
-            (1.0, 1),
-            (f64::INFINITY, 1),
-            (0.0, MAX_EVENTS_IN_BURST + 2),
-            (0.0, u32::MAX),
-        ] {
-            assert_eq!(
-                guard(start, events),
-                Err("event guard".to_string()),
-                "{start} {events}"
-            );
-        }
     }
 }

@@ -18,6 +18,7 @@
 
 use super::inputs::Inputs;
 use super::params::{Mechanism, Params};
+use super::signals::Wheel;
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -57,6 +58,39 @@ pub(crate) const C2: usize = 0;
 pub(crate) const C3: usize = 1;
 pub(crate) const R2: usize = 2;
 pub(crate) const R3: usize = 3;
+
+/// True for the wheel-rail contacts (C2, C3), false for the wheel rotations (R2, R3).
+pub(crate) fn is_contact(e: usize) -> bool {
+    e == C2 || e == C3
+}
+
+/// The wheel element `e` belongs to.
+pub(crate) fn wheel_of(e: usize) -> Wheel {
+    if e == C2 || e == R2 {
+        Wheel::Left
+    } else {
+        Wheel::Right
+    }
+}
+
+/// The contact element of wheel `w`.
+pub(crate) fn contact_of(w: Wheel) -> usize {
+    match w {
+        Wheel::Left => C2,
+        Wheel::Right => C3,
+    }
+}
+
+/// The indices of element `e`'s two switching functions in [`switching`]: one per side of
+/// its limit (a sliding element uses only the first).
+pub(crate) const fn switches_of(e: usize) -> [usize; 2] {
+    [2 * e, 2 * e + 1]
+}
+
+/// The element whose switching function has index `j` (the inverse of [`switches_of`]).
+pub(crate) const fn element_of_switch(j: usize) -> usize {
+    j / 2
+}
 
 /// State of one friction element.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -107,16 +141,37 @@ pub(crate) struct Limits {
 }
 
 impl Limits {
+    /// Static limits S = (f0_2 P2, f0_3 P3, k P2, k P3); kinetic ones K_e = kinetic_ratio S_e.
     pub fn new(p: &Params, u: &Inputs) -> Limits {
-        let s2 = u.f0_2 * u.p2;
-        let s3 = u.f0_3 * u.p3;
-        let r2 = p.k * u.p2;
-        let r3 = p.k * u.p3;
+        Limits::with_stat(p, [u.f0_2 * u.p2, u.f0_3 * u.p3, p.k * u.p2, p.k * u.p3])
+    }
+
+    /// The time derivatives of the limits under inputs `u` changing at the rate `du`
+    /// (the product rule on [`Limits::new`]).
+    pub fn rate(p: &Params, u: &Inputs, du: &Inputs) -> Limits {
+        Limits::with_stat(
+            p,
+            [
+                du.f0_2 * u.p2 + u.f0_2 * du.p2,
+                du.f0_3 * u.p3 + u.f0_3 * du.p3,
+                p.k * du.p2,
+                p.k * du.p3,
+            ],
+        )
+    }
+
+    fn with_stat(p: &Params, stat: [f64; 4]) -> Limits {
         Limits {
-            stat: [s2, s3, r2, r3],
-            kin: [p.fk_ratio * s2, p.fk_ratio * s3, r2, r3],
+            stat,
+            kin: std::array::from_fn(|e| kinetic_ratio(p, e) * stat[e]),
         }
     }
+}
+
+/// Kinetic / static limit of element `e`: fk_ratio for a contact (Coulomb friction drops
+/// once it slides), 1 for a rotation (rolling resistance does not).
+fn kinetic_ratio(p: &Params, e: usize) -> f64 {
+    if is_contact(e) { p.fk_ratio } else { 1.0 }
 }
 
 /// The linear maps a = acc·Q and λ = lam·Q for one set of stuck elements.
@@ -274,18 +329,37 @@ impl Eval {
     }
 }
 
-/// delta' of the massless differential from M12 = M13 (MODEL.md §3):
-/// (b12 + b13) delta' = c13 e3 - c12 e2 + b13 (w1 - w3) - b12 (w1 - w2);
-/// without damping the elastic balance c12 e2 = c13 e3 is kept:
-/// (c12 + c13) delta' = c13 (w1 - w3) - c12 (w1 - w2).
-fn delta_rate(p: &Params, y: &Vector) -> f64 {
-    let (w1, w2, w3) = (y[ix::W1], y[ix::W2], y[ix::W3]);
+/// delta' of the massless differential from M12 = M13 (MODEL.md §3), from the twists and
+/// the speeds: (b12 + b13) delta' = c13 e3 - c12 e2 + b13 (w1 - w3) - b12 (w1 - w2); without
+/// damping the elastic balance c12 e2 = c13 e3 is kept:
+/// (c12 + c13) delta' = c13 (w1 - w3) - c12 (w1 - w2). Linear: given the rates of the twists
+/// and the accelerations instead, it gives delta''; given a unit vector, a coefficient of the
+/// functional.
+pub(crate) fn delta_rate(p: &Params, [e2, e3, w1, w2, w3]: [f64; 5]) -> f64 {
     let bsum = p.b12 + p.b13;
     if bsum > 0.0 {
-        (p.c13 * y[ix::E3] - p.c12 * y[ix::E2] + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bsum
+        (p.c13 * e3 - p.c12 * e2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bsum
     } else {
         (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
     }
+}
+
+/// The generalized forces on u = (w1, w2, w3, v) applied by the motor (`m_motor`), the
+/// branches (`m12`, `m13`) and the element forces `lam` along the rows G_e (contact i acts on
+/// w_i with -r_i and on v with 1, rotation i on w_i). Linear: it maps rates to rates.
+pub(crate) fn applied_forces(
+    p: &Params,
+    m_motor: f64,
+    m12: f64,
+    m13: f64,
+    lam: &[f64; 4],
+) -> [f64; 4] {
+    [
+        m_motor - m12 - m13,
+        m12 - p.r2 * lam[C2] + lam[R2],
+        m13 - p.r3 * lam[C3] + lam[R3],
+        lam[C2] + lam[C3],
+    ]
 }
 
 /// Evaluates the equations at state `y` under inputs `u` in the mode set `sys`.
@@ -293,7 +367,9 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
     let (w1, w2, w3, v) = (y[ix::W1], y[ix::W2], y[ix::W3], y[ix::V]);
     let ddelta = match p.mechanism {
         Mechanism::RigidAxle => 0.0,
-        Mechanism::Differential => delta_rate(p, y),
+        Mechanism::Differential => {
+            delta_rate(p, [y[ix::E2], y[ix::E3], y[ix::W1], y[ix::W2], y[ix::W3]])
+        }
     };
     let de2 = w1 + ddelta - w2;
     let de3 = w1 - ddelta - w3;
@@ -302,17 +378,11 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
     let m_motor = p.motor_a - p.motor_b * w1 + u.tau_ext;
     let limits = Limits::new(p, u);
     let g = [v - p.r2 * w2, v - p.r3 * w3, w2, w3];
-    // Applied forces: motor and branch moments, plus the sliding elements' forces λ_e G_eᵀ
-    // (the rows of `rows`: contact i acts on w_i with -r_i and on v with 1).
+    // Applied forces: motor and branch moments, plus the sliding elements' forces λ_e G_eᵀ.
     let d = &sys.dir;
     let k = &limits.kin;
     let mut lam = [-k[0] * d[0], -k[1] * d[1], -k[2] * d[2], -k[3] * d[3]];
-    let q = [
-        m_motor - m12 - m13,
-        m12 - p.r2 * lam[C2] + lam[R2],
-        m13 - p.r3 * lam[C3] + lam[R3],
-        lam[C2] + lam[C3],
-    ];
+    let q = applied_forces(p, m_motor, m12, m13, &lam);
     let mut a = [0.0; 4];
     if sys.rest {
         a[0] = sys.acc[0][0] * q[0];
@@ -382,10 +452,11 @@ pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; 8] {
     for e in 0..4 {
         match sys.modes[e] {
             Mode::Stuck => {
-                h[2 * e] = ev.limits.stat[e] - ev.lam[e];
-                h[2 * e + 1] = ev.limits.stat[e] + ev.lam[e];
+                let [below, above] = switches_of(e);
+                h[below] = ev.limits.stat[e] - ev.lam[e];
+                h[above] = ev.limits.stat[e] + ev.lam[e];
             }
-            m => h[2 * e] = m.dir() * ev.g[e],
+            m => h[switches_of(e)[0]] = m.dir() * ev.g[e],
         }
     }
     h
@@ -396,21 +467,15 @@ pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; 8] {
 pub(crate) fn moment_functionals(p: &Params) -> [Vector; 2] {
     let mut l12 = [0.0; DIM];
     let mut l13 = [0.0; DIM];
-    // de2 = w1 + delta' - w2, de3 = w1 - delta' - w3, delta' = d·y (differential).
+    // de2 = w1 + delta' - w2, de3 = w1 - delta' - w3, delta' = d·y (differential): the
+    // coefficients of d are delta_rate of the unit vectors.
     let mut dd = [0.0; DIM];
     if p.mechanism == Mechanism::Differential {
-        let bsum = p.b12 + p.b13;
-        if bsum > 0.0 {
-            dd[ix::E3] = p.c13 / bsum;
-            dd[ix::E2] = -p.c12 / bsum;
-            dd[ix::W1] = (p.b13 - p.b12) / bsum;
-            dd[ix::W3] = -p.b13 / bsum;
-            dd[ix::W2] = p.b12 / bsum;
-        } else {
-            let csum = p.c12 + p.c13;
-            dd[ix::W1] = (p.c13 - p.c12) / csum;
-            dd[ix::W3] = -p.c13 / csum;
-            dd[ix::W2] = p.c12 / csum;
+        for (k, i) in [ix::E2, ix::E3, ix::W1, ix::W2, ix::W3]
+            .into_iter()
+            .enumerate()
+        {
+            dd[i] = delta_rate(p, std::array::from_fn(|j| if j == k { 1.0 } else { 0.0 }));
         }
     }
     for i in 0..DIM {

@@ -5,12 +5,14 @@ mod drive;
 mod dynamics;
 mod inputs;
 mod modes;
+mod outputs;
 mod params;
 mod peaks;
+mod restore;
 mod signals;
 pub mod variables;
 
-pub use crate::boundary::{AdvanceError, Settings};
+pub use crate::boundary::{AdvanceError, Model, Settings};
 pub use drive::Drive;
 pub use fmu_interface::{Num, ValueError};
 pub use inputs::{InputRamp, Inputs};
