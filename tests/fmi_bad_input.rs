@@ -1,4 +1,4 @@
-//! INTERFACE.md "Bad input", row by row, through the packaged binary's C API: every bad
+//! docs/interface.md "Bad input", row by row, through the packaged binary's C API: every bad
 //! value, reference, type, causality, pointer, step and experiment the interface names, in the
 //! phases where it can be given. Each row must be refused as `capi::assert_refused` says
 //! (fmi2Error, a message naming what and why, nothing changed, recovery works). Illegal call

@@ -1,4 +1,4 @@
-//! Instances are independent and may run in parallel threads (INTERFACE.md): eight
+//! Instances are independent and may run in parallel threads (docs/interface.md): eight
 //! instances with different parameters, stepped in eight threads, give results bit for bit
 //! equal to the same runs one after the other — every output at every communication point,
 //! and the serialized FMU state every second.

@@ -1,4 +1,4 @@
-//! The analytic checks of MODEL.md §7, each with its derivation.
+//! The analytic checks of docs/model.md §7, each with its derivation.
 
 mod support;
 use raildrive::model::*;

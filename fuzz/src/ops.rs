@@ -668,7 +668,7 @@ fn is_input(vr: u32) -> bool {
 }
 
 /// A Real value the FMU must accept for `vr` in `phase`: finite, and for the loads and
-/// friction coefficients not negative (INTERFACE.md "Bad input"); parameters are checked only
+/// friction coefficients not negative (docs/interface.md "Bad input"); parameters are checked only
 /// at fmi2ExitInitializationMode.
 fn real_accepted(vr: u32, x: f64, phase: Phase) -> bool {
     let Some(v) = variable(vr) else { return false };

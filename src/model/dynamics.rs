@@ -1,4 +1,4 @@
-//! Equations of motion (MODEL.md §3) with the four Coulomb elements of the drive (§4).
+//! Equations of motion (docs/model.md §3) with the four Coulomb elements of the drive (§4).
 //!
 //! The drive has four generalized velocities u = (w1, w2, w3, v) with the diagonal mass
 //! matrix diag(J1, J2, J3, m), and four dry-friction elements, each a linear velocity
@@ -329,7 +329,7 @@ impl Eval {
     }
 }
 
-/// delta' of the massless differential from M12 = M13 (MODEL.md §3), from the twists and
+/// delta' of the massless differential from M12 = M13 (docs/model.md §3), from the twists and
 /// the speeds: (b12 + b13) delta' = c13 e3 - c12 e2 + b13 (w1 - w3) - b12 (w1 - w2); without
 /// damping the elastic balance c12 e2 = c13 e3 is kept:
 /// (c12 + c13) delta' = c13 (w1 - w3) - c12 (w1 - w2). Linear: given the rates of the twists
@@ -412,7 +412,7 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
 /// Forces of the vehicle at rest on both wheels (w2 = w3 = v = 0 held). The wheel equations
 /// 0 = M1i - r_i F_i - R_i and the vehicle's 0 = F2 + F3 leave one force undetermined (the
 /// redundant constraint): they fix only the total R2/r2 + R3/r3 = M12/r2 + M13/r3 (the drive,
-/// in force units). The rest condition of MODEL.md §4 is |drive| <= k (P2/r2 + P3/r3); we
+/// in force units). The rest condition of docs/model.md §4 is |drive| <= k (P2/r2 + P3/r3); we
 /// take the resolution in which both wheels use the same fraction s = drive / capacity of
 /// their rolling resistance, R_i = s k P_i, so |s| <= 1 is exactly that condition, and
 /// F_i = (M1i - R_i) / r_i. Without rolling capacity (k = 0 or both wheels lifted) the drive
@@ -492,7 +492,7 @@ pub(crate) fn moment_functionals(p: &Params) -> [Vector; 2] {
 }
 
 /// Puts the elements in `at_zero` exactly at g_e = 0: a wheel whose contact and rotation are
-/// both at zero holds the vehicle (v = 0); a contact at zero rolls, w_i = v / r_i (MODEL.md
+/// both at zero holds the vehicle (v = 0); a contact at zero rolls, w_i = v / r_i (docs/model.md
 /// §4); a rotation at zero stops its wheel, w_i = 0.
 pub(crate) fn project(p: &Params, at_zero: [bool; 4], y: &mut Vector) {
     if (at_zero[C2] && at_zero[R2]) || (at_zero[C3] && at_zero[R3]) {

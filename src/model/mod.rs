@@ -1,4 +1,4 @@
-//! The drive model (MODEL.md): parameters, inputs, equations of motion, contact modes, and
+//! The drive model (docs/model.md): parameters, inputs, equations of motion, contact modes, and
 //! [`Drive`], which simulates them with every mode change located as an event.
 
 mod drive;

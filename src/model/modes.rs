@@ -1,4 +1,4 @@
-//! The consistent choice of element modes after an event (MODEL.md §4).
+//! The consistent choice of element modes after an event (docs/model.md §4).
 //!
 //! The elements that can change are those at zero velocity: the ones that were stuck and the
 //! ones whose switching function fired. Each of them may be stuck or slide either way; every
@@ -6,12 +6,12 @@
 //! consistent when every stuck element's reaction is within its static limit and every
 //! element that starts sliding from zero accelerates in its assumed direction. An element
 //! whose stuck limit was exceeded (it fired) slides in the relieving direction d = -sign(λ)
-//! by the trend that fired it, without a re-check on the limit itself (MODEL.md §9).
+//! by the trend that fired it, without a re-check on the limit itself (docs/model.md §9).
 //!
 //! Among the consistent candidates we take the one that changes the fewest elements whose
 //! function did not fire, then the one closest to the natural flip of the fired ones
 //! (stuck -> slide in the relieving direction, sliding -> stuck). This is the fixed point of
-//! MODEL.md's flip-and-re-solve iteration when that iteration settles, and its documented
+//! docs/model.md's flip-and-re-solve iteration when that iteration settles, and its documented
 //! fallback (the enumeration of all assignments) when it does not; at most 3^4 = 81
 //! small solves per event.
 

@@ -1,4 +1,4 @@
-//! What a [`Drive`] reports at the present: its real signals (MODEL.md §5) and their time
+//! What a [`Drive`] reports at the present: its real signals (docs/model.md §5) and their time
 //! derivatives, contact modes, slip counters and the rest flag.
 
 use super::Drive;

@@ -1,9 +1,9 @@
-//! Parameters of the drive (MODEL.md §6) and their validation.
+//! Parameters of the drive (docs/model.md §6) and their validation.
 
 use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
 
-/// Which transmission connects the rotor to the two wheels (MODEL.md §1).
+/// Which transmission connects the rotor to the two wheels (docs/model.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mechanism {
     /// Both branches driven from one rotor angle: statically indeterminate (paper eq. 2-6).
@@ -23,7 +23,7 @@ impl Mechanism {
     }
 }
 
-/// Physical parameters. Defaults are the paper's parameter set (MODEL.md §6).
+/// Physical parameters. Defaults are the paper's parameter set (docs/model.md §6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     pub mechanism: Mechanism,

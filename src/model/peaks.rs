@@ -1,4 +1,4 @@
-//! Running peaks of |M12| and |M13| over the internal solution (MODEL.md §5).
+//! Running peaks of |M12| and |M13| over the internal solution (docs/model.md §5).
 //!
 //! Both moments are linear in the state, so on a dense-output segment each is the quartic
 //! M(θ) = p0 + θ(p1 + (1-θ)(p2 + θ(p3 + (1-θ) p4))) of the segment's coefficients. Its interior

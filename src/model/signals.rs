@@ -1,4 +1,4 @@
-//! The real-valued quantities a [`Drive`](super::Drive) reports (MODEL.md §5), and the
+//! The real-valued quantities a [`Drive`](super::Drive) reports (docs/model.md §5), and the
 //! events it reports as they happen.
 
 use fmu_interface::Num;

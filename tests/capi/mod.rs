@@ -340,7 +340,7 @@ pub fn knowns() -> Vec<u32> {
         .collect()
 }
 
-/// What INTERFACE.md "Bad input" demands of a refused call `call` on `f`, named `function`:
+/// What docs/interface.md "Bad input" demands of a refused call `call` on `f`, named `function`:
 /// `fmi2Error`; a message that starts with the function's name and contains each of `says`;
 /// the instance exactly as before (its FMU state, byte for byte, and the parameters and inputs
 /// read back where they can be read); and the calls the standard
