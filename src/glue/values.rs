@@ -200,9 +200,13 @@ impl<M: Model> FmuState<M> {
             self.settable(v)?;
             write(v, x, &mut params, &mut ramp)?;
         }
-        M::interface()
-            .validate_inputs(&ramp.value)
-            .map_err(|e| Error(format!("input {e}")))?;
+        // A running model checks the inputs it is given (apply_ramp); before it exists, the
+        // declared rules are checked here.
+        if self.model.is_none() {
+            M::interface()
+                .validate_inputs(&ramp.value)
+                .map_err(|e| Error(format!("input {e}")))?;
+        }
         self.apply_ramp(ramp)?;
         self.params = params;
         Ok(())

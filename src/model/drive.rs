@@ -429,7 +429,7 @@ impl Model for Drive {
         if ramp.slope == Inputs::ZERO && *ramp == self.inputs.ramp {
             return Ok(());
         }
-        ramp.validate()?;
+        Drive::validate_ramp(ramp)?;
         if !self.inputs.continues(self.t, ramp) {
             self.inputs = InputFunction {
                 t0: self.t,

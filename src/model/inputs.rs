@@ -64,12 +64,6 @@ impl InputRamp {
             slope: Inputs::ZERO,
         }
     }
-
-    /// Values under their rules; slopes need only be finite.
-    pub fn validate(&self) -> Result<(), ValueError> {
-        self.value.validate()?;
-        super::variables::RAILDRIVE.validate_slopes(&self.slope)
-    }
 }
 
 /// The input function the integrator uses: a ramp anchored at time `t0`. Loads and friction

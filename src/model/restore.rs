@@ -6,6 +6,7 @@ use super::Inputs;
 use super::drive::{MAX_EVENTS_IN_BURST, tolerance};
 use super::dynamics::{DIM, ModeSystem, evaluate, moment_functionals};
 use super::peaks::{Extrema, Quartic};
+use crate::boundary::Model as _;
 use fmu_interface::ValueError;
 
 impl Drive {
@@ -16,7 +17,7 @@ impl Drive {
     pub(super) fn check_restored(&self) -> Result<(), ValueError> {
         self.params.validate()?;
         self.settings.validate()?;
-        self.inputs.ramp.validate()?;
+        Drive::validate_ramp(&self.inputs.ramp)?;
         let bad = |name: &'static str, value: f64| ValueError {
             name: name.into(),
             value,
