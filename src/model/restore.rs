@@ -101,7 +101,6 @@ impl Drive {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::boundary::Model as _;
     use crate::model::{Params, Settings};
 
     #[test]
