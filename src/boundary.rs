@@ -68,6 +68,18 @@ pub trait Model:
         on_event: &mut dyn FnMut(&Self::Event),
     ) -> Result<(), AdvanceError>;
 
+    /// [`Model::advance_to`], but returning [`Reached::Event`] right after the first event
+    /// after the current time and before `t`, at its time ([`Model::time`]); events at the
+    /// current time itself (inputs changed there) do not stop it. Going on with `advance_to`
+    /// must give the same results, bit for bit, as one uninterrupted advance: the FMI 3.0
+    /// glue's early return and intermediate updates rely on it.
+    fn advance_to_event(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp<Self::Inputs>,
+        on_event: &mut dyn FnMut(&Self::Event),
+    ) -> Result<Reached, AdvanceError>;
+
     /// Every real signal now, in one pass.
     fn reals(&self) -> Self::Reals;
 
@@ -83,6 +95,15 @@ pub trait Model:
         m.validate_inputs(&ramp.value)?;
         m.validate_slopes(&ramp.slope)
     }
+}
+
+/// Where [`Model::advance_to_event`] stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reached {
+    /// The target time.
+    Target,
+    /// An event before the target, at the model's time.
+    Event,
 }
 
 /// Inputs that are linear in time from the start of an advance: u(t) = value + slope*(t - t0).

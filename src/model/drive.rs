@@ -152,6 +152,30 @@ impl Drive {
         ramp: &InputRamp,
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
+        self.advance(t, ramp, on_event, false).map(|_| ())
+    }
+
+    /// [`Drive::advance_to`], but returning right after the first mode decision after the
+    /// current time and before `t` (true), at the event time; mode decisions at the current
+    /// time itself (inputs changed there) do not stop it. Going on with `advance_to` gives
+    /// the same solution, bit for bit, as one advance: the integrator's steps do not depend on
+    /// where an advance ends.
+    pub fn advance_to_event(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<bool, AdvanceError> {
+        self.advance(t, ramp, on_event, true)
+    }
+
+    fn advance(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+        stop_at_event: bool,
+    ) -> Result<bool, AdvanceError> {
         if !t.is_finite() || t < self.t {
             let reason = if t.is_nan() {
                 "the target is not a number"
@@ -181,14 +205,17 @@ impl Drive {
             let t_end = self.seg_t_end();
             if t < t_end || (t == t_end && self.seg_event.is_none()) {
                 self.serve(t);
-                return Ok(());
+                return Ok(false);
             }
             self.close_segment();
             if let Some(fired) = self.seg_event.take() {
                 self.serve(t_end);
                 self.on_event_at_now(fired, on_event)?;
                 if t == self.t {
-                    return Ok(());
+                    return Ok(false);
+                }
+                if stop_at_event {
+                    return Ok(true);
                 }
             }
             if let Err(e) = self.step(&mut steps) {
@@ -782,6 +809,19 @@ impl crate::boundary::Model for Drive {
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
         Drive::advance_to(self, t, ramp, on_event)
+    }
+    fn advance_to_event(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<crate::boundary::Reached, AdvanceError> {
+        let stopped = Drive::advance_to_event(self, t, ramp, on_event)?;
+        Ok(if stopped {
+            crate::boundary::Reached::Event
+        } else {
+            crate::boundary::Reached::Target
+        })
     }
     #[inline]
     fn reals(&self) -> Self::Reals {
