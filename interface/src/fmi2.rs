@@ -5,7 +5,7 @@
 //! not belong to the binary.
 
 use crate::fnv::fnv1a_128;
-use crate::interface::ModelInterface;
+use crate::interface::{DefaultExperiment, LogCategory, ModelInterface, Unit};
 use crate::variable::{Causality, FmiType, Quantities, Variable};
 use std::fmt::Write;
 
@@ -35,7 +35,7 @@ pub fn model_description<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation
     }
 }
 
-fn format_guid(h: u128) -> String {
+pub(crate) fn format_guid(h: u128) -> String {
     let hex = format!("{h:032x}");
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -136,25 +136,7 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
         b(cs.provides_directional_derivative),
     );
 
-    w.push_str("  <UnitDefinitions>\n");
-    for u in m.units {
-        let _ = writeln!(w, "    <Unit name=\"{}\">", esc(u.name));
-        let base: String = u
-            .base
-            .iter()
-            .map(|(b, e)| format!(" {b}=\"{e}\""))
-            .collect();
-        let _ = writeln!(w, "      <BaseUnit{base}/>");
-        for (name, factor) in u.display {
-            let _ = writeln!(
-                w,
-                "      <DisplayUnit name=\"{}\" factor=\"{factor}\"/>",
-                esc(name)
-            );
-        }
-        w.push_str("    </Unit>\n");
-    }
-    w.push_str("  </UnitDefinitions>\n");
+    write_units(w, m.units);
 
     w.push_str("  <TypeDefinitions>\n");
     for t in m.enumerations {
@@ -174,23 +156,8 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
     }
     w.push_str("  </TypeDefinitions>\n");
 
-    w.push_str("  <LogCategories>\n");
-    for c in m.log_categories {
-        let _ = writeln!(
-            w,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            c.name,
-            esc(c.description)
-        );
-    }
-    w.push_str("  </LogCategories>\n");
-
-    let e = &m.experiment;
-    let _ = writeln!(
-        w,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
-        e.start_time, e.stop_time, e.tolerance, e.step_size
-    );
+    write_log_categories(w, m.log_categories, |d| d.into());
+    write_default_experiment(w, &m.experiment);
 
     w.push_str("  <ModelVariables>\n");
     for (vr, v) in m.variables.iter().enumerate() {
@@ -254,4 +221,54 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
     }
     w.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     x
+}
+
+/// `UnitDefinitions`, the same in FMI 2.0 and 3.0.
+pub(crate) fn write_units(w: &mut String, units: &[Unit]) {
+    w.push_str("  <UnitDefinitions>\n");
+    for u in units {
+        let _ = writeln!(w, "    <Unit name=\"{}\">", esc(u.name));
+        let base: String = u
+            .base
+            .iter()
+            .map(|(b, e)| format!(" {b}=\"{e}\""))
+            .collect();
+        let _ = writeln!(w, "      <BaseUnit{base}/>");
+        for (name, factor) in u.display {
+            let _ = writeln!(
+                w,
+                "      <DisplayUnit name=\"{}\" factor=\"{factor}\"/>",
+                esc(name)
+            );
+        }
+        w.push_str("    </Unit>\n");
+    }
+    w.push_str("  </UnitDefinitions>\n");
+}
+
+/// `LogCategories`; `describe` may adapt a description to the FMI version.
+pub(crate) fn write_log_categories(
+    w: &mut String,
+    categories: &[LogCategory],
+    describe: impl Fn(&str) -> String,
+) {
+    w.push_str("  <LogCategories>\n");
+    for c in categories {
+        let _ = writeln!(
+            w,
+            "    <Category name=\"{}\" description=\"{}\"/>",
+            c.name,
+            esc(&describe(c.description))
+        );
+    }
+    w.push_str("  </LogCategories>\n");
+}
+
+/// `DefaultExperiment`, the same in FMI 2.0 and 3.0.
+pub(crate) fn write_default_experiment(w: &mut String, e: &DefaultExperiment) {
+    let _ = writeln!(
+        w,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" tolerance=\"{}\" stepSize=\"{}\"/>",
+        e.start_time, e.stop_time, e.tolerance, e.step_size
+    );
 }

@@ -18,10 +18,13 @@
 //!   experiment, variables; look-up by name and value reference; validation.
 //! - [`value`]: [`ValueError`] (a value that breaks its rule) and [`Num`] (numbers in messages).
 //! - [`fmi2`]: the FMI 2.0 model description and its GUID.
+//! - [`fmi3`]: the FMI 3.0 model description (from the same declarations) and its
+//!   instantiation token.
 //! - [`markdown`]: the variable table as Markdown, for the README.
 //! - [`fnv`]: the 128-bit FNV-1a hash behind the GUID and the FMU-state checksum.
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod fnv;
 pub mod interface;
 pub mod markdown;

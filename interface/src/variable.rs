@@ -79,6 +79,16 @@ impl FmiType {
             FmiType::Enumeration => "Enumeration",
         }
     }
+
+    /// The FMI 3.0 element name (Enumerations are read and written as Int64 there).
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            FmiType::Real => "Float64",
+            FmiType::Integer => "Int32",
+            FmiType::Boolean => "Boolean",
+            FmiType::Enumeration => "Enumeration",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
