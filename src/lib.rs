@@ -29,8 +29,21 @@ pub mod fmi {
     crate::export_fmi2!(crate::model::Drive);
 }
 
+/// The RailDrive FMU's FMI 3.0 C API, in the same binary: every `fmi3*` function a
+/// co-simulation FMU exports, for [`model::Drive`], and its instantiation token.
+#[allow(unsafe_code)]
+pub mod fmi3 {
+    pub use crate::glue::fmi3::types;
+    crate::export_fmi3!(crate::model::Drive);
+}
+
 /// The FMI 2.0 model description of the RailDrive FMU, generated from its variable
 /// declarations; `tests/model_description.rs` compares it with the committed copy.
 pub fn model_description() -> fmu_interface::fmi2::Generated {
     glue::fmi2_description::<model::Drive>()
+}
+
+/// The FMI 3.0 model description of the RailDrive FMU, from the same declarations.
+pub fn model_description_fmi3() -> fmu_interface::fmi3::Generated {
+    glue::fmi3::fmi3_description::<model::Drive>()
 }

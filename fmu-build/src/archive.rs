@@ -10,6 +10,9 @@ use zip::write::SimpleFileOptions;
 
 /// The binary's path in the archive: FMI 2.0 wants `<modelIdentifier>.so`, no `lib` prefix.
 pub const BINARY: &str = "binaries/linux64/RailDrive.so";
+/// The same binary's path in the FMI 3.0 archive (platform tuple `x86_64-linux`).
+pub const BINARY3: &str = "binaries/x86_64-linux/RailDrive.so";
+const REQUIRED3: [&str; 3] = ["modelDescription.xml", BINARY3, "documentation/index.html"];
 const REQUIRED: [&str; 4] = [
     "modelDescription.xml",
     BINARY,
@@ -17,7 +20,8 @@ const REQUIRED: [&str; 4] = [
     "model.png",
 ];
 
-/// The 34 functions of the FMI 2.0 co-simulation API: the binary exports these and no others.
+/// The 34 functions of the FMI 2.0 co-simulation API: the binary exports these and the FMI 3.0
+/// ones below, no others.
 const FMI2_CO_SIMULATION: [&str; 34] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
@@ -55,8 +59,93 @@ const FMI2_CO_SIMULATION: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
+/// Every function of the FMI 3.0 API (fmi3Functions.h): the common ones, the co-simulation
+/// ones and, refusing, those of Model Exchange and Scheduled Execution. The binary exports
+/// these too.
+const FMI3_CO_SIMULATION: [&str; 75] = [
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    // Model Exchange and Scheduled Execution: exported (importers such as fmpy load every
+    // function of fmi3Functions.h), each refusing with a logged message.
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3ActivateModelPartition",
+];
+
 /// What goes into the archive.
 pub struct Contents {
+    /// Where the binary goes: [`BINARY`] (FMI 2.0) or [`BINARY3`] (FMI 3.0).
+    pub binary_path: &'static str,
     pub model_description: String,
     pub binary: Vec<u8>,
     pub icon: Vec<u8>,
@@ -83,9 +172,16 @@ pub fn write(path: &Path, c: &Contents) -> Result<()> {
             c.model_description.as_bytes(),
             file,
         ),
-        (BINARY.into(), &c.binary, file.unix_permissions(0o755)),
-        ("model.png".into(), &c.icon, file),
+        (
+            c.binary_path.into(),
+            &c.binary,
+            file.unix_permissions(0o755),
+        ),
     ];
+    // FMI 2.0's icon; FMI 3.0 would want terminalsAndIcons/, which this FMU does not have.
+    if c.binary_path == BINARY {
+        entries.push(("model.png".into(), &c.icon, file));
+    }
     for (name, bytes) in &c.documentation {
         entries.push((format!("documentation/{name}"), bytes, file));
     }
@@ -96,6 +192,46 @@ pub fn write(path: &Path, c: &Contents) -> Result<()> {
     zip.finish()?;
     std::fs::rename(&partial, path)?;
     Ok(())
+}
+
+/// Everything wrong with the FMI 3.0 archive at `path` whose description has the
+/// instantiation token `token` (empty: nothing). The description itself is checked by the
+/// FMI 3.0 importers of the tests (fmpy validate, the `fmi` crate).
+pub fn check3(path: &Path, token: &str) -> Result<Vec<String>> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
+    let names = zip
+        .file_names()
+        .map(|n| n.map(|n| n.into_owned()))
+        .collect::<zip::result::ZipResult<BTreeSet<String>>>()?;
+    let mut problems: Vec<String> = REQUIRED3
+        .iter()
+        .filter(|n| !names.contains(**n))
+        .map(|n| format!("the archive lacks {n}"))
+        .collect();
+    if !problems.is_empty() {
+        return Ok(problems);
+    }
+    let mut read = |name: &str| -> Result<Vec<u8>> {
+        let mut bytes = Vec::new();
+        zip.by_name(name)?.read_to_end(&mut bytes)?;
+        Ok(bytes)
+    };
+    let xml = String::from_utf8(read("modelDescription.xml")?)?;
+    for (needed, what) in [
+        ("fmiVersion=\"3.0\"", "fmiVersion 3.0"),
+        (
+            &format!("instantiationToken=\"{token}\""),
+            "the binary's instantiation token",
+        ),
+        ("modelIdentifier=\"RailDrive\"", "modelIdentifier RailDrive"),
+        ("hasEventMode=\"true\"", "hasEventMode"),
+    ] {
+        if !xml.contains(needed) {
+            problems.push(format!("modelDescription.xml lacks {what}"));
+        }
+    }
+    problems.extend(check_exports(&read(BINARY3)?));
+    Ok(problems)
 }
 
 /// Everything wrong with the archive at `path` (empty: nothing).
@@ -149,7 +285,7 @@ fn check_model_description(xml: &str) -> Vec<String> {
 }
 
 /// The binary's dynamic symbol table, read from the ELF file itself (no binutils needed):
-/// all 34 functions defined, nothing else exported.
+/// the 34 FMI 2.0 and the 75 FMI 3.0 functions defined, nothing else exported.
 fn check_exports(binary: &[u8]) -> Vec<String> {
     let file = match object::File::parse(binary) {
         Ok(f) => f,
@@ -161,7 +297,10 @@ fn check_exports(binary: &[u8]) -> Vec<String> {
         .filter_map(|s| s.name().ok())
         .filter(|n| !n.is_empty())
         .collect();
-    let expected: BTreeSet<&str> = FMI2_CO_SIMULATION.into_iter().collect();
+    let expected: BTreeSet<&str> = FMI2_CO_SIMULATION
+        .into_iter()
+        .chain(FMI3_CO_SIMULATION)
+        .collect();
     let mut problems = Vec::new();
     let missing: Vec<&str> = expected.difference(&exported).copied().collect();
     if !missing.is_empty() {

@@ -16,6 +16,7 @@ use std::path::Path;
 /// The figure another part of the project produces from the validation runs, if it is there.
 const PAPER_FIGURE: &str = "validation/figures/figure3.png";
 const COMMITTED_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
+const COMMITTED_DESCRIPTION_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
 const README: &str = "README.md";
 const TABLE_BEGIN: &str = "<!-- variables:begin (generated from src/model/variables.rs) -->\n";
 const TABLE_END: &str = "<!-- variables:end -->";
@@ -126,10 +127,14 @@ fn readme_with_table(readme: &str) -> Result<String> {
 }
 
 /// The committed files generated from the table, as they should be: (path, content).
-fn committed(root: &Path) -> Result<[(&'static str, String); 2]> {
+fn committed(root: &Path) -> Result<[(&'static str, String); 3]> {
     let readme = readme_with_table(&std::fs::read_to_string(root.join(README))?)?;
     Ok([
         (COMMITTED_DESCRIPTION, raildrive::model_description().xml),
+        (
+            COMMITTED_DESCRIPTION_FMI3,
+            raildrive::model_description_fmi3().xml,
+        ),
         (README, readme),
     ])
 }
@@ -156,6 +161,9 @@ pub fn check_committed(root: &Path) -> Result<()> {
             .into());
         }
     }
-    println!("{COMMITTED_DESCRIPTION} and {README}'s variable table are up to date");
+    println!(
+        "{COMMITTED_DESCRIPTION}, {COMMITTED_DESCRIPTION_FMI3} and {README}'s variable table are \
+         up to date"
+    );
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! `cargo run --release -p fmu-build`: builds the RailDrive FMU binary, packages
-//! `RailDrive.fmu`, checks the archive and its exported symbols, then runs the paper case (the
-//! default experiment) through the packaged FMU and prints a summary.
+//! `RailDrive.fmu` (FMI 2.0) and `fmi3/RailDrive.fmu` (FMI 3.0, the same binary), checks the
+//! archives and their exported symbols, then runs the paper case (the default experiment)
+//! through the packaged FMI 2.0 FMU and prints a summary.
 //!
 //! Needs nothing but the Rust toolchain (and the C compiler some crates use).
 
@@ -22,6 +23,8 @@ usage: cargo run --release -p fmu-build [-- OPTIONS]
   (no options)                build, package, check, run the default experiment
   --no-experiment             build, package and check only
   --output PATH               write the FMU to PATH (default: <target dir>/fmu/RailDrive.fmu)
+  --output3 PATH              write the FMI 3.0 FMU to PATH
+                              (default: <target dir>/fmu/fmi3/RailDrive.fmu)
   --write-model-description   regenerate modelDescription/modelDescription.xml and the
                               variable table of README.md from the variable declarations
                               (src/model/variables.rs), then exit
@@ -30,6 +33,7 @@ usage: cargo run --release -p fmu-build [-- OPTIONS]
 struct Options {
     experiment: bool,
     output: Option<PathBuf>,
+    output3: Option<PathBuf>,
     description: Option<DescriptionAction>,
 }
 
@@ -42,6 +46,7 @@ fn parse_args() -> std::result::Result<Options, String> {
     let mut o = Options {
         experiment: true,
         output: None,
+        output3: None,
         description: None,
     };
     let mut args = std::env::args().skip(1);
@@ -49,6 +54,7 @@ fn parse_args() -> std::result::Result<Options, String> {
         match a.as_str() {
             "--no-experiment" => o.experiment = false,
             "--output" => o.output = Some(args.next().ok_or("--output needs a path")?.into()),
+            "--output3" => o.output3 = Some(args.next().ok_or("--output3 needs a path")?.into()),
             "--write-model-description" => o.description = Some(DescriptionAction::Write),
             "--check-model-description" => o.description = Some(DescriptionAction::Check),
             "-h" | "--help" => return Err(String::new()),
@@ -94,6 +100,7 @@ fn run(options: &Options) -> Result<()> {
     println!("building the FMU binary (cargo build --release --lib -p raildrive)");
     let so = std::fs::read(ws.build_cdylib()?)?;
     let mut contents = archive::Contents {
+        binary_path: archive::BINARY,
         model_description: generated.xml.clone(),
         binary: so,
         icon: icon::png(),
@@ -123,6 +130,33 @@ fn run(options: &Options) -> Result<()> {
         "wrote {} (GUID {}; archive layout and exported symbols checked)",
         fmu.display(),
         generated.guid
+    );
+    // The FMI 3.0 archive: the same binary (it exports both APIs) and documentation, the FMI
+    // 3.0 description of the same declarations.
+    let fmu3 = options
+        .output3
+        .clone()
+        .unwrap_or_else(|| ws.target.join("fmu/fmi3/RailDrive.fmu"));
+    let generated3 = raildrive::model_description_fmi3();
+    let contents3 = archive::Contents {
+        binary_path: archive::BINARY3,
+        model_description: generated3.xml,
+        ..contents
+    };
+    archive::write(&fmu3, &contents3)?;
+    let problems = archive::check3(&fmu3, &generated3.instantiation_token)?;
+    if !problems.is_empty() {
+        return Err(format!(
+            "{} is not right:\n  {}",
+            fmu3.display(),
+            problems.join("\n  ")
+        )
+        .into());
+    }
+    println!(
+        "wrote {} (FMI 3.0, instantiation token {}; layout and exported symbols checked)",
+        fmu3.display(),
+        generated3.instantiation_token
     );
     if let Some(r) = results {
         print!("{}", r.summary());

@@ -21,7 +21,7 @@ use super::phase::{
     ANY, ANY_BUT_ERROR, INITIALIZATION, INSTANTIATED, Phase, READABLE, SETTABLE, SIMULATED, STATUS,
     STEP_COMPLETE, STEPPING,
 };
-use super::registry::{INSTANCES, STATES};
+use super::registry::{INSTANCES, Registry, STATES};
 use super::types::*;
 use super::{Error, Instance, Outcome, Result, guid, snapshot};
 use crate::boundary::Model;
@@ -31,7 +31,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
 /// The message of a caught panic.
-fn panic_message(payload: &(dyn Any + Send)) -> &str {
+pub(super) fn panic_message(payload: &(dyn Any + Send)) -> &str {
     payload
         .downcast_ref::<&str>()
         .copied()
@@ -93,7 +93,7 @@ fn guarded<M: Model>(
 }
 
 /// Checks an array argument of `n` elements.
-fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<()> {
+pub(super) fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<()> {
     if p.is_null() {
         Err(Error(format!("{what} is a null pointer")))
     } else if !p.is_aligned() {
@@ -109,7 +109,7 @@ fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<()> {
 ///
 /// # Safety
 /// A non-null `p` points to `n` initialized elements that outlive the call.
-unsafe fn array<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
+pub(super) unsafe fn array<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -122,7 +122,7 @@ unsafe fn array<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
 ///
 /// # Safety
 /// A non-null `p` points to `n` writable elements that outlive the call.
-unsafe fn array_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
+pub(super) unsafe fn array_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -135,7 +135,7 @@ unsafe fn array_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 ///
 /// # Safety
 /// A non-null `p` points to a writable `T` that outlives the call.
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T> {
+pub(super) unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T> {
     check_array(p, 1, what)?;
     // SAFETY: checked non-null and aligned; the caller guarantees the target.
     Ok(unsafe { &mut *p })
@@ -145,7 +145,7 @@ unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T> {
 ///
 /// # Safety
 /// A non-null `p` points to a NUL-terminated string that outlives the call.
-unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
+pub(super) unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
     if p.is_null() {
         return Err(Error(format!("{what} is a null pointer")));
     }
@@ -155,15 +155,28 @@ unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
         .map_err(|_| Error(format!("{what} = {s:?} is not UTF-8")))
 }
 
-/// The FMU state behind a pointer this binary handed out.
+/// The FMU state behind a pointer this binary handed out (for FMI 2.0).
 ///
 /// # Safety
 /// None beyond the registry: the pointer is dereferenced only if it is registered.
 unsafe fn fmu_state<'a, M: Model>(p: fmi2FMUstate, what: &str) -> Result<&'a mut FmuState<M>> {
+    // SAFETY: forwarded.
+    unsafe { fmu_state_in(&STATES, p, what) }
+}
+
+/// The FMU state behind a pointer registered in `registry`.
+///
+/// # Safety
+/// Every pointer in `registry` is a live `Box<FmuState<M>>`.
+pub(super) unsafe fn fmu_state_in<'a, M: Model>(
+    registry: &Registry,
+    p: *mut c_void,
+    what: &str,
+) -> Result<&'a mut FmuState<M>> {
     if p.is_null() {
         return Err(Error(format!("{what} is a null pointer")));
     }
-    if !STATES.contains(p) {
+    if !registry.contains(p) {
         return Err(Error(format!(
             "{what} = {p:?} is not an FMU state of this FMU, or was freed"
         )));
@@ -180,14 +193,28 @@ unsafe fn fmu_state<'a, M: Model>(p: fmi2FMUstate, what: &str) -> Result<&'a mut
 /// `slot` as for [`out`].
 unsafe fn store_state<M: Model>(slot: *mut fmi2FMUstate, state: FmuState<M>) -> Result<()> {
     // SAFETY: forwarded.
+    unsafe { store_state_in(&STATES, slot, state) }
+}
+
+/// [`store_state`] with the states of `registry`.
+///
+/// # Safety
+/// `slot` as for [`out`]; every pointer in `registry` is a live `Box<FmuState<M>>`.
+pub(super) unsafe fn store_state_in<M: Model>(
+    registry: &Registry,
+    slot: *mut *mut c_void,
+    state: FmuState<M>,
+) -> Result<()> {
+    // SAFETY: forwarded.
     let slot = unsafe { out(slot, "FMUstate") }?;
     if slot.is_null() {
         let p = Box::into_raw(Box::new(state)).cast::<c_void>();
-        STATES.insert(p);
+        registry.insert(p);
         *slot = p;
     } else {
         // SAFETY: only a registered pointer is dereferenced.
-        *unsafe { fmu_state::<M>(*slot, "*FMUstate (pass NULL for a new state)") }? = state;
+        *unsafe { fmu_state_in::<M>(registry, *slot, "*FMUstate (pass NULL for a new state)") }? =
+            state;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 
 use super::phase::Phase;
 use super::{Error, Outcome, Result};
-use crate::boundary::{AdvanceError, InputRamp, Model, Settings};
+use crate::boundary::{AdvanceError, InputRamp, Model, Reached, Settings};
 use fmu_interface::{Access, Num};
 use serde::{Deserialize, Serialize};
 
@@ -186,7 +186,15 @@ impl<M: Model> FmuState<M> {
         h: f64,
         on_event: &mut dyn FnMut(&M::Event),
     ) -> Result<Outcome> {
-        let Some(model) = self.model.as_mut() else {
+        let target = self.step_target(t, h)?;
+        self.advance(target, false, on_event)
+            .map(|(outcome, _)| outcome)
+    }
+
+    /// The time a step from `t` by `h` ends at, after every check of its arguments; an error
+    /// changes nothing.
+    pub fn step_target(&self, t: f64, h: f64) -> Result<f64> {
+        let Some(model) = self.model.as_ref() else {
             return Err(Error(
                 "the instance has no model; initialize it first".into(),
             ));
@@ -233,14 +241,37 @@ impl<M: Model> FmuState<M> {
                 now = Num(now)
             )));
         }
-        let result = model.advance_to(target, &self.ramp, on_event);
+        Ok(target)
+    }
+
+    /// Advances the model to `target` (checked by [`Self::step_target`]) with the current
+    /// input ramp; with `stop_at_event`, only up to the first event after the current time
+    /// ([`Model::advance_to_event`]). A failure is a discard, as `fmi2DoStep` reports it.
+    pub fn advance(
+        &mut self,
+        target: f64,
+        stop_at_event: bool,
+        on_event: &mut dyn FnMut(&M::Event),
+    ) -> Result<(Outcome, Reached)> {
+        let Some(model) = self.model.as_mut() else {
+            return Err(Error(
+                "the instance has no model; initialize it first".into(),
+            ));
+        };
+        let result = if stop_at_event {
+            model.advance_to_event(target, &self.ramp, on_event)
+        } else {
+            model
+                .advance_to(target, &self.ramp, on_event)
+                .map(|()| Reached::Target)
+        };
         // Wherever the model stopped, the ramp's value is now the input there.
         self.ramp.value = model.inputs();
         // A finite state can still give outputs that overflow (E_kinetic = J w^2 / 2, dense
         // output between step ends): they would be garbage, so the step cannot go on either.
         let (why, terminal) = match result {
-            Ok(()) => match non_finite_output(model) {
-                None => return Ok(Outcome::Ok),
+            Ok(reached) => match non_finite_output(model) {
+                None => return Ok((Outcome::Ok, reached)),
                 Some((name, x)) => (
                     format!("output {name} = {x} is not finite (overflow)"),
                     true,
@@ -258,11 +289,14 @@ impl<M: Model> FmuState<M> {
         } else {
             "restore an earlier FMU state and retry with a shorter communication step"
         };
-        Ok(Outcome::Discard(format!(
-            "the step to {} stopped at t = {}: {why}; {next}",
-            Num(target),
-            Num(model.time())
-        )))
+        Ok((
+            Outcome::Discard(format!(
+                "the step to {} stopped at t = {}: {why}; {next}",
+                Num(target),
+                Num(model.time())
+            )),
+            Reached::Target,
+        ))
     }
 
     /// `fmi2Terminated`: the simulation cannot go on.

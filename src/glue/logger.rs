@@ -45,9 +45,17 @@ impl Category {
 
 const LOG_ALL: &str = "logAll";
 
+/// Where messages go: the FMI 2.0 logger (a printf format, with the instance name) or the
+/// FMI 3.0 one (plain text, no instance name). Statuses have the same numbers in both.
+#[derive(Clone, Copy)]
+pub enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(crate::glue::fmi3::types::fmi3LogMessageCallback),
+}
+
 /// The importer's logger and what it wants to hear, for one instance.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    sink: Sink,
     environment: fmi2ComponentEnvironment,
     /// The instance's own copy: the importer's string need not outlive `fmi2Instantiate`.
     instance_name: CString,
@@ -64,13 +72,30 @@ impl Logger {
         logging_on: bool,
         categories: &'static [LogCategory],
     ) -> Logger {
+        Logger::with_sink(
+            Sink::Fmi2(callbacks.logger),
+            callbacks.componentEnvironment,
+            instance_name,
+            logging_on,
+            categories,
+        )
+    }
+
+    /// A logger writing to `sink`, with the same categories on as [`Logger::new`].
+    pub fn with_sink(
+        sink: Sink,
+        environment: fmi2ComponentEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+        categories: &'static [LogCategory],
+    ) -> Logger {
         let enabled = categories
             .iter()
             .map(|c| logging_on || c.name.starts_with("logStatus"))
             .collect();
         Logger {
-            callback: callbacks.logger,
-            environment: callbacks.componentEnvironment,
+            sink,
+            environment,
             instance_name,
             categories,
             enabled,
@@ -109,26 +134,48 @@ impl Logger {
 
     /// Sends `message` to the importer if `category` is on.
     pub fn log(&self, category: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
         if !self.is_enabled(category) {
             return;
         }
-        // The message is a printf format for the importer: escape '%', drop NULs.
-        let text = CString::new(message.replace('%', "%%").replace('\0', ""))
-            .expect("NUL bytes were removed");
-        // SAFETY: the importer's logger with the arguments fmi2CallbackLogger defines; all
-        // strings are NUL-terminated and outlive the call, and no variadic argument is
-        // passed because the format has no conversions left.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                category.status(),
-                category.name().as_ptr(),
-                text.as_ptr(),
-            )
+        match self.sink {
+            Sink::Fmi2(Some(callback)) => {
+                // The message is a printf format for the importer: escape '%', drop NULs.
+                let text = CString::new(message.replace('%', "%%").replace('\0', ""))
+                    .expect("NUL bytes were removed");
+                // SAFETY: the importer's logger with the arguments fmi2CallbackLogger defines;
+                // all strings are NUL-terminated and outlive the call, and no variadic argument
+                // is passed because the format has no conversions left.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        category.status(),
+                        category.name().as_ptr(),
+                        text.as_ptr(),
+                    )
+                }
+            }
+            Sink::Fmi3(Some(callback)) => {
+                // Plain text in FMI 3.0; it names the instance itself, since the callback
+                // does not.
+                let text = CString::new(format!(
+                    "{}: {}",
+                    self.instance_name.to_string_lossy(),
+                    message.replace('\0', "")
+                ))
+                .expect("NUL bytes were removed");
+                // SAFETY: the importer's fmi3LogMessageCallback; the strings are
+                // NUL-terminated and outlive the call.
+                unsafe {
+                    callback(
+                        self.environment,
+                        category.status(),
+                        category.name().as_ptr(),
+                        text.as_ptr(),
+                    )
+                }
+            }
+            Sink::Fmi2(None) | Sink::Fmi3(None) => {}
         }
     }
 

@@ -14,6 +14,7 @@
 //! - `registry`: the pointers handed out, so that a bad one is an error, not a crash.
 
 pub mod exports;
+pub mod fmi3;
 mod fmu_state;
 mod logger;
 mod phase;
@@ -66,19 +67,49 @@ struct Instance<M: Model> {
     state: FmuState<M>,
 }
 
+/// The FMI version an instance or a serialized FMU state belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of model `M`'s description.
+    pub fn token<M: Model>(self) -> &'static str {
+        match self {
+            Version::Fmi2 => guid::<M>(),
+            Version::Fmi3 => fmi3::instantiation_token::<M>(),
+        }
+    }
+
+    /// The other version's number, for messages.
+    pub fn other(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "3.0",
+            Version::Fmi3 => "2.0",
+        }
+    }
+}
+
+/// A string made once per process, model and `kind` by `make` (the GUID, the instantiation
+/// token), and leaked: it lives as long as the process, like the binary's code.
+fn once_per_model<M: Model>(kind: u8, make: fn() -> String) -> &'static str {
+    use std::any::TypeId;
+    use std::sync::{Mutex, PoisonError};
+    static KNOWN: Mutex<Vec<(TypeId, u8, &'static str)>> = Mutex::new(Vec::new());
+    let mut known = KNOWN.lock().unwrap_or_else(PoisonError::into_inner);
+    let id = TypeId::of::<M>();
+    if let Some((_, _, g)) = known.iter().find(|(t, k, _)| *t == id && *k == kind) {
+        return g;
+    }
+    let g: &'static str = Box::leak(make().into_boxed_str());
+    known.push((id, kind, g));
+    g
+}
+
 /// The GUID of model `M`'s FMI 2.0 model description: the hash of the description the glue
 /// generates from the variable declarations, made once per process and model.
 pub fn guid<M: Model>() -> &'static str {
-    use std::any::TypeId;
-    use std::sync::{Mutex, PoisonError};
-    static GUIDS: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
-    let mut known = GUIDS.lock().unwrap_or_else(PoisonError::into_inner);
-    let id = TypeId::of::<M>();
-    if let Some((_, g)) = known.iter().find(|(t, _)| *t == id) {
-        return g;
-    }
-    // Leaked once per model: it lives as long as the process, like the binary's code.
-    let g: &'static str = Box::leak(fmi2_description::<M>().guid.into_boxed_str());
-    known.push((id, g));
-    g
+    once_per_model::<M>(2, || fmi2_description::<M>().guid)
 }

@@ -25,6 +25,13 @@ pub enum Phase {
     Terminated,
     /// A panic was caught: only reads, state restore, reset and free.
     Error,
+    /// FMI 3.0 only (after the FMI 2.0 phases, so that their serialized codes stay): Event
+    /// Mode, between `fmi3EnterEventMode` (or `fmi3ExitInitializationMode` with
+    /// `eventModeUsed`) and `fmi3EnterStepMode`.
+    EventMode,
+    /// FMI 3.0 only: inside the importer's intermediate-update callback, during
+    /// `fmi3DoStep`; only reads are allowed. Never in a saved FMU state.
+    IntermediateUpdate,
 }
 
 use Phase::*;
@@ -38,6 +45,8 @@ impl Phase {
             StepFailed => "step failed",
             Terminated => "terminated",
             Error => "error",
+            EventMode => "event mode",
+            IntermediateUpdate => "intermediate update mode",
         }
     }
 }

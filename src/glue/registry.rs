@@ -78,6 +78,11 @@ impl Registry {
 pub static INSTANCES: Registry = Registry::new();
 /// Live FMU states (`fmi2FMUstate`).
 pub static STATES: Registry = Registry::new();
+/// Live FMI 3.0 instances (`fmi3Instance`): another type than FMI 2.0's, so a registry of
+/// their own, and a pointer of one version is an error in the other.
+pub static INSTANCES3: Registry = Registry::new();
+/// Live FMI 3.0 FMU states (`fmi3FMUState`).
+pub static STATES3: Registry = Registry::new();
 
 #[cfg(test)]
 mod tests {

@@ -5,6 +5,8 @@
 //!      0     8  magic "RDFMUST\0"
 //!      8     4  format version (u32, little endian)
 //!     12    16  FNV-1a 128 of the model description's GUID (u128 LE): the interface it belongs to
+//!               (FMI 3.0: of its instantiation token, so that a state goes back only to an
+//!               instance of the FMI version that saved it)
 //!     28     8  payload length (u64 LE)
 //!     36    16  FNV-1a 128 of the payload (u128 LE)
 //!     52     -  payload: the FmuState in bincode 1.3 (serde; every f64 bit-exact)
@@ -15,7 +17,7 @@
 
 use super::fmu_state::{FmuState, non_finite_output};
 use super::phase::Phase;
-use super::{Error, Result, guid};
+use super::{Error, Result, Version};
 use crate::boundary::Model;
 use bincode::Options;
 use fmu_interface::fnv::fnv1a_128;
@@ -26,8 +28,8 @@ const MAGIC: &[u8; 8] = b"RDFMUST\0";
 const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 52;
 
-fn interface_hash<M: Model>() -> u128 {
-    fnv1a_128(guid::<M>().as_bytes())
+fn interface_hash<M: Model>(version: Version) -> u128 {
+    fnv1a_128(version.token::<M>().as_bytes())
 }
 
 fn options() -> impl Options {
@@ -36,20 +38,33 @@ fn options() -> impl Options {
 
 /// The serialized size of `state`.
 pub fn encoded_len<M: Model>(state: &FmuState<M>) -> Result<usize> {
+    encoded_len_for(Version::Fmi2, state)
+}
+
+pub fn encode<M: Model>(state: &FmuState<M>) -> Result<Vec<u8>> {
+    encode_for(Version::Fmi2, state)
+}
+
+pub fn decode<M: Model>(blob: &[u8]) -> Result<FmuState<M>> {
+    decode_for(Version::Fmi2, blob)
+}
+
+/// The serialized size of `state` (the same for both versions).
+pub fn encoded_len_for<M: Model>(_version: Version, state: &FmuState<M>) -> Result<usize> {
     let payload = options()
         .serialized_size(state)
         .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
     Ok(HEADER_LEN + payload as usize)
 }
 
-pub fn encode<M: Model>(state: &FmuState<M>) -> Result<Vec<u8>> {
+pub fn encode_for<M: Model>(version: Version, state: &FmuState<M>) -> Result<Vec<u8>> {
     let payload = options()
         .serialize(state)
         .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&interface_hash::<M>().to_le_bytes());
+    out.extend_from_slice(&interface_hash::<M>(version).to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&fnv1a_128(&payload).to_le_bytes());
     out.extend_from_slice(&payload);
@@ -63,7 +78,7 @@ fn field<const N: usize>(blob: &[u8], at: usize) -> [u8; N] {
         .expect("the header is long enough")
 }
 
-pub fn decode<M: Model>(blob: &[u8]) -> Result<FmuState<M>> {
+pub fn decode_for<M: Model>(fmi: Version, blob: &[u8]) -> Result<FmuState<M>> {
     let refuse = |why: String| Err(Error(format!("refused the serialized FMU state: {why}")));
     if blob.len() < HEADER_LEN {
         return refuse(format!(
@@ -83,10 +98,12 @@ pub fn decode<M: Model>(blob: &[u8]) -> Result<FmuState<M>> {
             "format version {version} is not supported (this binary reads version {FORMAT_VERSION})"
         ));
     }
-    if u128::from_le_bytes(field(blob, 12)) != interface_hash::<M>() {
+    if u128::from_le_bytes(field(blob, 12)) != interface_hash::<M>(fmi) {
         return refuse(format!(
-            "it belongs to another version of the {} interface (GUID)",
-            M::interface().name
+            "it belongs to another version of the {} interface, or to its FMI {} FMU \
+             (GUID / instantiation token)",
+            M::interface().name,
+            fmi.other()
         ));
     }
     let payload = &blob[HEADER_LEN..];
@@ -104,14 +121,14 @@ pub fn decode<M: Model>(blob: &[u8]) -> Result<FmuState<M>> {
         Ok(state) => state,
         Err(e) => return refuse(format!("the payload does not decode: {e}")),
     };
-    match validate(&state) {
+    match validate(fmi, &state) {
         Ok(()) => Ok(state),
         Err(why) => refuse(format!("the decoded state is inconsistent: {why}")),
     }
 }
 
 /// The invariants of every state `fmi2GetFMUstate` can produce.
-fn validate<M: Model>(s: &FmuState<M>) -> std::result::Result<(), String> {
+fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<(), String> {
     let e = &s.experiment;
     let finite = e.tolerance.is_finite()
         && e.start_time.is_finite()
@@ -124,7 +141,7 @@ fn validate<M: Model>(s: &FmuState<M>) -> std::result::Result<(), String> {
     let initialized = matches!(
         s.phase,
         Phase::StepComplete | Phase::StepFailed | Phase::Terminated
-    );
+    ) || (version == Version::Fmi3 && s.phase == Phase::EventMode);
     match &s.model {
         Some(model) if initialized => {
             M::validate_params(&s.params).map_err(|e| format!("parameter {e}"))?;

@@ -11,7 +11,8 @@ use std::sync::OnceLock;
 pub use raildrive::fmi::guid;
 use raildrive::model::variables::by_name;
 
-/// The packaged FMU: built for the tests, apart from the one `fmu-build` writes by default.
+/// The packaged FMI 2.0 FMU: built for the tests, apart from the one `fmu-build` writes by
+/// default (with the FMI 3.0 one, [`fmu3`]).
 pub fn fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
@@ -22,11 +23,45 @@ pub fn fmu() -> &'static Path {
             .args(["run", "--release", "--quiet", "-p", "fmu-build", "--"])
             .args(["--no-experiment", "--output"])
             .arg(&path)
+            .arg("--output3")
+            .arg(fmu3_path())
             .status()
             .expect("run cargo");
         assert!(status.success(), "packaging the FMU with fmu-build failed");
         path
     })
+}
+
+fn fmu3_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fmi3/RailDrive.fmu")
+}
+
+/// The packaged FMI 3.0 FMU, written with [`fmu`].
+pub fn fmu3() -> PathBuf {
+    fmu();
+    fmu3_path()
+}
+
+/// The FMI 3.0 FMU unpacked, as [`unpacked`].
+pub fn unpacked3() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let exe = std::env::current_exe().expect("the test binary's path");
+        let name = exe
+            .file_stem()
+            .expect("a file name")
+            .to_string_lossy()
+            .into_owned();
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("unpacked3-{name}"));
+        let _ = std::fs::remove_dir_all(&dir);
+        fmi_rs::zip::extract_zip_archive(&fmu3(), &dir).expect("unpack the FMI 3.0 FMU");
+        dir
+    })
+}
+
+/// The FMI 3.0 FMU's shared library, unpacked.
+pub fn binary3() -> PathBuf {
+    unpacked3().join("binaries/x86_64-linux/RailDrive.so")
 }
 
 /// The FMU unpacked into a directory that lives as long as the test process.
