@@ -591,7 +591,7 @@ fn the_state_machine() {
             if allowed.contains(phase) {
                 assert_eq!(call(&f), OK, "{function} in {phase}: {}", f.last());
             } else {
-                refused(&f, function, "illegal call sequence", |f| call(f));
+                refused(&f, function, "illegal call sequence", call);
             }
         }
     }
@@ -601,7 +601,7 @@ fn the_state_machine() {
 fn instances_in_threads_equal_the_same_runs_in_series() {
     let run = |i: usize| -> Vec<u64> {
         let flags = Flags {
-            early_return: i % 2 == 0,
+            early_return: i.is_multiple_of(2),
             ..Flags::default()
         };
         let f = Fmu3::started(&format!("thread-{i}"), flags, 1 + (i % 2) as i64, 30.0);

@@ -60,9 +60,9 @@ fn import() -> Fmi3Import {
 
 #[test]
 fn the_crate_refuses_units_of_float64_variables() {
-    let e = fmi::import::from_path::<Fmi3Import>(fmu3())
-        .err()
-        .expect("a known limitation");
+    let Err(e) = fmi::import::from_path::<Fmi3Import>(fmu3()) else {
+        panic!("the fmi crate now reads units of Float64: import the archive as packaged")
+    };
     assert!(format!("{e:?}").contains("unit"), "{e:?}");
 }
 

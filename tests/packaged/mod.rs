@@ -54,7 +54,7 @@ pub fn unpacked3() -> &'static Path {
             .into_owned();
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("unpacked3-{name}"));
         let _ = std::fs::remove_dir_all(&dir);
-        fmi_rs::zip::extract_zip_archive(&fmu3(), &dir).expect("unpack the FMI 3.0 FMU");
+        fmi_rs::zip::extract_zip_archive(fmu3(), &dir).expect("unpack the FMI 3.0 FMU");
         dir
     })
 }
