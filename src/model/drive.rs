@@ -10,7 +10,7 @@ use super::inputs::InputFunction;
 use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
 use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal};
-use crate::boundary::{AdvanceError, Model, Settings};
+use crate::boundary::{AdvanceError, Model, Reached, Settings};
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
@@ -78,6 +78,65 @@ pub struct Drive {
 }
 
 impl Drive {
+    /// The event loop of [`Model::advance_to`] and [`Model::advance_to_event`]: with
+    /// `stop_at_event`, it returns right after the first mode decision before `t`.
+    fn advance(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+        stop_at_event: bool,
+    ) -> Result<Reached, AdvanceError> {
+        if !t.is_finite() || t < self.t {
+            let reason = if t.is_nan() {
+                "the target is not a number"
+            } else {
+                "the target is before the current time"
+            };
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason,
+            });
+        }
+        if self.stop_time.is_some_and(|ts| t > ts) {
+            return Err(AdvanceError::BadTarget {
+                target: t,
+                now: self.t,
+                reason: "the target is past the stop time",
+            });
+        }
+        self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
+        if self.restart_pending {
+            self.restart_pending = false;
+            self.settle(on_event)?;
+        }
+        let mut steps = 0u64;
+        loop {
+            let t_end = self.seg_t_end();
+            if t < t_end || (t == t_end && self.seg_event.is_none()) {
+                self.serve(t);
+                return Ok(Reached::Target);
+            }
+            self.close_segment();
+            if let Some(fired) = self.seg_event.take() {
+                self.serve(t_end);
+                self.on_event_at_now(fired, on_event)?;
+                if t == self.t {
+                    return Ok(Reached::Target);
+                }
+                if stop_at_event {
+                    return Ok(Reached::Event);
+                }
+            }
+            if let Err(e) = self.step(&mut steps) {
+                let t_reached = self.seg_t_end();
+                self.serve(t_reached);
+                return Err(e);
+            }
+        }
+    }
+
     pub(super) fn rhs(&self) -> dynamics::Rhs<'_> {
         dynamics::Rhs {
             p: &self.params,
@@ -450,51 +509,21 @@ impl Model for Drive {
         ramp: &InputRamp,
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
-        if !t.is_finite() || t < self.t {
-            let reason = if t.is_nan() {
-                "the target is not a number"
-            } else {
-                "the target is before the current time"
-            };
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason,
-            });
-        }
-        if self.stop_time.is_some_and(|ts| t > ts) {
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason: "the target is past the stop time",
-            });
-        }
-        self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
-        if self.restart_pending {
-            self.restart_pending = false;
-            self.settle(on_event)?;
-        }
-        let mut steps = 0u64;
-        loop {
-            let t_end = self.seg_t_end();
-            if t < t_end || (t == t_end && self.seg_event.is_none()) {
-                self.serve(t);
-                return Ok(());
-            }
-            self.close_segment();
-            if let Some(fired) = self.seg_event.take() {
-                self.serve(t_end);
-                self.on_event_at_now(fired, on_event)?;
-                if t == self.t {
-                    return Ok(());
-                }
-            }
-            if let Err(e) = self.step(&mut steps) {
-                let t_reached = self.seg_t_end();
-                self.serve(t_reached);
-                return Err(e);
-            }
-        }
+        self.advance(t, ramp, on_event, false).map(|_| ())
+    }
+
+    /// [`Model::advance_to`], but returning right after the first mode decision after the
+    /// current time and before `t`, at the event time; mode decisions at the current time
+    /// itself (inputs changed there) do not stop it. Going on with `advance_to` gives the
+    /// same solution, bit for bit, as one advance: the integrator's steps do not depend on
+    /// where an advance ends.
+    fn advance_to_event(
+        &mut self,
+        t: f64,
+        ramp: &InputRamp,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<Reached, AdvanceError> {
+        self.advance(t, ramp, on_event, true)
     }
 
     /// Every real output and local at the current time, in the order of [`Signal::ALL`]
