@@ -199,23 +199,11 @@ pub fn write(path: &Path, c: &Contents) -> Result<()> {
 /// FMI 3.0 importers of the tests (fmpy validate, the `fmi` crate).
 pub fn check3(path: &Path, token: &str) -> Result<Vec<String>> {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
-    let names = zip
-        .file_names()
-        .map(|n| n.map(|n| n.into_owned()))
-        .collect::<zip::result::ZipResult<BTreeSet<String>>>()?;
-    let mut problems: Vec<String> = REQUIRED3
-        .iter()
-        .filter(|n| !names.contains(**n))
-        .map(|n| format!("the archive lacks {n}"))
-        .collect();
+    let mut problems = layout_problems(&zip, &REQUIRED3)?;
     if !problems.is_empty() {
         return Ok(problems);
     }
-    let mut read = |name: &str| -> Result<Vec<u8>> {
-        let mut bytes = Vec::new();
-        zip.by_name(name)?.read_to_end(&mut bytes)?;
-        Ok(bytes)
-    };
+    let mut read = |name: &str| read_entry(&mut zip, name);
     let xml = String::from_utf8(read("modelDescription.xml")?)?;
     for (needed, what) in [
         ("fmiVersion=\"3.0\"", "fmiVersion 3.0"),
@@ -234,9 +222,8 @@ pub fn check3(path: &Path, token: &str) -> Result<Vec<String>> {
     Ok(problems)
 }
 
-/// Everything wrong with the archive at `path` (empty: nothing).
-pub fn check(path: &Path) -> Result<Vec<String>> {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
+/// Entries with a backslash and required entries missing from the archive.
+fn layout_problems(zip: &zip::ZipArchive<std::fs::File>, required: &[&str]) -> Result<Vec<String>> {
     let names = zip
         .file_names()
         .map(|n| n.map(|n| n.into_owned()))
@@ -246,17 +233,27 @@ pub fn check(path: &Path) -> Result<Vec<String>> {
         .filter(|n| n.contains('\\'))
         .map(|n| format!("entry {n:?} has a backslash (FMI wants forward slashes)"))
         .collect();
-    for need in REQUIRED.iter().filter(|n| !names.contains(**n)) {
+    for need in required.iter().filter(|n| !names.contains(**n)) {
         problems.push(format!("the archive lacks {need}"));
     }
+    Ok(problems)
+}
+
+/// The bytes of the archive's entry `name`.
+fn read_entry(zip: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    zip.by_name(name)?.read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// Everything wrong with the archive at `path` (empty: nothing).
+pub fn check(path: &Path) -> Result<Vec<String>> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
+    let mut problems = layout_problems(&zip, &REQUIRED)?;
     if !problems.is_empty() {
         return Ok(problems);
     }
-    let mut read = |name: &str| -> Result<Vec<u8>> {
-        let mut bytes = Vec::new();
-        zip.by_name(name)?.read_to_end(&mut bytes)?;
-        Ok(bytes)
-    };
+    let mut read = |name: &str| read_entry(&mut zip, name);
     let xml = String::from_utf8(read("modelDescription.xml")?)?;
     problems.extend(check_model_description(&xml));
     problems.extend(check_exports(&read(BINARY)?));

@@ -64,7 +64,7 @@ pub fn esc(s: &str) -> String {
 
 /// `initial` as FMI 2.0 requires it: parameters `exact`, computed variables `calculated`,
 /// inputs none.
-fn initial_name<Q: Quantities>(v: &Variable<Q>) -> Option<&'static str> {
+pub(crate) fn initial_name<Q: Quantities>(v: &Variable<Q>) -> Option<&'static str> {
     match v.causality() {
         Causality::Parameter => Some("exact"),
         Causality::Input => None,
@@ -84,32 +84,46 @@ pub fn format_start<Q: Quantities>(
     })
 }
 
-/// 1-based `ModelVariables` indices of the named variables, space separated. Panics on an
-/// unknown name: a typo in a dependency list fails every test that generates the description.
-fn indices<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> String {
-    let mut ix: Vec<u32> = names
+/// The value references of the named variables, ascending. Panics on an unknown name: a
+/// typo in a dependency list fails every test that generates the description.
+pub(crate) fn references<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> Vec<u32> {
+    let mut vrs: Vec<u32> = names
         .iter()
         .map(|n| {
             m.by_name(n)
                 .unwrap_or_else(|| panic!("unknown variable {n:?} in a dependency list"))
                 .0
-                + 1
         })
         .collect();
-    ix.sort_unstable();
-    ix.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+    vrs.sort_unstable();
+    vrs
 }
 
-fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -> String {
-    let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
-    let mut x = String::new();
-    let w = &mut x;
+/// Numbers space separated, as `dependencies` lists them.
+pub(crate) fn joined(numbers: impl Iterator<Item = u32>) -> String {
+    numbers.map(|n| n.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+/// 1-based `ModelVariables` indices of the named variables (FMI 2.0 dependencies).
+fn indices<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> String {
+    joined(references(m, names).into_iter().map(|vr| vr + 1))
+}
+
+/// The XML declaration and the note that the file is generated.
+pub(crate) fn write_header(w: &mut String) {
     w.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     // (An XML comment cannot hold a double hyphen, hence no command line.)
     w.push_str(
         "<!-- Generated from the model's variable declarations; do not edit. Regenerate it\n     \
          with fmu-build and its option write-model-description (see README.md). -->\n",
     );
+}
+
+fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -> String {
+    let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
+    let mut x = String::new();
+    let w = &mut x;
+    write_header(w);
     let name = m.name;
     let _ = writeln!(
         w,

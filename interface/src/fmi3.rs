@@ -13,7 +13,8 @@
 //! the FMI 2.0 GUID is; the two descriptions differ, so do the two.
 
 use crate::fmi2::{
-    esc, format_guid, format_start, write_default_experiment, write_log_categories, write_units,
+    esc, format_guid, format_start, initial_name, joined, write_default_experiment, write_header,
+    write_log_categories, write_units,
 };
 use crate::fnv::fnv1a_128;
 use crate::interface::ModelInterface;
@@ -53,40 +54,16 @@ pub fn model_description<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation
     }
 }
 
-/// `initial` as FMI 3.0 requires it: parameters `exact`, computed variables `calculated`,
-/// inputs none (they are `exact` by default).
-fn initial_name<Q: Quantities>(v: &Variable<Q>) -> Option<&'static str> {
-    match v.causality() {
-        Causality::Parameter => Some("exact"),
-        Causality::Input => None,
-        Causality::Output | Causality::Local => Some("calculated"),
-    }
-}
-
-/// Value references of the named variables, space separated. Panics on an unknown name, as
-/// the FMI 2.0 writer does.
+/// Value references of the named variables, space separated (FMI 3.0 dependencies).
 fn references<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> String {
-    let mut vrs: Vec<u32> = names
-        .iter()
-        .map(|n| {
-            m.by_name(n)
-                .unwrap_or_else(|| panic!("unknown variable {n:?} in a dependency list"))
-                .0
-        })
-        .collect();
-    vrs.sort_unstable();
-    vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+    joined(crate::fmi2::references(m, names).into_iter())
 }
 
 fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) -> String {
     let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
     let mut x = String::new();
     let w = &mut x;
-    w.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    w.push_str(
-        "<!-- Generated from the model's variable declarations; do not edit. Regenerate it\n     \
-         with fmu-build and its option write-model-description (see README.md). -->\n",
-    );
+    write_header(w);
     let name = m.name;
     let _ = writeln!(
         w,

@@ -45,18 +45,7 @@ pub fn fmu3() -> PathBuf {
 /// The FMI 3.0 FMU unpacked, as [`unpacked`].
 pub fn unpacked3() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let exe = std::env::current_exe().expect("the test binary's path");
-        let name = exe
-            .file_stem()
-            .expect("a file name")
-            .to_string_lossy()
-            .into_owned();
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("unpacked3-{name}"));
-        let _ = std::fs::remove_dir_all(&dir);
-        fmi_rs::zip::extract_zip_archive(fmu3(), &dir).expect("unpack the FMI 3.0 FMU");
-        dir
-    })
+    DIR.get_or_init(|| unpack(&fmu3(), "unpacked3"))
 }
 
 /// The FMI 3.0 FMU's shared library, unpacked.
@@ -67,19 +56,22 @@ pub fn binary3() -> PathBuf {
 /// The FMU unpacked into a directory that lives as long as the test process.
 pub fn unpacked() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        // One directory per test binary (they run one after the other), emptied first.
-        let exe = std::env::current_exe().expect("the test binary's path");
-        let name = exe
-            .file_stem()
-            .expect("a file name")
-            .to_string_lossy()
-            .into_owned();
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("unpacked-{name}"));
-        let _ = std::fs::remove_dir_all(&dir);
-        fmi_rs::zip::extract_zip_archive(fmu(), &dir).expect("unpack the FMU");
-        dir
-    })
+    DIR.get_or_init(|| unpack(fmu(), "unpacked"))
+}
+
+/// `archive` unpacked into `<prefix>-<test binary>`: one directory per test binary (they run
+/// one after the other), emptied first.
+fn unpack(archive: &Path, prefix: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test binary's path");
+    let name = exe
+        .file_stem()
+        .expect("a file name")
+        .to_string_lossy()
+        .into_owned();
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("{prefix}-{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    fmi_rs::zip::extract_zip_archive(archive, &dir).expect("unpack the FMU");
+    dir
 }
 
 /// The FMU's shared library, unpacked.
