@@ -17,7 +17,7 @@ fn steady_rolling_balances_rolling_resistance() {
         r3: 0.5,
         ..paper()
     };
-    let r = run(p.clone(), 30.0, 0.5);
+    let r = run(p, 30.0, 0.5);
     let d = &r.drive;
     let u = Inputs::default();
     let m_expected = p.k * (u.p2 + u.p3);
@@ -66,7 +66,7 @@ fn differential_settles_at_the_rolling_resistance_moment() {
 #[test]
 fn rigid_axle_winds_up_linearly_while_both_wheels_stick() {
     let p = paper();
-    let r = run(p.clone(), 20.0, 0.01);
+    let r = run(p, 20.0, 0.01);
     let m12 = r.column(Signal::M12);
     let m13 = r.column(Signal::M13);
     let v = r.column(Signal::V);

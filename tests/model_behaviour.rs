@@ -8,7 +8,7 @@ use support::*;
 #[test]
 fn energy_balance_closes_over_the_paper_case() {
     for p in [paper(), differential()] {
-        let r = run(p.clone(), 60.0, 0.001);
+        let r = run(p, 60.0, 0.001);
         let res = r.energy_residual();
         assert!(
             res.abs() < 1e-6,
@@ -97,7 +97,7 @@ fn swapping_the_wheels_swaps_the_outputs() {
     let q = Params {
         r2: p.r3,
         r3: p.r2,
-        ..p.clone()
+        ..p
     };
     let a = run(p, 40.0, 0.01);
     let b = run(q, 40.0, 0.01);
@@ -277,7 +277,7 @@ fn chunking_does_not_change_events_or_outputs() {
 #[test]
 fn the_paper_case_self_oscillates_and_the_differential_does_not() {
     let p = paper();
-    let r = run(p.clone(), 60.0, 0.001);
+    let r = run(p, 60.0, 0.001);
     let v_mean = r.column(Signal::V).iter().sum::<f64>() / r.times.len() as f64;
     let f0p = 0.25 * 412_000.0;
     let predicted = f0p * (p.r2 + p.r3) / (p.c12 * v_mean * (1.0 / p.r2 - 1.0 / p.r3));

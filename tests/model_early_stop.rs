@@ -67,7 +67,7 @@ fn stopping_at_every_event_changes_nothing() {
         ..Inputs::default()
     };
     for (p, case) in [(paper(), "paper"), (differential(), "differential")] {
-        let (whole, events, _) = stepped(p.clone(), lifted, false);
+        let (whole, events, _) = stepped(p, lifted, false);
         let (cut, cut_events, stops) = stepped(p, lifted, true);
         assert_eq!(whole, cut, "{case}: the solution differs");
         assert_eq!(events, cut_events, "{case}: the events differ");

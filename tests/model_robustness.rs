@@ -47,7 +47,7 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
     for mech in [Mechanism::RigidAxle, Mechanism::Differential] {
         let b = Params {
             mechanism: mech,
-            ..base.clone()
+            ..base
         };
         for j in [1e-3, 1e6] {
             cases.push((
@@ -56,7 +56,7 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
                     j1: j,
                     j2: j,
                     j3: j,
-                    ..b.clone()
+                    ..b
                 },
                 u,
             ));
@@ -67,7 +67,7 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
                 Params {
                     c12: c,
                     c13: c,
-                    ..b.clone()
+                    ..b
                 },
                 u,
             ));
@@ -77,7 +77,7 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
             Params {
                 b12: 0.0,
                 b13: 0.0,
-                ..b.clone()
+                ..b
             },
             u,
         ));
@@ -86,13 +86,13 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
             Params {
                 r2: 0.5,
                 r3: 0.5,
-                ..b.clone()
+                ..b
             },
             u,
         ));
         cases.push((
             format!("{mech:?} f0 = 0"),
-            b.clone(),
+            b,
             Inputs {
                 f0_2: 0.0,
                 f0_3: 0.0,
@@ -101,37 +101,20 @@ fn extreme_valid_parameters_simulate_finitely_or_stop_at_the_step_limit() {
         ));
         cases.push((
             format!("{mech:?} both lifted"),
-            b.clone(),
+            b,
             Inputs {
                 p2: 0.0,
                 p3: 0.0,
                 ..u
             },
         ));
-        cases.push((
-            format!("{mech:?} k = 0"),
-            Params {
-                k: 0.0,
-                ..b.clone()
-            },
-            u,
-        ));
+        cases.push((format!("{mech:?} k = 0"), Params { k: 0.0, ..b }, u));
         cases.push((
             format!("{mech:?} fk_ratio = 1"),
-            Params {
-                fk_ratio: 1.0,
-                ..b.clone()
-            },
+            Params { fk_ratio: 1.0, ..b },
             u,
         ));
-        cases.push((
-            format!("{mech:?} m = 1e-3"),
-            Params {
-                m: 1e-3,
-                ..b.clone()
-            },
-            u,
-        ));
+        cases.push((format!("{mech:?} m = 1e-3"), Params { m: 1e-3, ..b }, u));
     }
     let mut limited = vec![];
     for (name, p, u) in cases {

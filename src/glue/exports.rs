@@ -191,7 +191,7 @@ pub(super) unsafe fn fmu_state_in<'a, M: Model>(
 ///
 /// # Safety
 /// `slot` as for [`out`].
-unsafe fn store_state<M: Model>(slot: *mut fmi2FMUstate, state: FmuState<M>) -> Result<()> {
+unsafe fn store_state<M: Model>(slot: *mut fmi2FMUstate, state: &FmuState<M>) -> Result<()> {
     // SAFETY: forwarded.
     unsafe { store_state_in(&STATES, slot, state) }
 }
@@ -203,18 +203,20 @@ unsafe fn store_state<M: Model>(slot: *mut fmi2FMUstate, state: FmuState<M>) -> 
 pub(super) unsafe fn store_state_in<M: Model>(
     registry: &Registry,
     slot: *mut *mut c_void,
-    state: FmuState<M>,
+    state: &FmuState<M>,
 ) -> Result<()> {
     // SAFETY: forwarded.
     let slot = unsafe { out(slot, "FMUstate") }?;
     if slot.is_null() {
-        let p = Box::into_raw(Box::new(state)).cast::<c_void>();
+        let p = Box::into_raw(Box::new(state.clone())).cast::<c_void>();
         registry.insert(p);
         *slot = p;
     } else {
         // SAFETY: only a registered pointer is dereferenced.
-        *unsafe { fmu_state_in::<M>(registry, *slot, "*FMUstate (pass NULL for a new state)") }? =
-            state;
+        // (Cloned in place: a state is kilobytes, and a move through the calls would copy it
+        // again.)
+        unsafe { fmu_state_in::<M>(registry, *slot, "*FMUstate (pass NULL for a new state)") }?
+            .clone_from(state);
     }
     Ok(())
 }
@@ -465,7 +467,7 @@ with_instance! {
     /// A copy of everything the instance simulates (not of its log settings).
     fn fmi2GetFMUstate(FMUstate: *mut fmi2FMUstate) in ANY_BUT_ERROR => |inst| {
         // SAFETY: FMI 2.0 argument.
-        unsafe { store_state(FMUstate, inst.state.clone()) }?;
+        unsafe { store_state(FMUstate, &inst.state) }?;
         Ok(Outcome::Ok)
     }
 
@@ -519,7 +521,7 @@ with_instance! {
         let blob = unsafe { array(serializedState.cast::<u8>(), size, "serializedState[]") }?;
         let state = snapshot::decode::<M>(blob)?;
         // SAFETY: FMI 2.0 argument.
-        unsafe { store_state(FMUstate, state) }?;
+        unsafe { store_state(FMUstate, &state) }?;
         Ok(Outcome::Ok)
     }
 

@@ -251,7 +251,7 @@ mod tests {
             ..s.settings()
         };
         let drive = s.model.as_ref().unwrap();
-        s.model = Some(Drive::new(s.params.clone(), drive.inputs(), unbounded, 0.0, None).unwrap());
+        s.model = Some(Drive::new(s.params, drive.inputs(), unbounded, 0.0, None).unwrap());
         refused(&encode(&s).unwrap(), "solver settings");
     }
 

@@ -35,7 +35,7 @@ pub(super) const MAX_EVENTS_IN_BURST: u32 = 32;
 /// the solution at such a time is served from the dense output of the step that covers it, and
 /// the integration restarts there only when the inputs change. So results do not depend on the
 /// communication step, and small steps cost little.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Drive {
     pub(super) params: Params,
     pub(super) settings: Settings,

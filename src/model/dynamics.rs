@@ -175,7 +175,7 @@ fn kinetic_ratio(p: &Params, e: usize) -> f64 {
 }
 
 /// The linear maps a = acc·Q and λ = lam·Q for one set of stuck elements.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub(crate) struct ModeSystem {
     pub modes: Modes,
     /// All four elements stuck: the vehicle at rest on both wheels (see [`rest_forces`]).
@@ -274,7 +274,7 @@ impl ModeSystem {
 
 /// Everything the equations give at one instant: moments, forces, accelerations, element
 /// velocities and limits.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub(crate) struct Eval {
     pub m12: f64,
     pub m13: f64,

@@ -24,7 +24,7 @@ impl Mechanism {
 }
 
 /// Physical parameters. Defaults are the paper's parameter set (docs/model.md §6).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     pub mechanism: Mechanism,
     /// Rotor inertia reduced to the wheel axis, kg m².

@@ -115,7 +115,7 @@ mod tests {
         .unwrap();
         assert_eq!(d.validate(), Ok(()));
         let guard = |start: f64, events: u32| {
-            let mut s = d.clone();
+            let mut s = d;
             s.burst_start = start;
             s.burst_events = events;
             s.validate().map_err(|e| e.name.into_owned())

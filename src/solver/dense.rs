@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// With r0 = y0, r1 = y1 - y0, r2 = h f0 - r1 and r3 = r1 - h f1 - r2 the cubic part is the
 /// Hermite interpolant of (y0, f0, y1, f1); r4 = h Σ_j D_j k_j adds θ²(1-θ)² r4, which
 /// vanishes with its slope at both ends and lifts the accuracy to 4th order.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Dense<const N: usize> {
     pub t0: f64,
     pub h: f64,

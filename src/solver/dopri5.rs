@@ -12,7 +12,7 @@ use super::tolerance::Tolerance;
 use serde::{Deserialize, Serialize};
 
 /// The controller's memory between steps: plain data, part of the snapshot.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Controller {
     /// Step size to try next.
     pub h: f64,

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 /// and a step is accepted when ‖e‖ <= 1. A component with `controlled[i] == false` is left
 /// out of the norm (and of n): quadratures, say, whose accuracy follows from the controlled
 /// states.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tolerance<const N: usize> {
     pub rtol: f64,
     #[serde(with = "serde_array")]

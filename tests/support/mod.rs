@@ -56,7 +56,7 @@ pub fn drive(params: Params, inputs: Inputs, stop: f64) -> Drive {
 pub fn run_with(params: Params, stop: f64, chunk: f64, schedule: impl Fn(f64) -> Inputs) -> Run {
     let mut d = drive(params, schedule(0.0), stop);
     let mut run = Run {
-        drive: d.clone(),
+        drive: d,
         times: vec![],
         samples: vec![],
         events: vec![],

@@ -669,7 +669,7 @@ with_instance! {
     /// A copy of everything the instance simulates (not of its log settings).
     fn fmi3GetFMUState(FMUState: *mut fmi3FMUState) in ANY_BUT_ERROR => |inst| {
         // SAFETY: FMI 3.0 argument; the registry holds FmuState<M> only.
-        unsafe { store_state_in(&STATES3, FMUState, inst.state.clone()) }?;
+        unsafe { store_state_in(&STATES3, FMUState, &inst.state) }?;
         Ok(Outcome::Ok)
     }
 
@@ -728,7 +728,7 @@ with_instance! {
         let blob = unsafe { array(serializedState, size, "serializedState[]") }?;
         let state = snapshot::decode_for::<M>(VERSION, blob)?;
         // SAFETY: FMI 3.0 argument.
-        unsafe { store_state_in(&STATES3, FMUState, state) }?;
+        unsafe { store_state_in(&STATES3, FMUState, &state) }?;
         Ok(Outcome::Ok)
     }
 
