@@ -58,16 +58,27 @@ pub fn encoded_len_for<M: Model>(_version: Version, state: &FmuState<M>) -> Resu
 }
 
 pub fn encode_for<M: Model>(version: Version, state: &FmuState<M>) -> Result<Vec<u8>> {
-    let payload = options()
-        .serialize(state)
+    // The payload is written in place behind a blank header, which is filled in once the
+    // payload's length and checksum are known: one allocation of the final size, no copy.
+    let mut out = Vec::with_capacity(encoded_len_for(version, state)?);
+    out.resize(HEADER_LEN, 0);
+    options()
+        .serialize_into(&mut out, state)
         .map_err(|e| Error(format!("cannot serialize the FMU state: {e}")))?;
-    let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&interface_hash::<M>(version).to_le_bytes());
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&fnv1a_128(&payload).to_le_bytes());
-    out.extend_from_slice(&payload);
+    let (header, payload) = out.split_at_mut(HEADER_LEN);
+    let fields: [&[u8]; 5] = [
+        MAGIC,
+        &FORMAT_VERSION.to_le_bytes(),
+        &interface_hash::<M>(version).to_le_bytes(),
+        &(payload.len() as u64).to_le_bytes(),
+        &fnv1a_128(payload).to_le_bytes(),
+    ];
+    let mut at = 0;
+    for f in fields {
+        header[at..at + f.len()].copy_from_slice(f);
+        at += f.len();
+    }
+    debug_assert_eq!(at, HEADER_LEN);
     Ok(out)
 }
 
