@@ -86,7 +86,8 @@ pub trait Model:
     /// The first time derivative of real signal `signal` now, where it is defined.
     fn derivative(&self, signal: usize) -> Option<f64>;
 
-    /// Checks a deserialized model before it is used: a foreign or tampered state is refused.
+    /// Checks a deserialized model before it is used, its parameters included (as
+    /// [`Model::validate_params`]): a foreign or tampered state is refused.
     fn validate(&self) -> Result<(), ValueError>;
 
     /// Input values under their declared rules; slopes need only be finite.

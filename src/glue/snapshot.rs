@@ -155,11 +155,12 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
     ) || (version == Version::Fmi3 && s.phase == Phase::EventMode);
     match &s.model {
         Some(model) if initialized => {
-            M::validate_params(&s.params).map_err(|e| format!("parameter {e}"))?;
-            model.validate().map_err(|e| format!("model: {e}"))?;
+            // The model's check covers its parameters (the costly part: the solvability of
+            // the constraints), so the instance's, equal to them, need no second one.
             if model.params() != &s.params {
                 return Err("the model's parameters differ from the instance's".into());
             }
+            model.validate().map_err(|e| format!("model: {e}"))?;
             if let Some((name, x)) = non_finite_output(model) {
                 return Err(format!("output {name} = {x} is not finite"));
             }
@@ -264,6 +265,53 @@ mod tests {
         let drive = s.model.as_ref().unwrap();
         s.model = Some(Drive::new(s.params, drive.inputs(), unbounded, 0.0, None).unwrap());
         refused(&encode(&s).unwrap(), "solver settings");
+    }
+
+    /// An initialized state with J1 = 1234.5 (a value found only as J1's bytes), encoded.
+    fn initialized_blob() -> (FmuState, Vec<u8>) {
+        let mut s = FmuState::default();
+        s.params.j1 = 1234.5;
+        s.enter_initialization_mode();
+        s.exit_initialization_mode().unwrap();
+        let b = encode(&s).unwrap();
+        (s, b)
+    }
+
+    /// `blob` with every J1 of its payload replaced by `j1`, framed again (length, checksum).
+    fn with_j1(blob: &[u8], j1: f64) -> Vec<u8> {
+        let (old, new) = (1234.5f64.to_le_bytes(), j1.to_le_bytes());
+        let mut payload = blob[HEADER_LEN..].to_vec();
+        let mut replaced = 0;
+        for at in 0..payload.len() - 8 {
+            if payload[at..at + 8] == old {
+                payload[at..at + 8].copy_from_slice(&new);
+                replaced += 1;
+            }
+        }
+        assert_eq!(replaced, 2, "J1 of the instance and of the model");
+        let mut b = blob[..HEADER_LEN].to_vec();
+        b[36..52].copy_from_slice(&fnv1a_128(&payload).to_le_bytes());
+        b.extend_from_slice(&payload);
+        b
+    }
+
+    #[test]
+    fn a_state_whose_parameters_differ_from_its_models_is_refused() {
+        let (mut s, _) = initialized_blob();
+        s.params.j1 = 1000.0;
+        refused(
+            &encode(&s).unwrap(),
+            "the model's parameters differ from the instance's",
+        );
+    }
+
+    #[test]
+    fn a_state_with_invalid_parameters_is_refused() {
+        let (_, good) = initialized_blob();
+        assert!(decode(&good).is_ok());
+        refused(&with_j1(&good, -1.0), "J1 = -1");
+        // (NaN is unequal to itself: the instance's and the model's J1 "differ".)
+        refused(&with_j1(&good, f64::NAN), "inconsistent");
     }
 
     #[test]
