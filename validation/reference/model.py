@@ -178,6 +178,16 @@ class PiecewiseLinear:
         return vs[j - 1] + (vs[j] - vs[j - 1]) * (t - ts[j - 1]) / (ts[j] - ts[j - 1])
 
 
+def linear_segment(signals, ta, tb):
+    """(value at ta+, slope) of every signal on (ta, tb), where all of them are linear."""
+    out = []
+    for s in signals:
+        u0 = s.right(ta)
+        u1 = s.left(tb)
+        out.append((u0, (u1 - u0) / (tb - ta) if tb > ta else 0.0))
+    return out
+
+
 @dataclass
 class Inputs:
     tau_ext: PiecewiseLinear = field(default_factory=lambda: PiecewiseLinear.constant(0.0))
@@ -197,12 +207,7 @@ class Inputs:
 
     def segment(self, ta, tb):
         """(value at ta+, slope) of every input on (ta, tb), where all inputs are linear."""
-        out = []
-        for s in self.signals():
-            u0 = s.right(ta)
-            u1 = s.left(tb)
-            out.append((u0, (u1 - u0) / (tb - ta) if tb > ta else 0.0))
-        return out
+        return linear_segment(self.signals(), ta, tb)
 
     def check(self):
         for name in INPUT_NAMES:
@@ -236,6 +241,31 @@ def _sgn(x):
     return 1 if x > 0 else (-1 if x < 0 else 0)
 
 
+def branch_moments(p: Params, q2, q3, w1, w2, w3):
+    """Differential rate and branch moments of one drive (docs/model.md section 3).
+
+        delta' = (c13 q3 - c12 q2 + b13 (w1-w3) - b12 (w1-w2)) / (b12+b13)   (differential)
+        delta' = (c13 (w1-w3) - c12 (w1-w2)) / (c12+c13)          (differential, undamped)
+        delta' = 0                                               (rigid axle)
+        M12 = c12 q2 + b12 q2',  q2' = w1 + delta' - w2
+        M13 = c13 q3 + b13 q3',  q3' = w1 - delta' - w3
+
+    Returns (delta', q2', q3', M12, M13); floats or numpy arrays alike.  The vehicle reference
+    (vehicle.py) uses it for each of its two drive groups.
+    """
+    if p.mechanism == 2:
+        bs = p.b12 + p.b13
+        if bs > 0:
+            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
+        else:  # massless, undamped: delta follows the elastic balance algebraically
+            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
+    else:
+        dd = 0.0 * w1
+    q2d = w1 + dd - w2
+    q3d = w1 - dd - w3
+    return dd, q2d, q3d, p.c12 * q2 + p.b12 * q2d, p.c13 * q3 + p.b13 * q3d
+
+
 def _dynamics(p: Params, mode: Mode, u, q2, q3, w1, w2, w3, v):
     """Accelerations, forces and switching quantities of one mode.
 
@@ -248,18 +278,7 @@ def _dynamics(p: Params, mode: Mode, u, q2, q3, w1, w2, w3, v):
     P = (P2, P3)
     f0 = (f02, f03)
 
-    if p.mechanism == 2:
-        bs = p.b12 + p.b13
-        if bs > 0:
-            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
-        else:  # massless, undamped: delta follows the elastic balance algebraically
-            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
-    else:
-        dd = 0.0 * w1
-    q2d = w1 + dd - w2
-    q3d = w1 - dd - w3
-    M12 = p.c12 * q2 + p.b12 * q2d
-    M13 = p.c13 * q3 + p.b13 * q3d
+    dd, q2d, q3d, M12, M13 = branch_moments(p, q2, q3, w1, w2, w3)
     M = (M12, M13)
     Mm = p.a - p.b * w1 + tau
     w1d = (Mm - M12 - M13) / p.J1
@@ -621,6 +640,35 @@ def _project(p, y, mode, veh_zero, fired):
     return y
 
 
+def integrate_segment(rhs, ta, tb, y0, events, rtol, atol, max_step):
+    """Integrate one mode segment from ta to tb or to its first terminal event (DOP853).
+
+    The state at an event comes from the dense interpolant of the step that crossed it,
+    which is less accurate than a step; that last partial step is integrated anew, so that
+    the event state (and the dense output up to it) has step accuracy.  This keeps the energy
+    balance at solver tolerance over many events.
+
+    Returns (sol, t_stop, y_stop, dense): scipy's result, the end time and state, and the
+    dense output over [ta, t_stop].
+    """
+    sol = solve_ivp(rhs, (ta, tb), y0, method="DOP853", rtol=rtol, atol=atol,
+                    events=events, dense_output=True, max_step=max_step)
+    if sol.status < 0:
+        raise RuntimeError(f"integration failed at t={ta}: {sol.message}")
+    t_stop = float(sol.t[-1])
+    y_stop = sol.y[:, -1].copy()
+    dense = sol.sol
+    if sol.status == 1 and sol.t.size >= 2 and t_stop > sol.t[-2]:
+        t_prev = float(sol.t[-2])
+        again = solve_ivp(rhs, (t_prev, t_stop), sol.y[:, -2], method="DOP853",
+                          rtol=rtol, atol=atol, max_step=max_step,
+                          first_step=t_stop - t_prev, dense_output=True)
+        if again.status == 0:
+            y_stop = again.y[:, -1].copy()
+            dense = JoinedDense(sol.sol, t_prev, again.sol)
+    return sol, t_stop, y_stop, dense
+
+
 def simulate(params: Params | None = None, inputs: Inputs | None = None, t_end: float = 60.0,
              dt_out: float = 1e-3, rtol: float = 1e-10, max_step: float = 5e-3) -> Result:
     """Simulate from rest (untwisted shafts) over [0, t_end], outputs on a dt_out grid."""
@@ -650,28 +698,10 @@ def simulate(params: Params | None = None, inputs: Inputs | None = None, t_end: 
         useg = inp.segment(t, tb)
         rhs, switch = _make_segment(p, mode, t, useg)
         evfuns = switch.event_functions()
-        sol = solve_ivp(rhs, (t, tb), y, method="DOP853", rtol=rtol, atol=atol,
-                        events=evfuns, dense_output=True, max_step=max_step)
-        if sol.status < 0:
-            raise RuntimeError(f"integration failed at t={t}: {sol.message}")
-        t_stop = float(sol.t[-1])
-        y_stop = sol.y[:, -1].copy()
-        dense = sol.sol
+        sol, t_stop, y_stop, dense = integrate_segment(rhs, t, tb, y, evfuns, rtol, atol,
+                                                       max_step)
         u_stop = [u0 + sl * (t_stop - t) for u0, sl in useg]
         fired = None
-        if sol.status == 1:
-            # The state at the event comes from the dense interpolant of the step that
-            # crossed it, which is less accurate than a step; integrate that last partial
-            # step anew, so that the event state (and the dense output up to it) has step
-            # accuracy.  This keeps the energy balance at solver tolerance over many events.
-            if sol.t.size >= 2 and t_stop > sol.t[-2]:
-                t_prev = float(sol.t[-2])
-                again = solve_ivp(rhs, (t_prev, t_stop), sol.y[:, -2], method="DOP853",
-                                  rtol=rtol, atol=atol, max_step=max_step,
-                                  first_step=t_stop - t_prev, dense_output=True)
-                if again.status == 0:
-                    y_stop = again.y[:, -1].copy()
-                    dense = _Dense(sol.sol, t_prev, again.sol)
         segments.append(Segment(t, t_stop, mode, dense, sol.t.copy(), useg, tuple(slips)))
         if sol.status == 1:
             for j, te in enumerate(sol.t_events):
@@ -710,7 +740,7 @@ def _log_changes(events, t, old, new, slips):
             events.append((t, i + 2, "rotation", old.s[i], new.s[i]))
 
 
-class _Dense:
+class JoinedDense:
     """Dense output of a segment whose last partial step was integrated anew."""
 
     def __init__(self, first, t_split, last):
@@ -722,7 +752,7 @@ class _Dense:
         if np.ndim(t) == 0:
             return self.last(t) if t > self.t_split else self.first(t)
         t = np.asarray(t, dtype=float)
-        out = np.empty((NSTATE, t.size))
+        out = np.empty((np.size(self.first(self.t_split)), t.size))
         m = t > self.t_split
         if np.any(~m):
             out[:, ~m] = self.first(t[~m])
@@ -799,16 +829,8 @@ def _make_segment(p, mode, ta, useg):
 
 def _moments(p, y):
     """Branch moments from states (rows of y); the same for every mode."""
-    q2, q3, w1, w2, w3 = y[Q2], y[Q3], y[W1], y[W2], y[W3]
-    if p.mechanism == 2:
-        bs = p.b12 + p.b13
-        if bs > 0:
-            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
-        else:
-            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
-    else:
-        dd = 0.0
-    return p.c12 * q2 + p.b12 * (w1 + dd - w2), p.c13 * q3 + p.b13 * (w1 - dd - w3)
+    _, _, _, M12, M13 = branch_moments(p, y[Q2], y[Q3], y[W1], y[W2], y[W3])
+    return M12, M13
 
 
 def _sample(p, inp, t_end, dt_out, segments, events, stats):
