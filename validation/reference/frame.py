@@ -40,16 +40,18 @@ class Frame:
         self.G = np.array([1.0, p.cx, p.cy])
         self.mass = p.M * np.outer(self.G, self.G) + np.diag([0.0, p.Iy, p.Ix])
         self.mass_inv = np.linalg.inv(self.mass)
+        self._mass_inv = self.mass_inv.tolist()
+        self._weight = (p.M * GRAVITY * self.G).tolist()
         self.p = p
 
     def accelerations(self, loads, F_total):
         """q'' from the four loads and the total traction (floats or arrays)."""
-        p = self.p
-        f = [-p.M * GRAVITY * self.G[i] + sum(P * self.X[j, i] for j, P in enumerate(loads))
-             for i in range(3)]
-        f[1] = f[1] + p.h * F_total
-        Mi = self.mass_inv
-        return [Mi[i, 0] * f[0] + Mi[i, 1] * f[1] + Mi[i, 2] * f[2] for i in range(3)]
+        P0, P1, P2, P3 = loads
+        x, y, wg = self.x, self.y, self._weight
+        f0 = P0 + P1 + P2 + P3 - wg[0]
+        f1 = P0 * x[0] + P1 * x[1] + P2 * x[2] + P3 * x[3] - wg[1] + self.p.h * F_total
+        f2 = P0 * y[0] + P1 * y[1] + P2 * y[2] + P3 * y[3] - wg[2]
+        return [m0 * f0 + m1 * f1 + m2 * f2 for m0, m1, m2 in self._mass_inv]
 
     def kinetic(self, qd):
         """Kinetic energy of heave, pitch and roll, 1/2 q'^T (M G G^T + diag(0,Iy,Ix)) q'."""

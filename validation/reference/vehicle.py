@@ -273,6 +273,9 @@ class Context:
     def __post_init__(self):
         self.lines = [self.track.line(self.axle_k[j // 2], j % 2) for j in range(4)]
         self.bounds = [self.track.bounds(k) for k in self.axle_k]
+        self.r = self.p.radii
+        self.J = (self.p.J2, self.p.J3, self.p.J2, self.p.J3)
+        self.err = self.p.errors
 
 
 def evaluate(ctx: Context, t, y, mode: Mode | None = None):
@@ -294,8 +297,7 @@ def evaluate(ctx: Context, t, y, mode: Mode | None = None):
         Mm = p.motor_a - p.motor_b * y[o + W1] + u[TAU + g]
         grp.append((dd, q2d, q3d, M12, M13, Mm, (Mm - M12 - M13) / p.J1))
     v = y[V]
-    r = p.radii
-    J = (p.J2, p.J3, p.J2, p.J3)
+    r, J, err = ctx.r, ctx.J, ctx.err
     Mb = [grp[j // 2][3 + j % 2] for j in range(4)]
     w = [y[_w_index(j)] for j in range(4)]
 
@@ -304,7 +306,7 @@ def evaluate(ctx: Context, t, y, mode: Mode | None = None):
     for j in range(4):
         xj, yj = fr.x[j], fr.y[j]
         alpha, sigma = ctx.lines[j]
-        uj = y[Z] + xj * y[SX] + yj * y[SY] - p.errors[j]
+        uj = y[Z] + xj * y[SX] + yj * y[SY] - err[j]
         udj = y[ZD] + xj * y[SXD] + yj * y[SYD]
         zeta = u[ZR + j] + alpha + sigma * (y[X] + xj)
         zd = ctx.useg[ZR + j][1] + sigma * v
@@ -372,6 +374,7 @@ def evaluate(ctx: Context, t, y, mode: Mode | None = None):
 
 
 def _derivative(ctx, t, y):
+    y = y.tolist()          # float arithmetic is much faster on Python floats
     e = evaluate(ctx, t, y)
     p, mode = ctx.p, ctx.mode
     out = np.empty(NSTATE)
@@ -574,7 +577,7 @@ def _settle_contacts(ctx, old, fired, y):
 
 
 def _settle(ctx, old, fired, y, stats):
-    """Choose the modes after a stop at (ctx.ta, y).  Returns (mode, touched wheels)."""
+    """Choose the modes after a stop at (ctx.ta, y)."""
     y = y.tolist()
     base, touched, e0 = _settle_contacts(ctx, old, fired, y)
     fz = fired[0] if fired else None
@@ -621,7 +624,7 @@ def _settle(ctx, old, fired, y, stats):
         viol = check(mode, fiat)
         if not viol:
             stats["iterated"] += 1
-            return mode, touched
+            return mode
         mode = _apply(mode, *viol[0])
         if mode in seen:
             break
@@ -817,7 +820,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
 
     ctx, tb = context(Mode(on), 0.0, axle_k)
     start["P"] = [float(P) for P in evaluate(ctx, 0.0, y.tolist())["P"]]
-    mode, _ = _settle(ctx, Mode(on), None, y, stats)
+    mode = _settle(ctx, Mode(on), None, y, stats)
     y = _project(p, y, mode, True, None)
 
     same_time = 0
@@ -844,22 +847,41 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
         direction = mode.veh if mode.veh != 0 else _sgn(y_stop[V])
         axle_k = _axle_intervals(p, track, y_stop, direction, axle_k,
                                  fired if fired and fired[0] == "knot" else None)
-        new_ctx, _ = context(mode, t_stop, axle_k)
-        veh_zero = mode.veh == 0 or (fired is not None and fired[0] in ("vel", "rest"))
-        new, touched = _settle(new_ctx, mode, fired, y_stop, stats)
-        e = evaluate(new_ctx, t_stop, y_stop.tolist(), mode)
-        for j in range(4):
-            if mode.on[j] and not new.on[j]:
-                lift_offs[j] += 1
-                released += 0.5 * p.kv * e["d"][j] ** 2
-            elif new.on[j] and not mode.on[j]:
-                released -= 0.5 * p.kv * e["d"][j] ** 2
-        _log_changes(events, t_stop, mode, new, slips)
-        y = _project(p, y_stop, new, veh_zero, fired)
-        mode = new
+        y = y_stop
+        for _ in range(40):
+            new_ctx, _ = context(mode, t_stop, axle_k)
+            veh_zero = mode.veh == 0 or (fired is not None and fired[0] in ("vel", "rest"))
+            new = _settle(new_ctx, mode, fired, y, stats)
+            e = evaluate(new_ctx, t_stop, y.tolist(), mode)
+            for j in range(4):
+                if mode.on[j] and not new.on[j]:
+                    lift_offs[j] += 1
+                    released += 0.5 * p.kv * e["d"][j] ** 2
+                elif new.on[j] and not mode.on[j]:
+                    released -= 0.5 * p.kv * e["d"][j] ** 2
+            _log_changes(events, t_stop, mode, new, slips)
+            y = _project(p, y, new, veh_zero, fired)
+            mode = new
+            fired = _crossed(context(mode, t_stop, axle_k)[0], y)
+            if fired is None:
+                break
+        else:
+            raise RuntimeError(f"no consistent mode at t={t_stop}: {fired} in {mode}")
         t = t_stop
 
     return _sample(p, inp, fr, t_end, dt_out, segments, events, stats, start)
+
+
+def _crossed(ctx, y):
+    """A switching function of the new mode that is already past its crossing at the
+    restart: an event at the same instant (two wheels of the symmetric drive groups turning
+    through zero together, say) that scipy reported only once.  Knots are handled by the
+    axle positions."""
+    switch = _Switch(ctx)
+    for desc, g in zip(switch.desc, switch.values(ctx.ta, y)):
+        if g < 0 and desc[0] != "knot":
+            return desc
+    return None
 
 
 def _log_changes(events, t, old, new, slips):
