@@ -32,7 +32,7 @@ Events (terminal, located by scipy on the dense output, every function positive 
 mode is valid, crossing downwards):
 
     wheel in contact   P_j + LIFT_MARGIN                              ('lift')
-    wheel lifted       min(kv d_j, P_j) - TOUCH_LEVEL                 ('touch')
+    wheel lifted       TOUCH_LEVEL - min(kv d_j, P_j)                 ('touch')
     wheel sticks       f0_j P_j (1 + REL) + ABS -/+ F_j               ('limit')
     wheel slips        c_j v0_j; moving: s_j w_j, or held: k P_j (1 + REL) + ABS -/+ R_j
     moving vehicle     veh v;  at rest: Dk (1 + REL) + ABS -/+ N
@@ -446,7 +446,7 @@ def _gvalue(desc, ctx, e, y):
     if kind == "lift":
         return e["Praw"][desc[1]] + LIFT_MARGIN
     if kind == "touch":
-        return e["touch"][desc[1]] - TOUCH_LEVEL
+        return TOUCH_LEVEL - e["touch"][desc[1]]
     if kind == "limit":
         return _margin(e["lim"][desc[1]]) - desc[2] * e["F"][desc[1]]
     if kind == "slipzero":
@@ -848,6 +848,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
         axle_k = _axle_intervals(p, track, y_stop, direction, axle_k,
                                  fired if fired and fired[0] == "knot" else None)
         y = y_stop
+        pending = _crossed(ctx, y, fired)
         for _ in range(40):
             new_ctx, _ = context(mode, t_stop, axle_k)
             veh_zero = mode.veh == 0 or (fired is not None and fired[0] in ("vel", "rest"))
@@ -862,9 +863,10 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
             _log_changes(events, t_stop, mode, new, slips)
             y = _project(p, y, new, veh_zero, fired)
             mode = new
-            fired = _crossed(context(mode, t_stop, axle_k)[0], y)
+            fired = next(iter(_crossed(context(mode, t_stop, axle_k)[0], y) & pending), None)
             if fired is None:
                 break
+            pending.discard(fired)
         else:
             raise RuntimeError(f"no consistent mode at t={t_stop}: {fired} in {mode}")
         t = t_stop
@@ -872,16 +874,19 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
     return _sample(p, inp, fr, t_end, dt_out, segments, events, stats, start)
 
 
-def _crossed(ctx, y):
-    """A switching function of the new mode that is already past its crossing at the
-    restart: an event at the same instant (two wheels of the symmetric drive groups turning
-    through zero together, say) that scipy reported only once.  Knots are handled by the
-    axle positions."""
+def _crossed(ctx, y, fired=None):
+    """The switching functions of ctx's mode that are past their crossing at (ctx.ta, y),
+    other than the one that fired and the knots (handled by the axle positions).
+
+    Those of the mode before a stop that are still crossed after the decision are events at
+    the same instant that scipy reported once (the wheels of two symmetric drive groups
+    turning through zero together, say): they are decided in turn.  Only functions of the
+    old mode count, so a quantity that a decision has just put at zero (the slip velocity of
+    a wheel that starts to slip, v - r (v / r) in floating point) never fires.
+    """
     switch = _Switch(ctx)
-    for desc, g in zip(switch.desc, switch.values(ctx.ta, y)):
-        if g < 0 and desc[0] != "knot":
-            return desc
-    return None
+    return {desc for desc, g in zip(switch.desc, switch.values(ctx.ta, y))
+            if g < 0 and desc[0] != "knot" and desc != fired}
 
 
 def _log_changes(events, t, old, new, slips):
