@@ -175,7 +175,12 @@ class VehicleParams:
             raise ValueError(f"cx = {self.cx!r} must satisfy |cx| < a = {self.a!r}")
         if not abs(self.cy) < self.b:
             raise ValueError(f"cy = {self.cy!r} must satisfy |cy| < b = {self.b!r}")
-        for g in (0, 1):
+        for name in ("r_A2", "r_A3", "r_B2", "r_B3"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} = {getattr(self, name)!r} must be > 0")
+        if self.motor_b < 0:
+            raise ValueError(f"motor.b = {self.motor_b!r} must be >= 0")
+        for g in (0, 1):        # the drive's own rules (J1..J3, c, b, k, fk_ratio, mechanism)
             self.drive(g).check()
 
 
