@@ -1,7 +1,9 @@
-"""Independent Python reference implementation of the RailDrive physics (docs/model.md).
+"""Independent Python reference implementations: the RailDrive drive (model.py,
+docs/model.md) and the RailVehicle vehicle (vehicle.py with frame.py and track.py,
+docs/vehicle.md).
 
-Written from the model specification alone (now kept in the repository as docs/model.md); it
-shares no code with the Rust FMU.
+Written from the specifications alone (now kept in the repository as docs/model.md and
+docs/vehicle.md); they share no code with the Rust FMUs.
 """
 
 from .model import (  # noqa: F401
