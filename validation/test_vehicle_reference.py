@@ -21,7 +21,7 @@ from reference.frame import GRAVITY, Frame  # noqa: E402
 from reference.model import PiecewiseLinear as PL  # noqa: E402
 from reference.track import Track, TrackFileError  # noqa: E402
 from reference.vehicle import (  # noqa: E402
-    OUTPUT_NAMES, SX, SY, TOUCH_LEVEL, Z, VehicleInputs, VehicleParams, simulate, start_state)
+    LIFT_MARGIN, OUTPUT_NAMES, SX, SY, TOUCH_LEVEL, Z, VehicleInputs, VehicleParams, simulate, start_state)
 from vehicle_cases import DIP_TRACK, VEHICLE_CASES  # noqa: E402
 
 WHEELS = ("A2", "A3", "B2", "B3")
@@ -324,5 +324,21 @@ def test_rail_height_step_is_refused():
         simulate(VehicleParams(), VehicleInputs(**{"A2.zr": step}), t_end=0.01)
 
 
-def test_touch_level_is_within_the_allowed_hysteresis():
-    assert 0 < TOUCH_LEVEL <= 1.0
+@pytest.mark.parametrize("name", ["warp_beyond", "dip_left", "rail_ramps"])
+def test_contacts_at_zero_load_do_not_chatter(name):
+    # the hysteresis (within the contract's 1 N) keeps a wheel resting at zero load from a
+    # Zeno sequence: a wheel's contact changes are milliseconds apart, never microseconds
+    assert 0 < TOUCH_LEVEL + LIFT_MARGIN <= 1.0
+    res = run(name)
+    for j in WHEELS:
+        times = [e[0] for e in res.events if e[1] == j and e[2] in ("lift_off", "touch_down")]
+        assert all(b - a > 1e-3 for a, b in zip(times, times[1:])), (j, times)
+
+
+def test_parameters_carry_the_fmu_names():
+    names = VehicleParams().to_fmu()
+    expected = {"mechanism", "J1", "J2", "J3", "c12", "c13", "b12", "b13", "motor.a",
+                "motor.b", "r_A2", "r_A3", "r_B2", "r_B3", "k", "fk_ratio", "M", "Iy", "Ix",
+                "a", "b", "cx", "cy", "h", "kv", "dv", "e_A2", "e_A3", "e_B2", "e_B3", "track"}
+    assert set(names) == expected
+    assert names["motor.a"] == 7200.0 and names["a"] == 2.0 and names["track"] == ""
