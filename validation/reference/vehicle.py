@@ -38,6 +38,10 @@ mode is valid, crossing downwards):
     moving vehicle     veh v;  at rest: Dk (1 + REL) + ABS -/+ N
     axle at a knot     s_hi - s_axle (forward), s_axle - s_lo (backward) ('knot')
 
+scipy tests signs at step ends only: the step is bounded (max_step) and every step is
+sampled at four inner points afterwards, so that a function that crosses and re-crosses
+between two step ends stops the segment too (_crossing_inside_steps).
+
 After every stop the contacts are settled first (a fired lift-off or touch-down, and any
 load that jumped past a threshold at a knot or input kink), then the friction modes: the
 fired function names the variable that changes; the rest is made consistent by repeatedly
@@ -49,12 +53,13 @@ them restarts with every function non-negative.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
-from scipy.optimize import minimize_scalar
+from scipy.optimize import brentq, minimize_scalar
 
 from .frame import GRAVITY, WHEELS, Frame
 from .model import (Params as DriveParams, PiecewiseLinear, branch_moments, integrate_segment,
@@ -790,8 +795,8 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
              max_step: float = 2e-3) -> Result:
     """Simulate from the static start over [0, t_end]; outputs on a dt_out grid.
 
-    max_step bounds the integrator's step so that a switching function cannot cross and
-    re-cross between two step ends unseen (scipy tests signs at step ends only).
+    max_step bounds the integrator's step; with the inner samples of each step it keeps a
+    switching function from crossing and re-crossing between two step ends unseen.
     """
     p = params or VehicleParams()
     inp = inputs or VehicleInputs()
@@ -804,7 +809,8 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
         np.tile([1e-10, 1e-12, 1e-14, 1e-12, 1e-14, 1e-12, 1e-14], 2),
         [1e-10, 1e-12, 1e-14, 1e-15, 1e-15, 1e-13, 1e-13, 1e-13], np.full(10, 1e-7)])
     bps = sorted(t for t in inp.breakpoints() if 0.0 < t < t_end) + [t_end]
-    stats = {"iterated": 0, "enumerated": 0, "inconsistent": 0, "events": 0}
+    stats = {"iterated": 0, "enumerated": 0, "inconsistent": 0, "events": 0,
+             "inside_step": 0}
     events, segments = [], []
     slips, lift_offs = [0] * 4, [0] * 4
     released = 0.0
@@ -828,17 +834,25 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
     while t < t_end:
         ctx, tb = context(mode, t, axle_k)
         switch = _Switch(ctx)
-        sol, t_stop, y_stop, dense = integrate_segment(
-            lambda tt, yy: _derivative(ctx, tt, yy), t, tb, y, switch.event_functions(),
-            rtol, atol, max_step)
-        segments.append(Segment(ctx, t_stop, dense, sol.t.copy(), tuple(slips),
-                                tuple(lift_offs), released))
+        rhs = functools.partial(_derivative, ctx)
+        sol, t_stop, y_stop, dense = integrate_segment(rhs, t, tb, y, switch.event_functions(),
+                                                       rtol, atol, max_step)
         fired = None
         if sol.status == 1:
             for j, te in enumerate(sol.t_events):
                 if len(te) and te[-1] == t_stop:
                     fired = switch.desc[j]
                     break
+        inside = _crossing_inside_steps(switch, dense, sol.t, t_stop)
+        if inside is not None:
+            # a function crossed and re-crossed between two step ends: stop there instead
+            t_cross, fired = inside
+            stats["inside_step"] += 1
+            sol, t_stop, y_stop, dense = integrate_segment(rhs, t, t_cross, y, None, rtol,
+                                                           atol, max_step)
+        segments.append(Segment(ctx, t_stop, dense, sol.t.copy(), tuple(slips),
+                                tuple(lift_offs), released))
+        if fired is not None:
             stats["events"] += 1
             same_time = same_time + 1 if t_stop - t < 1e-12 else 0
             if same_time > 40:
@@ -873,6 +887,45 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
         t = t_stop
 
     return _sample(p, inp, fr, t_end, dt_out, segments, events, stats, start)
+
+
+def _crossing_inside_steps(switch, dense, ts, t_stop):
+    """The first switching function that falls below zero between two step ends and is back
+    above zero at the next one (scipy tests signs at step ends only), as (time, descriptor),
+    or None.  Each step is sampled at four inner points on the dense output; a negative
+    sample of a function that was non-negative at the segment start is bracketed and its
+    root located (brentq, to 1e-13 s), just past it."""
+    ctx = switch.ctx
+    ts = ts[ts <= t_stop]
+    if ts.size < 2:
+        return None
+    h = np.diff(ts)
+    tt = np.concatenate([[ts[0]]] + [ts[:-1] + f * h for f in (0.2, 0.4, 0.6, 0.8)])
+    tt = np.sort(tt)
+    Y = dense(tt)
+    e = evaluate(ctx, tt, Y)
+    G = np.array([np.broadcast_to(_gvalue(ds, ctx, e, Y), tt.shape) for ds in switch.desc])
+    watch = G[:, 0] >= 0
+    neg = (G[:, 1:] < 0) & watch[:, None]
+    if not np.any(neg):
+        return None
+    best = None
+    for row, col in zip(*np.nonzero(neg)):
+        k = col + 1
+        if best is not None and tt[k - 1] >= best[0]:
+            continue
+        ds = switch.desc[row]
+
+        def g(tq, ds=ds):
+            yq = dense(tq)
+            return float(_gvalue(ds, ctx, evaluate(ctx, tq, yq), yq))
+        t_root = brentq(g, tt[k - 1], tt[k], xtol=1e-13)
+        # just past the crossing, where the function is certainly negative
+        while g(t_root) >= 0 and t_root < tt[k]:
+            t_root = min(tt[k], t_root + 1e-13)
+        if best is None or t_root < best[0]:
+            best = (t_root, ds)
+    return best
 
 
 def _crossed(ctx, y, fired=None):
