@@ -21,7 +21,8 @@ from reference.frame import GRAVITY, Frame  # noqa: E402
 from reference.model import PiecewiseLinear as PL  # noqa: E402
 from reference.track import Track, TrackFileError  # noqa: E402
 from reference.vehicle import (  # noqa: E402
-    LIFT_MARGIN, OUTPUT_NAMES, SX, SY, TOUCH_LEVEL, Z, VehicleInputs, VehicleParams, simulate, start_state)
+    LIFT_MARGIN, OUTPUT_NAMES, SX, SY, TOUCH_LEVEL, Z, VehicleInputs, VehicleParams, simulate,
+    start_state)
 from vehicle_cases import DIP_TRACK, VEHICLE_CASES  # noqa: E402
 
 WHEELS = ("A2", "A3", "B2", "B3")
@@ -52,7 +53,7 @@ def events_of(res, wheel=None, kind=None):
 
 
 # --------------------------------------------------------------------------------------
-# statics (docs/vehicle.md section 2): exact checks
+# statics (docs/vehicle.md section 5): exact checks
 # --------------------------------------------------------------------------------------
 
 def test_perfect_track_loads_are_Mg_over_4():
@@ -112,7 +113,7 @@ def test_off_centre_load_statics_balance_force_and_moments():
 
 
 # --------------------------------------------------------------------------------------
-# the energy balance (docs/vehicle.md section 5) and the decision
+# the energy balance (docs/vehicle.md section 6) and the decision (section 4)
 # --------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name", list(VEHICLE_CASES))
@@ -142,7 +143,7 @@ def test_outputs_are_complete_and_peaks_are_running_extremes(name):
 
 
 # --------------------------------------------------------------------------------------
-# reduction (docs/vehicle.md section 5): each drive group is RailDrive with m = M/2
+# reduction (docs/vehicle.md section 8): each drive group is RailDrive with m = M/2
 # --------------------------------------------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
@@ -188,6 +189,25 @@ def test_a_slip_in_one_group_slips_the_other_in_a_chain():
     before = evaluate(seg.ctx, seg.tb, seg.sol(seg.tb).tolist())
     margin = before["lim"][2] - abs(before["F"][2])
     assert 50.0 < margin < 1000.0, margin            # B2 was not at its limit itself
+
+
+@pytest.mark.parametrize("case", ["chain", "warp_beyond"])
+def test_the_enumeration_fallback_decides_as_the_iteration(case, monkeypatch):
+    # with no fixes allowed every decision goes to the enumeration of the variables at
+    # zero: it must find the same modes (the cheapest consistent one is the iteration's)
+    from reference import vehicle
+    if case == "chain":
+        args = (VehicleParams(h=0.0, r_A2=0.49, r_A3=0.51, r_B2=0.49005, r_B3=0.51),
+                VehicleInputs(), 3.9)
+    else:
+        c = VEHICLE_CASES[case]
+        args = (c["params"], c["inputs"], 1.0)
+    iterated = simulate(*args)
+    monkeypatch.setattr(vehicle, "MAX_FIXES", 0)
+    enumerated = simulate(*args)
+    assert enumerated.stats["iterated"] == 0 and enumerated.stats["inconsistent"] == 0
+    assert [e[1:] for e in enumerated.events] == [e[1:] for e in iterated.events]
+    assert max(abs(a[0] - b[0]) for a, b in zip(enumerated.events, iterated.events)) < 1e-9
 
 
 # --------------------------------------------------------------------------------------

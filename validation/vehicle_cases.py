@@ -1,6 +1,6 @@
 """The vehicle reference cases (parameters, inputs, stop time) shared by the tests and tools.
 
-docs/vehicle.md section 6 describes what each one shows.  They are short (3 to 8 s) so the
+docs/vehicle.md section 9 describes what each one shows.  They are short (3 to 8 s) so the
 reference runs them in seconds; a faster motor (motor.a = 40 kN m, against the paper's 7.2)
 brings the vehicle to about 0.75 m/s within a second where a case needs distance.
 """

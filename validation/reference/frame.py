@@ -1,6 +1,6 @@
 """The rigid frame of the vehicle reference: geometry, mass matrix and the static start.
 
-docs/vehicle.md sections 1 and 2.  Wheels in the order A2, A3, B2, B3 at (x_j, y_j) =
+docs/vehicle.md sections 1, 3 and 5.  Wheels in the order A2, A3, B2, B3 at (x_j, y_j) =
 (+a, +b), (+a, -b), (-a, +b), (-a, -b); frame coordinates q = (z, sx, sy) (heave of the
 rectangle's centre, pitch slope front up, roll slope left up); wheel j's tread is at height
 u_j = X_j . q - e_j with X_j = (1, x_j, y_j).  With G = (1, cx, cy) the equations are

@@ -10,7 +10,7 @@ speed v.  Per wheel j (docs/vehicle.md section 2):
     lift-off when P_j falls through -LIFT_MARGIN, touch-down when
     min(kv d_j, kv d_j + dv d_j') rises through TOUCH_LEVEL (the force hysteresis)
 
-Drives and longitudinal motion (docs/vehicle.md section 3):
+Drives and longitudinal motion (docs/vehicle.md section 4):
 
     J1 w1' = M_motor - M12 - M13                (per group, M_motor = a - b w1 + tau_ext)
     J_j w_j' = M1j - r_j F_j - R_j              (per wheel; J2 for the left, J3 the right)
@@ -22,7 +22,9 @@ docs/model.md section 4, generalised to four wheels: at rest the sticking wheels
 rolling-resistance reaction in proportion to their loads, R_j = lambda k P_j with
 lambda = N / Dk, N = sum_stick M1j/r_j + sum_slip F_j, Dk = sum_stick k P_j / r_j.
 
-The frame (frame.py): (M G G^T + diag(0, Iy, Ix)) q'' = -M g G + sum_j P_j X_j + (0, h F, 0).
+The frame (frame.py, docs/vehicle.md section 3):
+
+    (M G G^T + diag(0, Iy, Ix)) q'' = -M g G + sum_j P_j X_j + (0, h F_total, 0)
 
 Discrete state (class Mode): per wheel `on` (in contact), `c` (0 stick, +1 skid, -1 spin),
 `s` (rotation sign, 0 held at w = 0); `veh` (0 at rest, else the direction of travel).  A
@@ -77,6 +79,8 @@ TOUCH_LEVEL = 0.5         # N
 # tests (a relative and an absolute part, far below any force of the model)
 REL = 1e-12
 ABS = 1e-9                # N (N m for the rolling-resistance limits)
+# the decision fixes at most MAX_FIXES inconsistencies one by one before it enumerates
+MAX_FIXES = 40
 # knots: an axle within KNOT_TOL of a knot at a stop has reached it
 KNOT_TOL = 1e-9           # m
 
@@ -626,7 +630,7 @@ def _settle(ctx, old, fired, y, stats):
     # iteration: fix one violation at a time (chains of slips across both groups)
     seen = {cand}
     mode = cand
-    for _ in range(40):
+    for _ in range(MAX_FIXES):
         viol = check(mode, fiat)
         if not viol:
             stats["iterated"] += 1
@@ -638,6 +642,24 @@ def _settle(ctx, old, fired, y, stats):
 
     # fallback: the assignments of every variable sitting at zero, cheapest first
     stats["enumerated"] += 1
+    named = {var for var, _ in check(cand, fiat)}
+    mode, nviol = _enumerate(ctx, base, fired, zero, fiat, y, named)
+    if nviol > 0:
+        stats["inconsistent"] += 1
+    return mode
+
+
+def _enumerate(ctx, base, fired, zero, fiat, y, named):
+    """The cheapest consistent assignment of the friction variables sitting at zero (the
+    decision's fallback).  Costs: leaving the fired variable unchanged 100; changing a
+    variable that did not fire 1 if the inconsistencies of the first candidate name it
+    (`named`: a wheel pushed past its limit by the fired change) and 2 otherwise; changing
+    a rotation 0.5.  So where several assignments are consistent (Coulomb friction need not
+    have one solution) the one the flip-and-re-solve iteration would reach wins: a wheel
+    that is past its limit slips, not its neighbour that is not.  Returns (mode, number of
+    violations), the least inconsistent one if none is consistent."""
+    fz = fired[0] if fired else None
+    fi = fired[1] if fired and len(fired) > 1 else None
     fvar = None
     if fz in ("limit", "slipzero"):
         fvar = ("c", fi)
@@ -645,7 +667,21 @@ def _settle(ctx, old, fired, y, stats):
         fvar = ("s", fi)
     elif fz in ("vel", "rest"):
         fvar = ("veh",)
-    veh_opts = [base.veh] + [x for x in (0, 1, -1) if x != base.veh] if veh_zero else [base.veh]
+    # a fired limit decides its variable by the trend, as in the iteration: a contact slips
+    # in the relieving direction, a held wheel turns with the net moment, a vehicle at rest
+    # moves off in the drive's direction
+    forced = {}
+    if fz == "limit":
+        forced[("c", fi)] = -fired[2]
+    elif fz in ("hold", "rest"):
+        forced[fvar] = fired[-1]
+
+    def options(var, current, at_zero):
+        if var in forced:
+            return [forced[var]]
+        return [current] + [x for x in (0, 1, -1) if x != current] if at_zero else [current]
+
+    veh_opts = options(("veh",), base.veh, zero.veh)
     candidates = []
     for veh in veh_opts:
         per_wheel = []
@@ -653,15 +689,12 @@ def _settle(ctx, old, fired, y, stats):
             if not base.on[j]:
                 per_wheel.append([(0, 0)])
                 continue
-            c_opts = [base.c[j]] + [x for x in (0, 1, -1) if x != base.c[j]] \
-                if czero[j] else [base.c[j]]
             opts = []
-            for cj in c_opts:
+            for cj in options(("c", j), base.c[j], zero.c[j]):
                 if cj == 0:
                     opts.append((0, veh))
-                elif szero[j]:
-                    opts += [(cj, sj) for sj in [base.s[j]] + [x for x in (0, 1, -1)
-                                                               if x != base.s[j]]]
+                elif zero.s[j] or ("s", j) in forced:
+                    opts += [(cj, sj) for sj in options(("s", j), base.s[j], True)]
                 else:
                     opts.append((cj, base.s[j] if base.c[j] != 0 else base.veh))
             per_wheel.append(opts)
@@ -674,7 +707,7 @@ def _settle(ctx, old, fired, y, stats):
                 if var == fvar:
                     cost += 100.0 if a == b else 0.0
                 elif a != b:
-                    cost += 1.0
+                    cost += 1.0 if var in named else 2.0
             for j in range(4):
                 if ("s", j) == fvar:
                     cost += 100.0 if m.s[j] == base.s[j] else 0.0
@@ -684,14 +717,13 @@ def _settle(ctx, old, fired, y, stats):
     candidates.sort(key=lambda cm: cm[0])
     best = None
     for cost, m in candidates:
-        nviol = len(check(m, fiat if cost < 100 else None))
+        e = evaluate(ctx, ctx.ta, y, m)
+        nviol = len(_violations(ctx, m, e, zero, fiat if cost < 100 else None))
         if best is None or (nviol, cost) < best[0]:
             best = ((nviol, cost), m)
         if nviol == 0:
             break
-    if best[0][0] > 0:
-        stats["inconsistent"] += 1
-    return best[1], touched
+    return best[1], best[0][0]
 
 
 def _project(p, y, mode, veh_zero, fired):
@@ -1032,7 +1064,7 @@ def _running_maxima(segments, grid):
 
 
 def output_names():
-    """The outputs of docs/vehicle.md section 4, in a fixed order."""
+    """The outputs of docs/vehicle.md section 6, in a fixed order."""
     names = []
     for g in GROUPS:
         names += [f"{g}.{n}" for n in ("M12", "M13", "w1", "M_motor", "M12_peak", "M13_peak")]
