@@ -306,6 +306,19 @@ def test_track_is_linear_between_knots_and_constant_beyond():
     assert tr.height(1, 2.8) == 0.0
 
 
+def test_knots_are_crossed_backwards_too(tmp_path):
+    # driven backwards (motor characteristic off, tau_ext < 0): the rear axle, at s = -2 m,
+    # crosses the three knots behind it; each restart books the slope change exactly
+    path = write(tmp_path, "behind.csv", "s,z2,z3\n-3.0,0,0\n-2.6,-0.01,0.002\n-2.3,0,0\n")
+    res = simulate(VehicleParams(motor_a=0.0, track=path),
+                   VehicleInputs(**{"A.tau_ext": -40000.0, "B.tau_ext": -40000.0}), t_end=2.5)
+    assert res.out["x"][-1] < -1.2
+    rear = [seg.ctx.axle_k[1] for seg in res.segments]
+    assert rear[0] == 2 and rear[-1] == -1 and all(b <= a for a, b in zip(rear, rear[1:]))
+    assert res.summary()["energy_residual_rel"] < 1e-6
+    assert res.summary()["B2.P_min"] < 0.5 * MG / 4       # the rail drop under B2 unloads it
+
+
 @pytest.mark.parametrize("text, line, reason", [
     ("", 1, "empty"),
     ("s,z2,z3\n", 2, "no data rows"),
