@@ -214,6 +214,23 @@ def test_the_enumeration_fallback_decides_as_the_iteration(case, monkeypatch):
 # the cases: what each one shows
 # --------------------------------------------------------------------------------------
 
+def test_at_rest_the_rolling_moments_share_the_load_in_proportion():
+    # before the move-off (3.7 ms) the shafts wind up against the held wheels; with unequal
+    # loads each wheel's static rolling moment R_j = M1j - r_j F_j is the same fraction of
+    # its capacity k P_j (docs/vehicle.md section 4), and the forces balance
+    res = run("warp_below")
+    p = res.params
+    i = 2                                             # t = 2 ms, at rest
+    assert res.out["at_rest"][i] == 1
+    moments = [res.out["A.M12"][i], res.out["A.M13"][i], res.out["B.M12"][i],
+               res.out["B.M13"][i]]
+    fractions = [(m - r * res.out[f"{j}.F"][i]) / (p.k * res.out[f"{j}.P"][i])
+                 for m, r, j in zip(moments, p.radii, WHEELS)]
+    assert 0.1 < fractions[0] < 1.0
+    assert np.allclose(fractions, fractions[0], rtol=1e-9)
+    assert abs(sum(res.out[f"{j}.F"][i] for j in WHEELS)) < 1e-9 * MG
+
+
 def test_traction_transfers_load_to_the_rear_axle():
     res = run("perfect_track")
     i = int(0.1 / 1e-3)                               # accelerating
@@ -364,6 +381,20 @@ def test_track_path_with_spaces_is_read(tmp_path):
 def test_bad_parameters_are_refused_by_name(change, message):
     with pytest.raises(ValueError, match=message):
         simulate(VehicleParams(**change), t_end=0.01)
+
+
+@pytest.mark.parametrize("inputs, message", [
+    ({"A2.f0": -0.1}, "A2.f0"), ({"B.tau_ext": math.nan}, "B.tau_ext"),
+    ({"B3.zr": math.inf}, "B3.zr"),
+])
+def test_bad_inputs_are_refused_by_name(inputs, message):
+    with pytest.raises(ValueError, match=message):
+        simulate(VehicleParams(), VehicleInputs(**inputs), t_end=0.01)
+
+
+def test_unknown_input_is_refused():
+    with pytest.raises(ValueError, match="unknown input 'C2.f0'"):
+        VehicleInputs(**{"C2.f0": 0.2})
 
 
 def test_rail_height_step_is_refused():
