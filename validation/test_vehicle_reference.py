@@ -176,13 +176,22 @@ def test_reduction_each_drive_group_is_the_drive_with_half_the_mass():
     assert np.max(np.abs(veh.out["v"] - drive.out["v"])) < 1e-9
 
 
+# B2 winds up a little slower than A2 (r_B2 = 0.49005 against 0.49)
+CHAIN = (VehicleParams(h=0.0, r_A2=0.49, r_A3=0.51, r_B2=0.49005, r_B3=0.51), VehicleInputs(),
+         3.9)
+
+
+@functools.lru_cache(maxsize=None)
+def chain_run():
+    return simulate(*CHAIN)
+
+
 def test_a_slip_in_one_group_slips_the_other_in_a_chain():
-    # B2 winds up a little slower than A2 (r_B2 = 0.49005 against 0.49): when A2 slips, the
-    # vehicle's acceleration jumps (A2's braking force drops to the kinetic one) and B2's
-    # required force, still inside its limit, jumps past it: both slip at one instant
+    # when A2 slips, the vehicle's acceleration jumps (A2's braking force drops to the
+    # kinetic one) and B2's required force, still inside its limit, jumps past it: both
+    # slip at one instant
     from reference.vehicle import evaluate
-    vp = VehicleParams(h=0.0, r_A2=0.49, r_A3=0.51, r_B2=0.49005, r_B3=0.51)
-    res = simulate(vp, VehicleInputs(), t_end=3.9)
+    res = chain_run()
     slips = [e for e in res.events if e[2] == "contact" and e[3] == 0]
     assert [e[1] for e in slips[:2]] == ["A2", "B2"] and slips[0][0] == slips[1][0]
     seg = next(s for s in res.segments if s.tb == slips[0][0])
@@ -197,12 +206,11 @@ def test_the_enumeration_fallback_decides_as_the_iteration(case, monkeypatch):
     # zero: it must find the same modes (the cheapest consistent one is the iteration's)
     from reference import vehicle
     if case == "chain":
-        args = (VehicleParams(h=0.0, r_A2=0.49, r_A3=0.51, r_B2=0.49005, r_B3=0.51),
-                VehicleInputs(), 3.9)
+        args, iterated = CHAIN, chain_run()
     else:
         c = VEHICLE_CASES[case]
         args = (c["params"], c["inputs"], 1.0)
-    iterated = simulate(*args)
+        iterated = simulate(*args)
     monkeypatch.setattr(vehicle, "MAX_FIXES", 0)
     enumerated = simulate(*args)
     assert enumerated.stats["iterated"] == 0 and enumerated.stats["inconsistent"] == 0
