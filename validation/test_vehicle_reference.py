@@ -435,7 +435,7 @@ def test_a_crossing_and_recrossing_inside_one_step_is_found():
     # a moving vehicle whose speed dips below zero between two step ends (t = 0 and 1):
     # scipy sees v > 0 at both; the inner samples must find the dip and its first root
     from reference.model import linear_segment
-    from reference.vehicle import V, Context, Mode, _crossing_inside_steps, _Switch
+    from reference.vehicle import V, Context, Mode, _crossing_inside_steps, _switch
     p = VehicleParams()
     y0, _ = start_state(p, VehicleInputs(), Track())
     ctx = Context(p, Frame(p), (p.drive(0), p.drive(1)), Mode(veh=1), 0.0,
@@ -445,6 +445,7 @@ def test_a_crossing_and_recrossing_inside_one_step_is_found():
         Y = np.repeat(y0[:, None], np.size(t), axis=1)
         Y[V] = (np.asarray(t) - 0.35) * (np.asarray(t) - 0.55)
         return Y if np.ndim(t) else Y[:, 0]
-    t_cross, desc = _crossing_inside_steps(_Switch(ctx), dense, np.array([0.0, 1.0]), 1.0)
+    t_cross, desc = _crossing_inside_steps(ctx, _switch(ctx), dense, np.array([0.0, 1.0]),
+                                           1.0)
     assert desc == ("vel",)
     assert 0.35 < t_cross < 0.35 + 1e-9

@@ -761,29 +761,27 @@ class JoinedDense:
         return out
 
 
-class _Switch:
-    def __init__(self, p, mode, ta, useg):
-        self.p = p
-        self.mode = mode
-        self.ta = ta
-        self.useg = useg
-        self.desc = _descriptors(mode)
+class SwitchingFunctions:
+    """The switching functions of one segment as scipy event functions (terminal, falling
+    through zero), sharing one evaluation per (t, y).
+
+    desc names the functions; values(t, y_list) returns all of them.  An exact zero counts
+    as "not yet crossed": scipy reports a crossing for g_old >= 0 and g_new <= 0, so a
+    function that is identically zero (a wheel that sticks with a zero limit and a zero
+    force, nothing moving) would stop the integrator at once, forever.  Real crossings make
+    g strictly negative.  The vehicle reference (vehicle.py) uses it too.
+    """
+
+    def __init__(self, desc, values):
+        self.desc = desc
+        self._values = values
         self._key = None
         self._val = None
 
     def values(self, t, y):
         key = (t, y.tobytes())
         if key != self._key:
-            dt = t - self.ta
-            u = [u0 + sl * dt for u0, sl in self.useg]
-            yl = y.tolist()
-            d = _eval_state(self.p, self.mode, u, yl)
-            # An exact zero counts as "not yet crossed": scipy reports a crossing for
-            # g_old >= 0 and g_new <= 0, so a function that is identically zero (a wheel
-            # that sticks with a zero limit and a zero force, nothing moving) would stop
-            # the integrator at once, forever.  Real crossings make g strictly negative.
-            self._val = [g if g != 0.0 else 1e-300
-                         for g in (_gvalue(ds, self.mode, d, yl) for ds in self.desc)]
+            self._val = [g if g != 0.0 else 1e-300 for g in self._values(t, y.tolist())]
             self._key = key
         return self._val
 
@@ -796,6 +794,19 @@ class _Switch:
             f.direction = -1
             funs.append(f)
         return funs
+
+
+def _switch(p, mode, ta, useg):
+    """The switching functions of `mode` on the segment starting at ta."""
+    desc = _descriptors(mode)
+
+    def values(t, yl):
+        dt = t - ta
+        u = [u0 + sl * dt for u0, sl in useg]
+        d = _eval_state(p, mode, u, yl)
+        return [_gvalue(ds, mode, d, yl) for ds in desc]
+
+    return SwitchingFunctions(desc, values)
 
 
 def _make_segment(p, mode, ta, useg):
@@ -820,7 +831,7 @@ def _make_segment(p, mode, ta, useg):
             abs(F3 * (v - p.r3 * w3)) if c[1] != 0 else 0.0,
         ])
 
-    return rhs, _Switch(p, mode, ta, useg)
+    return rhs, _switch(p, mode, ta, useg)
 
 
 # --------------------------------------------------------------------------------------

@@ -64,8 +64,8 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from .frame import GRAVITY, WHEELS, Frame
-from .model import (Params as DriveParams, PiecewiseLinear, branch_moments, integrate_segment,
-                    linear_segment)
+from .model import (Params as DriveParams, PiecewiseLinear, SwitchingFunctions, branch_moments,
+                    integrate_segment, linear_segment)
 from .track import Track
 
 GROUPS = ("A", "B")
@@ -476,36 +476,15 @@ def _gvalue(desc, ctx, e, y):
     raise AssertionError(kind)
 
 
-class _Switch:
-    """scipy event functions of one segment, sharing one evaluation per (t, y)."""
+def _switch(ctx: Context):
+    """The switching functions of ctx's mode (model.SwitchingFunctions)."""
+    desc = _descriptors(ctx)
 
-    def __init__(self, ctx):
-        self.ctx = ctx
-        self.desc = _descriptors(ctx)
-        self._key = None
-        self._val = None
+    def values(t, yl):
+        e = evaluate(ctx, t, yl)
+        return [_gvalue(ds, ctx, e, yl) for ds in desc]
 
-    def values(self, t, y):
-        key = (t, y.tobytes())
-        if key != self._key:
-            yl = y.tolist()
-            e = evaluate(self.ctx, t, yl)
-            # an exact zero counts as "not yet crossed" (scipy reports g_old >= 0 > g_new
-            # and also g_old = 0 = g_new): real crossings make g strictly negative
-            self._val = [g if g != 0.0 else 1e-300
-                         for g in (_gvalue(ds, self.ctx, e, yl) for ds in self.desc)]
-            self._key = key
-        return self._val
-
-    def event_functions(self):
-        funs = []
-        for j in range(len(self.desc)):
-            def f(t, y, j=j):
-                return self.values(t, y)[j]
-            f.terminal = True
-            f.direction = -1
-            funs.append(f)
-        return funs
+    return SwitchingFunctions(desc, values)
 
 
 # --------------------------------------------------------------------------------------
@@ -865,7 +844,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
     same_time = 0
     while t < t_end:
         ctx, tb = context(mode, t, axle_k)
-        switch = _Switch(ctx)
+        switch = _switch(ctx)
         rhs = functools.partial(_derivative, ctx)
         sol, t_stop, y_stop, dense = integrate_segment(rhs, t, tb, y, switch.event_functions(),
                                                        rtol, atol, max_step)
@@ -875,7 +854,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
                 if len(te) and te[-1] == t_stop:
                     fired = switch.desc[j]
                     break
-        inside = _crossing_inside_steps(switch, dense, sol.t, t_stop)
+        inside = _crossing_inside_steps(ctx, switch, dense, sol.t, t_stop)
         if inside is not None:
             # a function crossed and re-crossed between two step ends: stop there instead
             t_cross, fired = inside
@@ -921,13 +900,12 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
     return _sample(p, inp, fr, t_end, dt_out, segments, events, stats, start)
 
 
-def _crossing_inside_steps(switch, dense, ts, t_stop):
+def _crossing_inside_steps(ctx, switch, dense, ts, t_stop):
     """The first switching function that falls below zero between two step ends and is back
     above zero at the next one (scipy tests signs at step ends only), as (time, descriptor),
     or None.  Each step is sampled at four inner points on the dense output; a negative
     sample of a function that was non-negative at the segment start is bracketed and its
     root located (brentq, to 1e-13 s), just past it."""
-    ctx = switch.ctx
     ts = ts[ts <= t_stop]
     if ts.size < 2:
         return None
@@ -970,7 +948,7 @@ def _crossed(ctx, y, fired=None):
     old mode count, so a quantity that a decision has just put at zero (the slip velocity of
     a wheel that starts to slip, v - r (v / r) in floating point) never fires.
     """
-    switch = _Switch(ctx)
+    switch = _switch(ctx)
     return {desc for desc, g in zip(switch.desc, switch.values(ctx.ta, y))
             if g < 0 and desc[0] != "knot" and desc != fired}
 
