@@ -844,6 +844,68 @@ def _moments(p, y):
     return M12, M13
 
 
+def running_maxima(segments, grid, signals):
+    """Running maxima over the dense solution of the rows of signals(seg, times), reported
+    at each grid time for the solution up to it (the peaks of docs/model.md section 5).
+
+    Each segment (attributes ta, tb, ts: the solver's step points, sol: its dense output)
+    is sampled at every step point, four points inside each step and the grid points in
+    it; where a parabola through three neighbouring samples has its vertex above the
+    running maximum, the local maximum is refined by a bounded scalar search (1e-12 s).
+    Returns an array of shape (rows, grid size).  The vehicle reference uses it too.
+    """
+    times, values = [], []
+    run = None
+    for k, seg in enumerate(segments):
+        ts = seg.ts
+        lo = np.searchsorted(grid, seg.ta, side="left" if k == 0 else "right")
+        hi = np.searchsorted(grid, seg.tb, side="right")
+        inner = [ts]
+        if ts.size > 1:
+            h = np.diff(ts)
+            for frac in (0.2, 0.4, 0.6, 0.8):
+                inner.append(ts[:-1] + frac * h)
+        tt = np.unique(np.concatenate(inner + [grid[lo:hi]]))
+        tt = tt[(tt >= seg.ta) & (tt <= seg.tb)]
+        vals = signals(seg, tt)
+        if run is None:
+            run = np.full(vals.shape[0], -np.inf)
+        extra_t, extra_v = [], []
+        if tt.size >= 3:
+            t0, t1, t2 = tt[:-2], tt[1:-1], tt[2:]
+            for row in range(vals.shape[0]):
+                f = vals[row]
+                # running maximum up to and including each sample
+                upto = np.maximum.accumulate(np.concatenate(([run[row]], f)))[1:]
+                f0, f1, f2 = f[:-2], f[1:-1], f[2:]
+                d1 = (f1 - f0) / (t1 - t0)
+                d2 = (f2 - f1) / (t2 - t1)
+                curv = (d2 - d1) / (t2 - t0)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    tv = 0.5 * (t0 + t1) - d1 / (2 * curv)
+                    fv = f1 + d1 * (tv - t1) + curv * (tv - t0) * (tv - t1)
+                peak = (f1 >= f0) & (f1 >= f2) & (curv < 0)
+                ref = upto[1:-1]
+                for j in np.flatnonzero(peak & (fv > ref + 1e-13 * np.abs(ref))) + 1:
+                    r = minimize_scalar(
+                        lambda tq, row=row: -float(signals(seg, np.array([tq]))[row, 0]),
+                        bounds=(tt[j - 1], tt[j + 1]), method="bounded",
+                        options={"xatol": 1e-12})
+                    extra_t.append(float(r.x))
+                    extra_v.append(signals(seg, np.array([float(r.x)]))[:, 0])
+        if extra_t:
+            tt = np.concatenate((tt, extra_t))
+            vals = np.concatenate((vals, np.array(extra_v).T), axis=1)
+            order = np.argsort(tt, kind="stable")
+            tt, vals = tt[order], vals[:, order]
+        run = np.maximum(run, vals.max(axis=1))
+        times.append(tt)
+        values.append(vals)
+    T = np.concatenate(times)
+    A = np.maximum.accumulate(np.concatenate(values, axis=1), axis=1)
+    return A[:, np.searchsorted(T, grid, side="right") - 1]
+
+
 def _sample(p, inp, t_end, dt_out, segments, events, stats):
     per_s = round(1.0 / dt_out)
     if abs(per_s * dt_out - 1.0) < 1e-12:
@@ -856,64 +918,11 @@ def _sample(p, inp, t_end, dt_out, segments, events, stats):
              ("phi1", "phi2", "phi3", "delta", "E_kin", "E_el", "E_damp", "E_roll",
               "energy_residual")}
 
-    # peak samples (time, |M12|, |M13|) over the dense solution
-    pk_t, pk_a, pk_b = [], [], []
-    run_a = run_b = 0.0
     for k, seg in enumerate(segments):
-        ts = seg.ts
         # grid points of this segment: (ta, tb], plus t = 0 for the first
         lo = np.searchsorted(tg, seg.ta, side="left" if k == 0 else "right")
         hi = np.searchsorted(tg, seg.tb, side="right")
         tseg = tg[lo:hi]
-        inner = [ts]
-        if ts.size > 1:
-            h = np.diff(ts)
-            for frac in (0.2, 0.4, 0.6, 0.8):
-                inner.append(ts[:-1] + frac * h)
-        tt = np.unique(np.concatenate(inner + [tseg]))
-        tt = tt[(tt >= seg.ta) & (tt <= seg.tb)]
-        yy = seg.sol(tt)
-        ma, mb = _moments(p, yy)
-        aa, bb = np.abs(ma), np.abs(mb)
-        # refine interior local maxima that could raise the running maximum
-        extra_t, extra_a, extra_b = [], [], []
-        for arr, which in ((aa, 0), (bb, 1)):
-            # running maximum up to and including each sample
-            upto = np.maximum.accumulate(np.concatenate(([run_a if which == 0 else run_b], arr)))[1:]
-            if arr.size >= 3:
-                # parabola through three neighbouring samples: refine only where its vertex
-                # could raise the running maximum
-                t0, t1, t2 = tt[:-2], tt[1:-1], tt[2:]
-                f0, f1, f2 = arr[:-2], arr[1:-1], arr[2:]
-                d1 = (f1 - f0) / (t1 - t0)
-                d2 = (f2 - f1) / (t2 - t1)
-                curv = (d2 - d1) / (t2 - t0)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    tv = 0.5 * (t0 + t1) - d1 / (2 * curv)
-                    fv = f1 + d1 * (tv - t1) + curv * (tv - t0) * (tv - t1)
-                peak = (f1 >= f0) & (f1 >= f2) & (curv < 0)
-                cand = np.flatnonzero(peak & (fv > upto[1:-1] * (1 + 1e-13))) + 1
-                for j in cand:
-                    f = (lambda tq, w=which: -abs(_moments(p, seg.sol(tq))[w]))
-                    r = minimize_scalar(f, bounds=(tt[j - 1], tt[j + 1]), method="bounded",
-                                        options={"xatol": 1e-12})
-                    tq = float(r.x)
-                    mq = _moments(p, seg.sol(tq))
-                    extra_t.append(tq)
-                    extra_a.append(abs(mq[0]))
-                    extra_b.append(abs(mq[1]))
-        if extra_t:
-            tt = np.concatenate((tt, extra_t))
-            aa = np.concatenate((aa, extra_a))
-            bb = np.concatenate((bb, extra_b))
-            order = np.argsort(tt, kind="stable")
-            tt, aa, bb = tt[order], aa[order], bb[order]
-        pk_t.append(tt)
-        pk_a.append(aa)
-        pk_b.append(bb)
-        run_a = max(run_a, float(aa.max()))
-        run_b = max(run_b, float(bb.max()))
-
         if tseg.size == 0:
             continue
         Y = seg.sol(tseg)
@@ -955,10 +964,6 @@ def _sample(p, inp, t_end, dt_out, segments, events, stats):
         extra["energy_residual"][sl] = Y[EMOT] - (ekin + eel + Y[EDAMP] + Y[EROLL]
                                                    + Y[WS2] + Y[WS3])
 
-    T = np.concatenate(pk_t)
-    A = np.maximum.accumulate(np.concatenate(pk_a))
-    B = np.maximum.accumulate(np.concatenate(pk_b))
-    idx = np.searchsorted(T, tg, side="right") - 1
-    out["M12_peak"] = A[idx]
-    out["M13_peak"] = B[idx]
+    out["M12_peak"], out["M13_peak"] = running_maxima(
+        segments, tg, lambda seg, tt: np.abs(np.array(_moments(p, seg.sol(tt)))))
     return Result(p, inp, tg, out, extra, events, segments, stats)

@@ -61,11 +61,11 @@ import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import brentq
 
 from .frame import GRAVITY, WHEELS, Frame
 from .model import (Params as DriveParams, PiecewiseLinear, SwitchingFunctions, branch_moments,
-                    integrate_segment, linear_segment)
+                    integrate_segment, linear_segment, running_maxima)
 from .track import Track
 
 GROUPS = ("A", "B")
@@ -729,6 +729,7 @@ def _project(p, y, mode, veh_zero, fired):
 @dataclass
 class Segment:
     ctx: Context
+    ta: float
     tb: float
     sol: object            # dense output on [ctx.ta, tb]
     ts: np.ndarray         # solver step points
@@ -861,7 +862,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
             stats["inside_step"] += 1
             sol, t_stop, y_stop, dense = integrate_segment(rhs, t, t_cross, y, None, rtol,
                                                            atol, max_step)
-        segments.append(Segment(ctx, t_stop, dense, sol.t.copy(), tuple(slips),
+        segments.append(Segment(ctx, t, t_stop, dense, sol.t.copy(), tuple(slips),
                                 tuple(lift_offs), released))
         if fired is not None:
             stats["events"] += 1
@@ -986,61 +987,6 @@ def _extreme_signals(seg, tt):
     return np.array(rows)
 
 
-def _running_maxima(segments, grid):
-    """Running maxima of the rows of _extreme_signals over the dense solution: sampled at
-    every solver step and four points inside it, local maxima refined by a bounded scalar
-    search where they could raise the running maximum; reported at each grid time for the
-    solution up to it."""
-    times, values = [], []
-    run = None
-    for k, seg in enumerate(segments):
-        ta = seg.ctx.ta
-        ts = seg.ts
-        inner = [ts] + ([ts[:-1] + f * np.diff(ts) for f in (0.2, 0.4, 0.6, 0.8)]
-                        if ts.size > 1 else [])
-        lo = np.searchsorted(grid, ta, side="left" if k == 0 else "right")
-        hi = np.searchsorted(grid, seg.tb, side="right")
-        tt = np.unique(np.concatenate(inner + [grid[lo:hi], [ta, seg.tb]]))
-        tt = tt[(tt >= ta) & (tt <= seg.tb)]
-        vals = _extreme_signals(seg, tt)
-        if run is None:
-            run = vals[:, 0].copy()
-        extra_t, extra_v = [], []
-        if tt.size >= 3:
-            t0, t1, t2 = tt[:-2], tt[1:-1], tt[2:]
-            for row in range(vals.shape[0]):
-                f = vals[row]
-                upto = np.maximum.accumulate(np.concatenate(([run[row]], f)))[1:-2]
-                # parabola through three neighbouring samples: refine only where its vertex
-                # could raise the running maximum
-                d1 = (f[1:-1] - f[:-2]) / (t1 - t0)
-                d2 = (f[2:] - f[1:-1]) / (t2 - t1)
-                curv = (d2 - d1) / (t2 - t0)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    tv = 0.5 * (t0 + t1) - d1 / (2 * curv)
-                    fv = f[1:-1] + d1 * (tv - t1) + curv * (tv - t0) * (tv - t1)
-                peak = (f[1:-1] >= f[:-2]) & (f[1:-1] >= f[2:]) & (curv < 0)
-                for i in np.flatnonzero(peak & (fv > upto + 1e-13 * np.abs(upto))) + 1:
-                    res = minimize_scalar(
-                        lambda tq, row=row: -float(_extreme_signals(seg, np.array([tq]))[row, 0]),
-                        bounds=(tt[i - 1], tt[i + 1]), method="bounded",
-                        options={"xatol": 1e-12})
-                    extra_t.append(float(res.x))
-                    extra_v.append(_extreme_signals(seg, np.array([res.x]))[:, 0])
-        if extra_t:
-            tt = np.concatenate((tt, extra_t))
-            vals = np.concatenate((vals, np.array(extra_v).T), axis=1)
-            order = np.argsort(tt, kind="stable")
-            tt, vals = tt[order], vals[:, order]
-        run = np.maximum(run, vals.max(axis=1))
-        times.append(tt)
-        values.append(vals)
-    T = np.concatenate(times)
-    A = np.maximum.accumulate(np.concatenate(values, axis=1), axis=1)
-    idx = np.searchsorted(T, grid, side="right") - 1
-    return A[:, idx]
-
-
 def output_names():
     """The outputs of docs/vehicle.md section 6, in a fixed order."""
     names = []
@@ -1129,7 +1075,7 @@ def _sample(p, inp, fr, t_end, dt_out, segments, events, stats, start):
             kin + (el - el0) + pot + Y[EDAMP] + Y[ETDAMP] + Y[EROLL]
             + sum(Y[WS0 + j] for j in range(4)) + seg.released)
 
-    ext = _running_maxima(segments, grid)
+    ext = running_maxima(segments, grid, _extreme_signals)
     for row, (g, m) in enumerate((g, m) for g in GROUPS for m in ("M12", "M13")):
         out[f"{g}.{m}_peak"] = ext[row]
     for j, name in enumerate(WHEELS):
