@@ -875,7 +875,7 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
         axle_k = _axle_intervals(p, track, y_stop, direction, axle_k,
                                  fired if fired and fired[0] == "knot" else None)
         y = y_stop
-        pending = _crossed(ctx, y, fired)
+        pending = _crossed(ctx, t_stop, y, fired)
         for _ in range(40):
             new_ctx, _ = context(mode, t_stop, axle_k)
             veh_zero = mode.veh == 0 or (fired is not None and fired[0] in ("vel", "rest"))
@@ -890,7 +890,8 @@ def simulate(params: VehicleParams | None = None, inputs: VehicleInputs | None =
             _log_changes(events, t_stop, mode, new, slips)
             y = _project(p, y, new, veh_zero, fired)
             mode = new
-            fired = next(iter(_crossed(context(mode, t_stop, axle_k)[0], y) & pending), None)
+            fired = next(iter(_crossed(context(mode, t_stop, axle_k)[0], t_stop, y) & pending),
+                         None)
             if fired is None:
                 break
             pending.discard(fired)
@@ -939,8 +940,8 @@ def _crossing_inside_steps(ctx, switch, dense, ts, t_stop):
     return best
 
 
-def _crossed(ctx, y, fired=None):
-    """The switching functions of ctx's mode that are past their crossing at (ctx.ta, y),
+def _crossed(ctx, t, y, fired=None):
+    """The switching functions of ctx's mode that are past their crossing at (t, y),
     other than the one that fired and the knots (handled by the axle positions).
 
     Those of the mode before a stop that are still crossed after the decision are events at
@@ -950,7 +951,7 @@ def _crossed(ctx, y, fired=None):
     a wheel that starts to slip, v - r (v / r) in floating point) never fires.
     """
     switch = _switch(ctx)
-    return {desc for desc, g in zip(switch.desc, switch.values(ctx.ta, y))
+    return {desc for desc, g in zip(switch.desc, switch.values(t, y))
             if g < 0 and desc[0] != "knot" and desc != fired}
 
 
