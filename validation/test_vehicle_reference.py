@@ -363,11 +363,23 @@ def test_malformed_track_file_names_file_line_and_reason(tmp_path, text, line, r
     assert path in str(err.value) and f"line {line}" in str(err.value)
 
 
-def test_missing_track_file_is_named():
-    path = os.path.join(HERE, "tracks", "no such track.csv")
+@pytest.mark.parametrize("what", ["missing", "a folder", "binary"])
+def test_unreadable_track_file_is_named(tmp_path, what):
+    if what == "missing":
+        path = os.path.join(HERE, "tracks", "no such track.csv")
+        reason = "cannot be read (No such file or directory)"
+    elif what == "a folder":
+        path = str(tmp_path)
+        reason = "cannot be read (Is a directory)"
+    else:
+        path = str(tmp_path / "track.csv")
+        with open(path, "wb") as f:
+            f.write(b"s,z2,z3\n\xff\xfe\x00\n")
+        reason = "is not UTF-8 text"
     with pytest.raises(TrackFileError) as err:
         Track.read(path)
-    assert path in str(err.value) and "cannot be read" in str(err.value)
+    assert err.value.path == path and err.value.line == 0 and err.value.reason == reason
+    assert str(err.value) == f"track file {path!r}, no line: {reason}"
 
 
 def test_track_path_with_spaces_is_read(tmp_path):
