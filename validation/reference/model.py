@@ -178,6 +178,16 @@ class PiecewiseLinear:
         return vs[j - 1] + (vs[j] - vs[j - 1]) * (t - ts[j - 1]) / (ts[j] - ts[j - 1])
 
 
+def linear_segment(signals, ta, tb):
+    """(value at ta+, slope) of every signal on (ta, tb), where all of them are linear."""
+    out = []
+    for s in signals:
+        u0 = s.right(ta)
+        u1 = s.left(tb)
+        out.append((u0, (u1 - u0) / (tb - ta) if tb > ta else 0.0))
+    return out
+
+
 @dataclass
 class Inputs:
     tau_ext: PiecewiseLinear = field(default_factory=lambda: PiecewiseLinear.constant(0.0))
@@ -197,12 +207,7 @@ class Inputs:
 
     def segment(self, ta, tb):
         """(value at ta+, slope) of every input on (ta, tb), where all inputs are linear."""
-        out = []
-        for s in self.signals():
-            u0 = s.right(ta)
-            u1 = s.left(tb)
-            out.append((u0, (u1 - u0) / (tb - ta) if tb > ta else 0.0))
-        return out
+        return linear_segment(self.signals(), ta, tb)
 
     def check(self):
         for name in INPUT_NAMES:
@@ -236,6 +241,31 @@ def _sgn(x):
     return 1 if x > 0 else (-1 if x < 0 else 0)
 
 
+def branch_moments(p: Params, q2, q3, w1, w2, w3):
+    """Differential rate and branch moments of one drive (docs/model.md section 3).
+
+        delta' = (c13 q3 - c12 q2 + b13 (w1-w3) - b12 (w1-w2)) / (b12+b13)   (differential)
+        delta' = (c13 (w1-w3) - c12 (w1-w2)) / (c12+c13)          (differential, undamped)
+        delta' = 0                                               (rigid axle)
+        M12 = c12 q2 + b12 q2',  q2' = w1 + delta' - w2
+        M13 = c13 q3 + b13 q3',  q3' = w1 - delta' - w3
+
+    Returns (delta', q2', q3', M12, M13); floats or numpy arrays alike.  The vehicle reference
+    (vehicle.py) uses it for each of its two drive groups.
+    """
+    if p.mechanism == 2:
+        bs = p.b12 + p.b13
+        if bs > 0:
+            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
+        else:  # massless, undamped: delta follows the elastic balance algebraically
+            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
+    else:
+        dd = 0.0 * w1
+    q2d = w1 + dd - w2
+    q3d = w1 - dd - w3
+    return dd, q2d, q3d, p.c12 * q2 + p.b12 * q2d, p.c13 * q3 + p.b13 * q3d
+
+
 def _dynamics(p: Params, mode: Mode, u, q2, q3, w1, w2, w3, v):
     """Accelerations, forces and switching quantities of one mode.
 
@@ -248,18 +278,7 @@ def _dynamics(p: Params, mode: Mode, u, q2, q3, w1, w2, w3, v):
     P = (P2, P3)
     f0 = (f02, f03)
 
-    if p.mechanism == 2:
-        bs = p.b12 + p.b13
-        if bs > 0:
-            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
-        else:  # massless, undamped: delta follows the elastic balance algebraically
-            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
-    else:
-        dd = 0.0 * w1
-    q2d = w1 + dd - w2
-    q3d = w1 - dd - w3
-    M12 = p.c12 * q2 + p.b12 * q2d
-    M13 = p.c13 * q3 + p.b13 * q3d
+    dd, q2d, q3d, M12, M13 = branch_moments(p, q2, q3, w1, w2, w3)
     M = (M12, M13)
     Mm = p.a - p.b * w1 + tau
     w1d = (Mm - M12 - M13) / p.J1
@@ -621,6 +640,35 @@ def _project(p, y, mode, veh_zero, fired):
     return y
 
 
+def integrate_segment(rhs, ta, tb, y0, events, rtol, atol, max_step):
+    """Integrate one mode segment from ta to tb or to its first terminal event (DOP853).
+
+    The state at an event comes from the dense interpolant of the step that crossed it,
+    which is less accurate than a step; that last partial step is integrated anew, so that
+    the event state (and the dense output up to it) has step accuracy.  This keeps the energy
+    balance at solver tolerance over many events.
+
+    Returns (sol, t_stop, y_stop, dense): scipy's result, the end time and state, and the
+    dense output over [ta, t_stop].
+    """
+    sol = solve_ivp(rhs, (ta, tb), y0, method="DOP853", rtol=rtol, atol=atol,
+                    events=events, dense_output=True, max_step=max_step)
+    if sol.status < 0:
+        raise RuntimeError(f"integration failed at t={ta}: {sol.message}")
+    t_stop = float(sol.t[-1])
+    y_stop = sol.y[:, -1].copy()
+    dense = sol.sol
+    if sol.status == 1 and sol.t.size >= 2 and t_stop > sol.t[-2]:
+        t_prev = float(sol.t[-2])
+        again = solve_ivp(rhs, (t_prev, t_stop), sol.y[:, -2], method="DOP853",
+                          rtol=rtol, atol=atol, max_step=max_step,
+                          first_step=t_stop - t_prev, dense_output=True)
+        if again.status == 0:
+            y_stop = again.y[:, -1].copy()
+            dense = JoinedDense(sol.sol, t_prev, again.sol)
+    return sol, t_stop, y_stop, dense
+
+
 def simulate(params: Params | None = None, inputs: Inputs | None = None, t_end: float = 60.0,
              dt_out: float = 1e-3, rtol: float = 1e-10, max_step: float = 5e-3) -> Result:
     """Simulate from rest (untwisted shafts) over [0, t_end], outputs on a dt_out grid."""
@@ -650,28 +698,10 @@ def simulate(params: Params | None = None, inputs: Inputs | None = None, t_end: 
         useg = inp.segment(t, tb)
         rhs, switch = _make_segment(p, mode, t, useg)
         evfuns = switch.event_functions()
-        sol = solve_ivp(rhs, (t, tb), y, method="DOP853", rtol=rtol, atol=atol,
-                        events=evfuns, dense_output=True, max_step=max_step)
-        if sol.status < 0:
-            raise RuntimeError(f"integration failed at t={t}: {sol.message}")
-        t_stop = float(sol.t[-1])
-        y_stop = sol.y[:, -1].copy()
-        dense = sol.sol
+        sol, t_stop, y_stop, dense = integrate_segment(rhs, t, tb, y, evfuns, rtol, atol,
+                                                       max_step)
         u_stop = [u0 + sl * (t_stop - t) for u0, sl in useg]
         fired = None
-        if sol.status == 1:
-            # The state at the event comes from the dense interpolant of the step that
-            # crossed it, which is less accurate than a step; integrate that last partial
-            # step anew, so that the event state (and the dense output up to it) has step
-            # accuracy.  This keeps the energy balance at solver tolerance over many events.
-            if sol.t.size >= 2 and t_stop > sol.t[-2]:
-                t_prev = float(sol.t[-2])
-                again = solve_ivp(rhs, (t_prev, t_stop), sol.y[:, -2], method="DOP853",
-                                  rtol=rtol, atol=atol, max_step=max_step,
-                                  first_step=t_stop - t_prev, dense_output=True)
-                if again.status == 0:
-                    y_stop = again.y[:, -1].copy()
-                    dense = _Dense(sol.sol, t_prev, again.sol)
         segments.append(Segment(t, t_stop, mode, dense, sol.t.copy(), useg, tuple(slips)))
         if sol.status == 1:
             for j, te in enumerate(sol.t_events):
@@ -710,7 +740,7 @@ def _log_changes(events, t, old, new, slips):
             events.append((t, i + 2, "rotation", old.s[i], new.s[i]))
 
 
-class _Dense:
+class JoinedDense:
     """Dense output of a segment whose last partial step was integrated anew."""
 
     def __init__(self, first, t_split, last):
@@ -722,7 +752,7 @@ class _Dense:
         if np.ndim(t) == 0:
             return self.last(t) if t > self.t_split else self.first(t)
         t = np.asarray(t, dtype=float)
-        out = np.empty((NSTATE, t.size))
+        out = np.empty((np.size(self.first(self.t_split)), t.size))
         m = t > self.t_split
         if np.any(~m):
             out[:, ~m] = self.first(t[~m])
@@ -731,29 +761,27 @@ class _Dense:
         return out
 
 
-class _Switch:
-    def __init__(self, p, mode, ta, useg):
-        self.p = p
-        self.mode = mode
-        self.ta = ta
-        self.useg = useg
-        self.desc = _descriptors(mode)
+class SwitchingFunctions:
+    """The switching functions of one segment as scipy event functions (terminal, falling
+    through zero), sharing one evaluation per (t, y).
+
+    desc names the functions; values(t, y_list) returns all of them.  An exact zero counts
+    as "not yet crossed": scipy reports a crossing for g_old >= 0 and g_new <= 0, so a
+    function that is identically zero (a wheel that sticks with a zero limit and a zero
+    force, nothing moving) would stop the integrator at once, forever.  Real crossings make
+    g strictly negative.  The vehicle reference (vehicle.py) uses it too.
+    """
+
+    def __init__(self, desc, values):
+        self.desc = desc
+        self._values = values
         self._key = None
         self._val = None
 
     def values(self, t, y):
         key = (t, y.tobytes())
         if key != self._key:
-            dt = t - self.ta
-            u = [u0 + sl * dt for u0, sl in self.useg]
-            yl = y.tolist()
-            d = _eval_state(self.p, self.mode, u, yl)
-            # An exact zero counts as "not yet crossed": scipy reports a crossing for
-            # g_old >= 0 and g_new <= 0, so a function that is identically zero (a wheel
-            # that sticks with a zero limit and a zero force, nothing moving) would stop
-            # the integrator at once, forever.  Real crossings make g strictly negative.
-            self._val = [g if g != 0.0 else 1e-300
-                         for g in (_gvalue(ds, self.mode, d, yl) for ds in self.desc)]
+            self._val = [g if g != 0.0 else 1e-300 for g in self._values(t, y.tolist())]
             self._key = key
         return self._val
 
@@ -766,6 +794,19 @@ class _Switch:
             f.direction = -1
             funs.append(f)
         return funs
+
+
+def _switch(p, mode, ta, useg):
+    """The switching functions of `mode` on the segment starting at ta."""
+    desc = _descriptors(mode)
+
+    def values(t, yl):
+        dt = t - ta
+        u = [u0 + sl * dt for u0, sl in useg]
+        d = _eval_state(p, mode, u, yl)
+        return [_gvalue(ds, mode, d, yl) for ds in desc]
+
+    return SwitchingFunctions(desc, values)
 
 
 def _make_segment(p, mode, ta, useg):
@@ -790,7 +831,7 @@ def _make_segment(p, mode, ta, useg):
             abs(F3 * (v - p.r3 * w3)) if c[1] != 0 else 0.0,
         ])
 
-    return rhs, _Switch(p, mode, ta, useg)
+    return rhs, _switch(p, mode, ta, useg)
 
 
 # --------------------------------------------------------------------------------------
@@ -799,16 +840,70 @@ def _make_segment(p, mode, ta, useg):
 
 def _moments(p, y):
     """Branch moments from states (rows of y); the same for every mode."""
-    q2, q3, w1, w2, w3 = y[Q2], y[Q3], y[W1], y[W2], y[W3]
-    if p.mechanism == 2:
-        bs = p.b12 + p.b13
-        if bs > 0:
-            dd = (p.c13 * q3 - p.c12 * q2 + p.b13 * (w1 - w3) - p.b12 * (w1 - w2)) / bs
-        else:
-            dd = (p.c13 * (w1 - w3) - p.c12 * (w1 - w2)) / (p.c12 + p.c13)
-    else:
-        dd = 0.0
-    return p.c12 * q2 + p.b12 * (w1 + dd - w2), p.c13 * q3 + p.b13 * (w1 - dd - w3)
+    _, _, _, M12, M13 = branch_moments(p, y[Q2], y[Q3], y[W1], y[W2], y[W3])
+    return M12, M13
+
+
+def running_maxima(segments, grid, signals):
+    """Running maxima over the dense solution of the rows of signals(seg, times), reported
+    at each grid time for the solution up to it (the peaks of docs/model.md section 5).
+
+    Each segment (attributes ta, tb, ts: the solver's step points, sol: its dense output)
+    is sampled at every step point, four points inside each step and the grid points in
+    it; where a parabola through three neighbouring samples has its vertex above the
+    running maximum, the local maximum is refined by a bounded scalar search (1e-12 s).
+    Returns an array of shape (rows, grid size).  The vehicle reference uses it too.
+    """
+    times, values = [], []
+    run = None
+    for k, seg in enumerate(segments):
+        ts = seg.ts
+        lo = np.searchsorted(grid, seg.ta, side="left" if k == 0 else "right")
+        hi = np.searchsorted(grid, seg.tb, side="right")
+        inner = [ts]
+        if ts.size > 1:
+            h = np.diff(ts)
+            for frac in (0.2, 0.4, 0.6, 0.8):
+                inner.append(ts[:-1] + frac * h)
+        tt = np.unique(np.concatenate(inner + [grid[lo:hi]]))
+        tt = tt[(tt >= seg.ta) & (tt <= seg.tb)]
+        vals = signals(seg, tt)
+        if run is None:
+            run = np.full(vals.shape[0], -np.inf)
+        extra_t, extra_v = [], []
+        if tt.size >= 3:
+            t0, t1, t2 = tt[:-2], tt[1:-1], tt[2:]
+            for row in range(vals.shape[0]):
+                f = vals[row]
+                # running maximum up to and including each sample
+                upto = np.maximum.accumulate(np.concatenate(([run[row]], f)))[1:]
+                f0, f1, f2 = f[:-2], f[1:-1], f[2:]
+                d1 = (f1 - f0) / (t1 - t0)
+                d2 = (f2 - f1) / (t2 - t1)
+                curv = (d2 - d1) / (t2 - t0)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    tv = 0.5 * (t0 + t1) - d1 / (2 * curv)
+                    fv = f1 + d1 * (tv - t1) + curv * (tv - t0) * (tv - t1)
+                peak = (f1 >= f0) & (f1 >= f2) & (curv < 0)
+                ref = upto[1:-1]
+                for j in np.flatnonzero(peak & (fv > ref + 1e-13 * np.abs(ref))) + 1:
+                    r = minimize_scalar(
+                        lambda tq, row=row: -float(signals(seg, np.array([tq]))[row, 0]),
+                        bounds=(tt[j - 1], tt[j + 1]), method="bounded",
+                        options={"xatol": 1e-12})
+                    extra_t.append(float(r.x))
+                    extra_v.append(signals(seg, np.array([float(r.x)]))[:, 0])
+        if extra_t:
+            tt = np.concatenate((tt, extra_t))
+            vals = np.concatenate((vals, np.array(extra_v).T), axis=1)
+            order = np.argsort(tt, kind="stable")
+            tt, vals = tt[order], vals[:, order]
+        run = np.maximum(run, vals.max(axis=1))
+        times.append(tt)
+        values.append(vals)
+    T = np.concatenate(times)
+    A = np.maximum.accumulate(np.concatenate(values, axis=1), axis=1)
+    return A[:, np.searchsorted(T, grid, side="right") - 1]
 
 
 def _sample(p, inp, t_end, dt_out, segments, events, stats):
@@ -823,64 +918,11 @@ def _sample(p, inp, t_end, dt_out, segments, events, stats):
              ("phi1", "phi2", "phi3", "delta", "E_kin", "E_el", "E_damp", "E_roll",
               "energy_residual")}
 
-    # peak samples (time, |M12|, |M13|) over the dense solution
-    pk_t, pk_a, pk_b = [], [], []
-    run_a = run_b = 0.0
     for k, seg in enumerate(segments):
-        ts = seg.ts
         # grid points of this segment: (ta, tb], plus t = 0 for the first
         lo = np.searchsorted(tg, seg.ta, side="left" if k == 0 else "right")
         hi = np.searchsorted(tg, seg.tb, side="right")
         tseg = tg[lo:hi]
-        inner = [ts]
-        if ts.size > 1:
-            h = np.diff(ts)
-            for frac in (0.2, 0.4, 0.6, 0.8):
-                inner.append(ts[:-1] + frac * h)
-        tt = np.unique(np.concatenate(inner + [tseg]))
-        tt = tt[(tt >= seg.ta) & (tt <= seg.tb)]
-        yy = seg.sol(tt)
-        ma, mb = _moments(p, yy)
-        aa, bb = np.abs(ma), np.abs(mb)
-        # refine interior local maxima that could raise the running maximum
-        extra_t, extra_a, extra_b = [], [], []
-        for arr, which in ((aa, 0), (bb, 1)):
-            # running maximum up to and including each sample
-            upto = np.maximum.accumulate(np.concatenate(([run_a if which == 0 else run_b], arr)))[1:]
-            if arr.size >= 3:
-                # parabola through three neighbouring samples: refine only where its vertex
-                # could raise the running maximum
-                t0, t1, t2 = tt[:-2], tt[1:-1], tt[2:]
-                f0, f1, f2 = arr[:-2], arr[1:-1], arr[2:]
-                d1 = (f1 - f0) / (t1 - t0)
-                d2 = (f2 - f1) / (t2 - t1)
-                curv = (d2 - d1) / (t2 - t0)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    tv = 0.5 * (t0 + t1) - d1 / (2 * curv)
-                    fv = f1 + d1 * (tv - t1) + curv * (tv - t0) * (tv - t1)
-                peak = (f1 >= f0) & (f1 >= f2) & (curv < 0)
-                cand = np.flatnonzero(peak & (fv > upto[1:-1] * (1 + 1e-13))) + 1
-                for j in cand:
-                    f = (lambda tq, w=which: -abs(_moments(p, seg.sol(tq))[w]))
-                    r = minimize_scalar(f, bounds=(tt[j - 1], tt[j + 1]), method="bounded",
-                                        options={"xatol": 1e-12})
-                    tq = float(r.x)
-                    mq = _moments(p, seg.sol(tq))
-                    extra_t.append(tq)
-                    extra_a.append(abs(mq[0]))
-                    extra_b.append(abs(mq[1]))
-        if extra_t:
-            tt = np.concatenate((tt, extra_t))
-            aa = np.concatenate((aa, extra_a))
-            bb = np.concatenate((bb, extra_b))
-            order = np.argsort(tt, kind="stable")
-            tt, aa, bb = tt[order], aa[order], bb[order]
-        pk_t.append(tt)
-        pk_a.append(aa)
-        pk_b.append(bb)
-        run_a = max(run_a, float(aa.max()))
-        run_b = max(run_b, float(bb.max()))
-
         if tseg.size == 0:
             continue
         Y = seg.sol(tseg)
@@ -922,10 +964,6 @@ def _sample(p, inp, t_end, dt_out, segments, events, stats):
         extra["energy_residual"][sl] = Y[EMOT] - (ekin + eel + Y[EDAMP] + Y[EROLL]
                                                    + Y[WS2] + Y[WS3])
 
-    T = np.concatenate(pk_t)
-    A = np.maximum.accumulate(np.concatenate(pk_a))
-    B = np.maximum.accumulate(np.concatenate(pk_b))
-    idx = np.searchsorted(T, tg, side="right") - 1
-    out["M12_peak"] = A[idx]
-    out["M13_peak"] = B[idx]
+    out["M12_peak"], out["M13_peak"] = running_maxima(
+        segments, tg, lambda seg, tt: np.abs(np.array(_moments(p, seg.sol(tt)))))
     return Result(p, inp, tg, out, extra, events, segments, stats)
