@@ -8,12 +8,15 @@
  * runs WHAT N times: `loop` (fmi2DoStep by 1 ms + fmi2GetReal of the value references VR),
  * or, after 30 s of such steps, `get` (fmi2GetFMUstate into one state), `set`
  * (fmi2SetFMUstate), `serialize` (fmi2SerializeFMUstate), `deserialize`
- * (fmi2DeSerializeFMUstate + fmi2FreeFMUstate). Any failing call exits with status 1. */
+ * (fmi2DeSerializeFMUstate + fmi2FreeFMUstate). Any failing call exits with status 1. Run
+ * natively, the time per call of WHAT goes to stderr (the figures "through the .so" in
+ * BENCHMARKS.md: best of several runs). */
 
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 typedef void *fmi2Component;
 typedef void *fmi2FMUstate;
@@ -41,6 +44,12 @@ static void *function(const char *name) {
             exit(1);                                                                         \
         }                                                                                    \
     } while (0)
+
+static double seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
 
 int main(int argc, char **argv) {
     if (argc != 6) {
@@ -90,8 +99,9 @@ int main(int argc, char **argv) {
     CHECK(setup(c, 0, 0.0, 0.0, 1, 60.0));
     CHECK(enter(c));
     CHECK(exit_init(c));
-    double out[64], sum = 0.0;
-    long steps = strcmp(what, "loop") == 0 ? n : 30000;
+    double out[64], sum = 0.0, start = seconds();
+    int loop = strcmp(what, "loop") == 0;
+    long steps = loop ? n : 30000;
     for (long k = 0; k < steps; k++) {
         CHECK(step(c, k * 1e-3, 1e-3, 1));
         CHECK(get_real(c, vrs, nvr, out));
@@ -103,7 +113,8 @@ int main(int argc, char **argv) {
     CHECK(size_of(c, state, &size));
     char *blob = malloc(size);
     CHECK(serialize(c, state, blob, size));
-    for (long k = 0; strcmp(what, "loop") != 0 && k < n; k++) {
+    if (!loop) start = seconds();
+    for (long k = 0; !loop && k < n; k++) {
         if (strcmp(what, "get") == 0) {
             CHECK(get_state(c, &state));
         } else if (strcmp(what, "set") == 0) {
@@ -119,6 +130,7 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
+    fprintf(stderr, "%s: %.1f ns per call\n", what, (seconds() - start) / n * 1e9);
     free(blob);
     CHECK(free_state(c, &state));
     free_instance(c);
