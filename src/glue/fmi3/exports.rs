@@ -525,7 +525,8 @@ with_instance! {
         let (vr, values) = unsafe { (array(vr, nvr, "valueReferences[]")?, array_mut(values, nvr, "values[]")?) };
         let time = time_value_reference(M::interface());
         if !vr.contains(&time) {
-            inst.state.get_reals(vr, values)?;
+            // A refusal of the shared code names FMI 2.0's types; a type error gets FMI 3.0's.
+            inst.state.get_reals(vr, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
             return Ok(Outcome::Ok);
         }
         check_types::<M>(vr, "Float64")?;
@@ -546,7 +547,7 @@ with_instance! {
         if vr.contains(&time_value_reference(M::interface())) {
             return Err(Error("time is the independent variable: it cannot be set".into()));
         }
-        inst.state.set_reals(vr, values)?;
+        inst.state.set_reals(vr, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
         Ok(Outcome::Ok)
     }
 
@@ -850,7 +851,7 @@ with_instance! {
         let (vr, orders, values) = unsafe {
             (array(vr, nvr, "valueReferences[]")?, array(orders, nvr, "orders[]")?, array_mut(values, nvr, "values[]")?)
         };
-        inst.state.get_output_derivatives(vr, orders, values)?;
+        inst.state.get_output_derivatives(vr, orders, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
         Ok(Outcome::Ok)
     }
 }
