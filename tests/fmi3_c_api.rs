@@ -1,8 +1,8 @@
 //! The packaged FMI 3.0 FMU through its C API: results equal to the FMI 2.0 FMU's bit for
 //! bit; early return at every event of the paper case at the independent reference's event
 //! times; Event Mode; the intermediate-update callback (re-entered for reads, and asking for
-//! an early return); the state machine; bad input refused without a change; FMU states and
-//! their serialization; instances in threads.
+//! an early return); the state machine; refused instantiations; FMU states and their
+//! serialization; instances in threads. Bad input is `fmi_bad_input.rs`'s, with FMI 2.0's.
 
 mod capi;
 mod capi3;
@@ -354,125 +354,9 @@ fn fmu_states_serialize_and_restore_bit_for_bit() {
     b.free_state(restored);
 }
 
-/// A refused call: fmi3Error, a message naming the function and saying `says`, nothing
-/// changed.
-fn refused(f: &Fmu3, function: &str, says: &str, call: impl FnOnce(&Fmu3) -> u32) {
-    let before = f.snapshot();
-    assert_eq!(call(f), ERROR, "{function}");
-    let m = f.last();
-    assert!(
-        m.contains(&format!("{function}: ")) && m.contains(says),
-        "{function}: {m:?} should say {says:?}"
-    );
-    assert!(f.snapshot() == before, "{function} changed the instance");
-}
-
 #[test]
-fn bad_input_is_refused_and_changes_nothing() {
-    let f = Fmu3::started("bad", Flags::default(), 1, 10.0);
-    assert_eq!(f.step(0.0, 1.0).status, OK);
-    let nan = f64::NAN;
-    // SAFETY (every call): arrays of the lengths given, or the null pointers under test.
-    unsafe {
-        refused(&f, "fmi3SetFloat64", "P2 = NaN is invalid", |f| {
-            f.set_real("P2", nan)
-        });
-        refused(
-            &f,
-            "fmi3SetFloat64",
-            "P2 = -1 is invalid: must be >= 0",
-            |f| f.set_real("P2", -1.0),
-        );
-        refused(&f, "fmi3SetFloat64", "has variability fixed", |f| {
-            f.set_real("J1", 1.0)
-        });
-        refused(&f, "fmi3SetFloat64", "M12 is computed by the FMU", |f| {
-            f.set_real("M12", 1.0)
-        });
-        refused(
-            &f,
-            "fmi3SetFloat64",
-            "time is the independent variable",
-            |f| {
-                let x = 1.0;
-                lib().fmi3SetFloat64(f.c, &time_vr(), 1, &x, 1)
-            },
-        );
-        refused(&f, "fmi3GetFloat64", "unknown value reference 999", |f| {
-            let mut x = 0.0;
-            lib().fmi3GetFloat64(f.c, &999, 1, &mut x, 1)
-        });
-        refused(&f, "fmi3GetFloat64", "nValues = 2 differs", |f| {
-            let mut x = [0.0; 2];
-            lib().fmi3GetFloat64(f.c, &vr("M12"), 1, x.as_mut_ptr(), 2)
-        });
-        refused(&f, "fmi3GetInt32", "of type Enumeration, not Int32", |f| {
-            let mut x = 0;
-            lib().fmi3GetInt32(f.c, &vr("mechanism"), 1, &mut x, 1)
-        });
-        refused(
-            &f,
-            "fmi3GetFloat32",
-            "is of type Float64, not Float32",
-            |f| {
-                let mut x = 0.0f32;
-                lib().fmi3GetFloat32(f.c, &vr("M12"), 1, &mut x, 1)
-            },
-        );
-        refused(&f, "fmi3GetFloat64", "values[] is a null pointer", |f| {
-            lib().fmi3GetFloat64(f.c, &vr("M12"), 1, null_mut(), 1)
-        });
-        refused(&f, "fmi3DoStep", "not the instance's current time", |f| {
-            f.step(0.5, 1.0).status
-        });
-        refused(&f, "fmi3DoStep", "would pass stopTime", |f| {
-            f.step(1.0, 20.0).status
-        });
-        refused(&f, "fmi3DoStep", "must be a finite number > 0", |f| {
-            f.step(1.0, nan).status
-        });
-        refused(
-            &f,
-            "fmi3DoStep",
-            "lastSuccessfulTime is a null pointer",
-            |f| {
-                let mut b = [false; 3];
-                let [x, y, z] = &mut b;
-                lib().fmi3DoStep(f.c, 1.0, 1.0, true, x, y, z, null_mut())
-            },
-        );
-        refused(&f, "fmi3EnterEventMode", "eventModeUsed = false", |f| {
-            lib().fmi3EnterEventMode(f.c)
-        });
-        refused(
-            &f,
-            "fmi3UpdateDiscreteStates",
-            "illegal call sequence: not allowed in step mode",
-            |f| {
-                let mut b = [false; 5];
-                let mut t = 0.0;
-                let [a, c, d, e, g] = &mut b;
-                lib().fmi3UpdateDiscreteStates(f.c, a, c, d, e, g, &mut t)
-            },
-        );
-        refused(
-            &f,
-            "fmi3ExitInitializationMode",
-            "illegal call sequence",
-            |f| lib().fmi3ExitInitializationMode(f.c),
-        );
-        refused(&f, "fmi3SetDebugLogging", "unknown log category", |f| {
-            let c = c"logNonsense".as_ptr();
-            lib().fmi3SetDebugLogging(f.c, true, 1, &c)
-        });
-        refused(&f, "fmi3GetDirectionalDerivative", "not supported", |f| {
-            lib().fmi3GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), 0, null_mut(), 0)
-        });
-        refused(&f, "fmi3EnterConfigurationMode", "not supported", |f| {
-            lib().fmi3EnterConfigurationMode(f.c)
-        });
-    }
-    // Instantiation: a wrong token, inputs required in intermediate updates, another type.
+fn instantiation_refuses_a_wrong_token_required_inputs_and_other_interface_types() {
+    let f = Fmu3::started("instance", Flags::default(), 1, 10.0);
     let wrong = capi3::instantiate(
         "bad-token",
         "{00000000-0000-0000-0000-000000000000}",
@@ -591,7 +475,8 @@ fn the_state_machine() {
             if allowed.contains(phase) {
                 assert_eq!(call(&f), OK, "{function} in {phase}: {}", f.last());
             } else {
-                refused(&f, function, "illegal call sequence", call);
+                let says = ["illegal call sequence".to_string()];
+                capi3::assert_refused(&f, function, &says, call);
             }
         }
     }

@@ -334,3 +334,71 @@ impl Drop for Fmu3 {
         unsafe { lib().fmi3FreeInstance(self.c) }
     }
 }
+
+/// The value references of the Float64 parameters and inputs.
+pub fn knowns() -> Vec<u32> {
+    crate::capi::knowns()
+}
+
+/// What docs/interface.md "Bad input" demands of a refused FMI 3.0 call, as
+/// [`crate::capi::assert_refused`] for FMI 2.0: `fmi3Error`; a message that starts with the
+/// instance's and the function's name and contains each of `says`; the instance exactly as before (its FMU state
+/// byte for byte, and the parameters and inputs read back where they can be read); and the
+/// calls allowed after an error working: fmi3SetFMUState (back to the state before),
+/// fmi3Reset and a fresh start.
+pub fn assert_refused(f: &Fmu3, function: &str, says: &[String], call: impl FnOnce(&Fmu3) -> u32) {
+    let before = f.get_state();
+    let bytes = f.serialize(before);
+    let knowns = knowns();
+    let read = |f: &Fmu3| {
+        let mut v = vec![f64::NAN; knowns.len()];
+        // SAFETY: arrays of knowns.len() elements.
+        let status = unsafe {
+            lib().fmi3GetFloat64(f.c, knowns.as_ptr(), knowns.len(), v.as_mut_ptr(), v.len())
+        };
+        (status == OK).then(|| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+    };
+    let values = read(f);
+    let status = call(f);
+    let message = f.last();
+    let context = format!("{function} ({}): {message:?}", f.name);
+    assert_eq!(status, ERROR, "{context}");
+    let named = format!("{}: {function}: ", f.name);
+    assert!(message.starts_with(&named), "{context}");
+    for s in says {
+        assert!(message.contains(s.as_str()), "{context} should say {s:?}");
+    }
+    assert!(
+        f.snapshot() == bytes,
+        "{context}: the refused call changed the instance"
+    );
+    assert_eq!(read(f), values, "{context}: values read back");
+    assert_eq!(
+        f.set_state(before),
+        OK,
+        "{context}: fmi3SetFMUState after the error"
+    );
+    assert!(
+        f.snapshot() == bytes,
+        "{context}: fmi3SetFMUState restores the state"
+    );
+    f.free_state(before);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(
+            lib().fmi3Reset(f.c),
+            OK,
+            "{context}: fmi3Reset after the error"
+        );
+        assert_eq!(
+            lib().fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, false, 0.0),
+            OK,
+            "{context}: a fresh start"
+        );
+        assert_eq!(
+            lib().fmi3ExitInitializationMode(f.c),
+            OK,
+            "{context}: a fresh start"
+        );
+    }
+}
