@@ -1,73 +1,31 @@
 //! FMI 3.0 through the C ABI, beside FMI 2.0: the paper case as 60,000 `fmi3DoStep` +
 //! `fmi3GetFloat64` of every Real output at 1 ms steps (target: within 10 % of the same loop
 //! through `fmi2DoStep` + `fmi2GetReal`), and early return: the paper case in 1 s steps with
-//! and without `earlyReturnAllowed` (the difference, over the events of the run, is what an
-//! early return costs; target: no more than an ordinary step end). `cargo bench --bench fmi3`;
-//! figures in BENCHMARKS.md.
+//! and without `earlyReturnAllowed`. What an early return costs is the difference of those
+//! two runs over the number of early returns; what an ordinary step end costs is the
+//! difference of the 1 ms and the 1 s run over the 59,940 step ends more (the same
+//! integration, only more communication points). Target: the first no more than the second.
+//! `cargo bench --bench fmi3`; figures and the arithmetic in BENCHMARKS.md.
 
 #[path = "../tests/support/direct.rs"]
 mod direct;
+#[path = "../tests/support/direct3.rs"]
+mod direct3;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use raildrive::fmi3::types::*;
-use raildrive::fmi3::*;
-use std::ffi::CString;
 use std::hint::black_box;
-use std::ptr::{null, null_mut};
-
-fn instance3(early_return: bool) -> fmi3Instance {
-    let token = CString::new(instantiation_token()).unwrap();
-    // SAFETY: valid strings; no callbacks.
-    unsafe {
-        let c = fmi3InstantiateCoSimulation(
-            c"bench".as_ptr(),
-            token.as_ptr(),
-            null(),
-            false,
-            false,
-            false,
-            early_return,
-            null(),
-            0,
-            null_mut(),
-            None,
-            None,
-        );
-        assert!(!c.is_null());
-        assert_eq!(
-            fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, 60.0),
-            fmi3OK
-        );
-        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
-        c
-    }
-}
 
 /// Steps from 0 to 60 s at `h`, going on from early returns; reads every Real output after
 /// each step. Returns a checksum and the number of early returns.
-fn run3(c: fmi3Instance, h: f64, vrs: &[u32], out: &mut [f64]) -> (f64, usize) {
+fn run3(early_return: bool, h: f64, vrs: &[u32], out: &mut [f64]) -> (f64, usize) {
+    let c = direct3::instance(60.0, early_return, false);
     let n = (60.0 / h).round() as usize;
     let (mut sum, mut early_returns, mut t) = (0.0, 0, 0.0);
     for k in 1..=n {
         let next = k as f64 * h;
         loop {
-            let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
-            // SAFETY: a live instance, output slots, arrays of vrs.len() elements.
-            unsafe {
-                let s = fmi3DoStep(
-                    c,
-                    t,
-                    next - t,
-                    true,
-                    &mut event,
-                    &mut terminate,
-                    &mut early,
-                    &mut last,
-                );
-                debug_assert_eq!(s, fmi3OK);
-                let s = fmi3GetFloat64(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len());
-                debug_assert_eq!(s, fmi3OK);
-            }
+            let (_, early, last) = direct3::step(c, t, next - t);
+            direct3::read(c, vrs, out);
             sum += out[0];
             t = last;
             if !early {
@@ -76,6 +34,7 @@ fn run3(c: fmi3Instance, h: f64, vrs: &[u32], out: &mut [f64]) -> (f64, usize) {
             early_returns += 1;
         }
     }
+    direct3::free(c);
     (sum, early_returns)
 }
 
@@ -98,13 +57,7 @@ fn compare(c: &mut Criterion) {
         })
     });
     g.bench_function("fmi3_paper_60s_1ms_dostep_getfloat64", |b| {
-        b.iter(|| {
-            let c = instance3(false);
-            let s = run3(c, 1e-3, &vrs, &mut out);
-            // SAFETY: a live instance.
-            unsafe { fmi3FreeInstance(c) };
-            black_box(s)
-        })
+        b.iter(|| black_box(run3(false, 1e-3, &vrs, &mut out)))
     });
     for (name, early) in [
         ("fmi3_paper_60s_1s_steps", false),
@@ -112,11 +65,8 @@ fn compare(c: &mut Criterion) {
     ] {
         g.bench_function(name, |b| {
             b.iter(|| {
-                let c = instance3(early);
-                let (s, returns) = run3(c, 1.0, &vrs, &mut out);
+                let (s, returns) = run3(early, 1.0, &vrs, &mut out);
                 assert_eq!(returns > 0, early);
-                // SAFETY: a live instance.
-                unsafe { fmi3FreeInstance(c) };
                 black_box(s)
             })
         });
