@@ -544,7 +544,10 @@ fn pointer_rows(v: Version, rows: &mut Vec<Row>) {
         (Blob::Flipped, "checksum"),
         (Blob::OtherVersion, other),
     ] {
-        let says = ["refused the serialized FMU state: ".to_string(), says.into()];
+        let says = [
+            "refused the serialized FMU state: ".to_string(),
+            says.into(),
+        ];
         rows.push(row(step(), Op::DeserializeBlob(blob), &says));
     }
 }
