@@ -48,28 +48,32 @@ cargo bench --workspace -- --test
 step "cargo test --release --features panic-probe --test fmi_panic"
 cargo test --release --features panic-probe --test fmi_panic
 
-# Memory: the FMU binary's life cycles under valgrind's memcheck (errors, and definite,
-# indirect or possible leaks fail; what stays reachable is the loader's and the two pointer
-# registries' empty roots), then 10,000 cycles natively with the resident set measured.
+# Memory: the FMU binary's life cycles, FMI 2.0 and 3.0, under valgrind's memcheck (errors,
+# and definite, indirect or possible leaks fail; what stays reachable is the loader's and the
+# pointer registries' empty roots), then 10,000 cycles natively with the resident set measured.
 if ! command -v valgrind > /dev/null; then
     step "installing valgrind"
     apt_install valgrind
 fi
-step "memcheck: valgrind over instantiate / step / FMU state / reset / free cycles"
+step "memcheck: valgrind over FMI 2.0 and 3.0 instantiate / step / FMU state / reset / free cycles"
 memdir=$(mktemp -d)
-guid=$(.venv/bin/python - "$RAILDRIVE_FMU" "$memdir" <<'PY'
+# The binary (both versions' exports) with the FMI 2.0 GUID and the FMI 3.0 token.
+read -r guid token < <(.venv/bin/python - "$RAILDRIVE_FMU" "$RAILDRIVE_FMU3" "$memdir" <<'PY'
 import re, sys, zipfile
-with zipfile.ZipFile(sys.argv[1]) as fmu:
-    fmu.extract("binaries/linux64/RailDrive.so", sys.argv[2])
-    print(re.search(r'guid="([^"]+)"', fmu.read("modelDescription.xml").decode()).group(1))
+with zipfile.ZipFile(sys.argv[1]) as fmu, zipfile.ZipFile(sys.argv[2]) as fmu3:
+    fmu.extract("binaries/linux64/RailDrive.so", sys.argv[3])
+    guid = re.search(r'guid="([^"]+)"', fmu.read("modelDescription.xml").decode()).group(1)
+    md3 = fmu3.read("modelDescription.xml").decode()
+    print(guid, re.search(r'instantiationToken="([^"]+)"', md3).group(1))
 PY
 )
 so="$memdir/binaries/linux64/RailDrive.so"
 gcc -O1 -g -Wall -Wextra -Werror -o "$memdir/memcheck_driver" tests/memcheck_driver.c -ldl
 valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
-    --errors-for-leak-kinds=definite,indirect,possible "$memdir/memcheck_driver" "$so" "$guid" 200
-step "resident memory over 10,000 cycles (growth at most 1024 kB)"
-"$memdir/memcheck_driver" "$so" "$guid" 10000 1024
+    --errors-for-leak-kinds=definite,indirect,possible \
+    "$memdir/memcheck_driver" "$so" "$guid" "$token" 200
+step "resident memory over 10,000 cycles of each version (growth at most 1024 kB)"
+"$memdir/memcheck_driver" "$so" "$guid" "$token" 10000 1024
 rm -rf "$memdir"
 
 # Fuzzing (fuzz/, README "Robustness"): cargo-fuzz on the stable toolchain, whose nightly

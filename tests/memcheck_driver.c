@@ -1,18 +1,24 @@
 /* The FMU binary's life cycles, for valgrind's memcheck and for the resident-memory check
  * (scripts/test.sh builds and runs it; a C program, so that nothing but the FMU allocates).
  *
- *   memcheck_driver RailDrive.so GUID CYCLES [MAX_RSS_GROWTH_KB]
+ *   memcheck_driver RailDrive.so GUID TOKEN CYCLES [MAX_RSS_GROWTH_KB]
  *
- * dlopen()s the binary as an importer does and runs CYCLES cycles of: instantiate, set up,
- * set parameters and input ramps, step and read outputs; take an FMU state, serialize,
- * deserialize and restore it, step again; refused calls (their messages are allocated and
- * logged); every tenth cycle a discarded step and its recovery; reset, run again, terminate,
- * free. Any unexpected status fails. With MAX_RSS_GROWTH_KB, a tenth of the cycles (at least
- * 100) warm up first, then the resident set size must not grow by more than that over the
- * CYCLES cycles. The value references are the FMU's (README "Variables"). */
+ * dlopen()s the binary as an importer does and runs CYCLES cycles, each of them once through
+ * FMI 2.0 (GUID) and once through FMI 3.0 (TOKEN, the instantiation token) of: instantiate,
+ * set up, set parameters (and in FMI 2.0 input ramps), step and read outputs; take an FMU
+ * state, serialize, deserialize and restore it, step again; refused calls (their messages are
+ * allocated and logged); every tenth cycle a discarded step and its recovery; reset, run
+ * again, terminate, free. The FMI 3.0 cycles allow early return, use Event Mode in every
+ * other cycle (entering it, setting an input and updating at every event) and the
+ * intermediate-update callback in every fourth pair (reading an output from inside it, and
+ * asking for an early return), on a slippery rail so that the wheels slip at once. Any
+ * unexpected status fails. With MAX_RSS_GROWTH_KB, a tenth of the cycles (at least 100) warm
+ * up first, then the resident set size must not grow by more than that over the CYCLES
+ * cycles. The value references are the FMU's (README "Variables"). */
 
 #include <dlfcn.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,9 +61,43 @@ static struct {
     fmi2Status (*DeSerializeFMUstate)(fmi2Component, const char *, size_t, fmi2FMUstate *);
 } fmi;
 
+typedef void *fmi3Instance;
+typedef void *fmi3FMUState;
+typedef void (*fmi3LogMessageCallback)(void *, fmi2Status, const char *, const char *);
+typedef void (*fmi3IntermediateUpdateCallback)(void *, double, bool, bool, bool, bool, bool *,
+                                               double *);
+
+static struct {
+    fmi3Instance (*InstantiateCoSimulation)(const char *, const char *, const char *, bool, bool,
+                                            bool, bool, const fmi2ValueReference *, size_t,
+                                            void *, fmi3LogMessageCallback,
+                                            fmi3IntermediateUpdateCallback);
+    void (*FreeInstance)(fmi3Instance);
+    fmi2Status (*EnterInitializationMode)(fmi3Instance, bool, double, double, bool, double);
+    fmi2Status (*ExitInitializationMode)(fmi3Instance);
+    fmi2Status (*EnterEventMode)(fmi3Instance);
+    fmi2Status (*UpdateDiscreteStates)(fmi3Instance, bool *, bool *, bool *, bool *, bool *,
+                                       double *);
+    fmi2Status (*EnterStepMode)(fmi3Instance);
+    fmi2Status (*DoStep)(fmi3Instance, double, double, bool, bool *, bool *, bool *, double *);
+    fmi2Status (*Terminate)(fmi3Instance);
+    fmi2Status (*Reset)(fmi3Instance);
+    fmi2Status (*SetFloat64)(fmi3Instance, const fmi2ValueReference *, size_t, const double *,
+                             size_t);
+    fmi2Status (*GetFloat64)(fmi3Instance, const fmi2ValueReference *, size_t, double *, size_t);
+    fmi2Status (*GetInt32)(fmi3Instance, const fmi2ValueReference *, size_t, int *, size_t);
+    fmi2Status (*GetFMUState)(fmi3Instance, fmi3FMUState *);
+    fmi2Status (*SetFMUState)(fmi3Instance, fmi3FMUState);
+    fmi2Status (*FreeFMUState)(fmi3Instance, fmi3FMUState *);
+    fmi2Status (*SerializedFMUStateSize)(fmi3Instance, fmi3FMUState, size_t *);
+    fmi2Status (*SerializeFMUState)(fmi3Instance, fmi3FMUState, unsigned char *, size_t);
+    fmi2Status (*DeserializeFMUState)(fmi3Instance, const unsigned char *, size_t,
+                                      fmi3FMUState *);
+} fmi3;
+
 /* Value references: parameters J1 = 1, r3 = 11; inputs tau_ext = 15, P2 = 18; the Real
  * outputs M12 .. M_motor are 20 .. 31, mode_2 and mode_3 are 32 and 33. */
-enum { J1 = 1, R3 = 11, TAU_EXT = 15, P2 = 18, FIRST_REAL_OUTPUT = 20, REAL_OUTPUTS = 12, MODE_2 = 32 };
+enum { J1 = 1, R3 = 11, TAU_EXT = 15, F0_2 = 16, P2 = 18, FIRST_REAL_OUTPUT = 20, REAL_OUTPUTS = 12, MODE_2 = 32 };
 
 static unsigned long messages;
 
@@ -72,7 +112,7 @@ static void logger(void *env, const char *instance, fmi2Status status, const cha
     messages++;
 }
 
-static const char *guid;
+static const char *guid, *token;
 static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
 #define EXPECT(call, want)                                                                   \
@@ -153,6 +193,139 @@ static void cycle(int i) {
     fmi.FreeInstance(c);
 }
 
+/* FMI 3.0 */
+
+static void log3(void *env, fmi2Status status, const char *category, const char *message) {
+    (void)env, (void)status, (void)category, (void)message;
+    messages++;
+}
+
+/* The intermediate-update callback: reads M12 from inside it, and asks for an early return
+ * at every other update. Its environment is the instance's slot. */
+static unsigned long updates, early_returns;
+
+static void update3(void *env, double time, bool set_requested, bool get_allowed,
+                    bool step_finished, bool can_return_early, bool *early_return_requested,
+                    double *early_return_time) {
+    fmi2ValueReference m12 = FIRST_REAL_OUTPUT;
+    double value;
+    (void)set_requested, (void)step_finished;
+    if (get_allowed) EXPECT(fmi3.GetFloat64(*(fmi3Instance *)env, &m12, 1, &value, 1), OK);
+    if (can_return_early && updates++ % 2 == 0) {
+        *early_return_requested = true;
+        *early_return_time = time;
+    }
+}
+
+/* Event Mode at an event: an input set at the event, the discrete states updated. */
+static void handle_event(fmi3Instance c, double tau) {
+    bool b[5];
+    double next;
+    fmi2ValueReference ref = TAU_EXT;
+    EXPECT(fmi3.EnterEventMode(c), OK);
+    EXPECT(fmi3.SetFloat64(c, &ref, 1, &tau, 1), OK);
+    EXPECT(fmi3.UpdateDiscreteStates(c, &b[0], &b[1], &b[2], &b[3], &b[4], &next), OK);
+    EXPECT(fmi3.EnterStepMode(c), OK);
+}
+
+/* Steps n times by h from *t (going on from every early return, through Event Mode where it
+ * is asked for), reading every Real output and the modes after each return. */
+static void steps3(fmi3Instance c, double *t, int n, double h) {
+    fmi2ValueReference reals[REAL_OUTPUTS], modes[2] = {MODE_2, MODE_2 + 1};
+    double values[REAL_OUTPUTS];
+    int mode[2];
+    for (int i = 0; i < REAL_OUTPUTS; i++) reals[i] = FIRST_REAL_OUTPUT + i;
+    for (int k = 0; k < n; k++) {
+        double end = *t + h;
+        bool event, terminate, early = true;
+        while (early) {
+            EXPECT(fmi3.DoStep(c, *t, end - *t, true, &event, &terminate, &early, t), OK);
+            EXPECT(fmi3.GetFloat64(c, reals, REAL_OUTPUTS, values, REAL_OUTPUTS), OK);
+            EXPECT(fmi3.GetInt32(c, modes, 2, mode, 2), OK);
+            if (event) handle_event(c, 100.0 * k);
+            early_returns += early;
+        }
+    }
+}
+
+/* Initialization on a slippery rail (the wheels slip at once), then Step Mode. */
+static void start3(fmi3Instance c, bool event_mode, double r3) {
+    fmi2ValueReference r3_ref = R3, f0_ref = F0_2;
+    double f0 = 0.01;
+    bool b[5];
+    double next;
+    EXPECT(fmi3.EnterInitializationMode(c, true, 1e-6, 0.0, true, 100.0), OK);
+    EXPECT(fmi3.SetFloat64(c, &r3_ref, 1, &r3, 1), OK);
+    EXPECT(fmi3.SetFloat64(c, &f0_ref, 1, &f0, 1), OK);
+    EXPECT(fmi3.ExitInitializationMode(c), OK);
+    if (event_mode) {
+        EXPECT(fmi3.UpdateDiscreteStates(c, &b[0], &b[1], &b[2], &b[3], &b[4], &next), OK);
+        EXPECT(fmi3.EnterStepMode(c), OK);
+    }
+}
+
+static void cycle3(int i) {
+    bool event_mode = i % 2 == 1, callback = i % 4 < 2;
+    static fmi3Instance slot;
+    fmi3Instance c = fmi3.InstantiateCoSimulation("memcheck3", token, "", false, i % 3 == 0,
+                                                  event_mode, true, NULL, 0, &slot, log3,
+                                                  callback ? update3 : NULL);
+    if (!c) {
+        fprintf(stderr, "fmi3InstantiateCoSimulation failed\n");
+        exit(1);
+    }
+    slot = c;
+    double t = 0.0, r3 = 0.5011 + 1e-5 * (i % 7), bad = 0.0 / 0.0;
+    fmi2ValueReference j1 = J1, p2 = P2, tau = TAU_EXT;
+    start3(c, event_mode, r3);
+    steps3(c, &t, 4, 0.05);
+
+    fmi3FMUState state = NULL, copy = NULL;
+    size_t size = 0;
+    EXPECT(fmi3.GetFMUState(c, &state), OK);
+    EXPECT(fmi3.GetFMUState(c, &state), OK); /* in place */
+    EXPECT(fmi3.SerializedFMUStateSize(c, state, &size), OK);
+    unsigned char *blob = malloc(size);
+    EXPECT(fmi3.SerializeFMUState(c, state, blob, size), OK);
+    EXPECT(fmi3.DeserializeFMUState(c, blob, size, &copy), OK);
+    EXPECT(fmi3.DeserializeFMUState(c, blob, size / 2, &copy), ERROR);
+    free(blob);
+    double saved = t;
+    steps3(c, &t, 2, 0.05);
+    EXPECT(fmi3.SetFMUState(c, copy), OK);
+    t = saved;
+    steps3(c, &t, 2, 0.05);
+    EXPECT(fmi3.FreeFMUState(c, &state), OK);
+    EXPECT(fmi3.FreeFMUState(c, &copy), OK);
+
+    bool b[3];
+    EXPECT(fmi3.SetFloat64(c, &p2, 1, &bad, 1), ERROR);
+    EXPECT(fmi3.SetFloat64(c, &j1, 1, &r3, 1), ERROR); /* a parameter after initialization */
+    EXPECT(fmi3.DoStep(c, t + 1.0, 0.1, true, &b[0], &b[1], &b[2], &saved), ERROR);
+    if (!event_mode) EXPECT(fmi3.EnterEventMode(c), ERROR);
+
+    if (i % 10 == 0) {
+        double huge = 1e300;
+        EXPECT(fmi3.Reset(c), OK);
+        EXPECT(fmi3.EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), OK);
+        EXPECT(fmi3.SetFloat64(c, &tau, 1, &huge, 1), OK);
+        EXPECT(fmi3.ExitInitializationMode(c), OK);
+        if (event_mode) {
+            bool u[5];
+            double next;
+            EXPECT(fmi3.UpdateDiscreteStates(c, &u[0], &u[1], &u[2], &u[3], &u[4], &next), OK);
+            EXPECT(fmi3.EnterStepMode(c), OK);
+        }
+        EXPECT(fmi3.DoStep(c, 0.0, 1.0, true, &b[0], &b[1], &b[2], &saved), DISCARD);
+    }
+    EXPECT(fmi3.Reset(c), OK);
+    start3(c, event_mode, r3);
+    t = 0.0;
+    steps3(c, &t, 2, 0.05);
+    EXPECT(fmi3.Terminate(c), OK);
+    fmi3.FreeInstance(c);
+}
+
 static long resident_kb(void) {
     long pages = 0, resident = 0;
     FILE *f = fopen("/proc/self/statm", "r");
@@ -165,8 +338,9 @@ static long resident_kb(void) {
 }
 
 int main(int argc, char **argv) {
-    if (argc != 4 && argc != 5) {
-        fprintf(stderr, "usage: %s RailDrive.so GUID CYCLES [MAX_RSS_GROWTH_KB]\n", argv[0]);
+    if (argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: %s RailDrive.so GUID TOKEN CYCLES [MAX_RSS_GROWTH_KB]\n",
+                argv[0]);
         return 2;
     }
     void *so = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
@@ -183,24 +357,46 @@ int main(int argc, char **argv) {
         SYMBOL(GetFMUstate), SYMBOL(SetFMUstate), SYMBOL(FreeFMUstate),
         SYMBOL(SerializedFMUstateSize), SYMBOL(SerializeFMUstate), SYMBOL(DeSerializeFMUstate),
     };
+    struct { const char *name; void **slot; } symbols3[] = {
+#define SYMBOL3(f) {"fmi3" #f, (void **)&fmi3.f}
+        SYMBOL3(InstantiateCoSimulation), SYMBOL3(FreeInstance),
+        SYMBOL3(EnterInitializationMode), SYMBOL3(ExitInitializationMode),
+        SYMBOL3(EnterEventMode), SYMBOL3(UpdateDiscreteStates), SYMBOL3(EnterStepMode),
+        SYMBOL3(DoStep), SYMBOL3(Terminate), SYMBOL3(Reset), SYMBOL3(SetFloat64),
+        SYMBOL3(GetFloat64), SYMBOL3(GetInt32), SYMBOL3(GetFMUState), SYMBOL3(SetFMUState),
+        SYMBOL3(FreeFMUState), SYMBOL3(SerializedFMUStateSize), SYMBOL3(SerializeFMUState),
+        SYMBOL3(DeserializeFMUState),
+    };
     for (size_t i = 0; i < sizeof symbols / sizeof symbols[0]; i++) {
         if (!(*symbols[i].slot = dlsym(so, symbols[i].name))) {
             fprintf(stderr, "dlsym %s: %s\n", symbols[i].name, dlerror());
             return 1;
         }
     }
+    for (size_t i = 0; i < sizeof symbols3 / sizeof symbols3[0]; i++) {
+        if (!(*symbols3[i].slot = dlsym(so, symbols3[i].name))) {
+            fprintf(stderr, "dlsym %s: %s\n", symbols3[i].name, dlerror());
+            return 1;
+        }
+    }
     guid = argv[2];
-    int cycles = atoi(argv[3]);
+    token = argv[3];
+    int cycles = atoi(argv[4]);
     long before = 0;
-    if (argc == 5) {
+    if (argc == 6) {
         int warm_up = cycles / 10 > 100 ? cycles / 10 : 100;
-        for (int i = 0; i < warm_up; i++) cycle(i);
+        for (int i = 0; i < warm_up; i++) cycle(i), cycle3(i);
         before = resident_kb();
     }
-    for (int i = 0; i < cycles; i++) cycle(i);
-    printf("%d cycles, %lu messages logged\n", cycles, messages);
-    if (argc == 5) {
-        long after = resident_kb(), limit = atol(argv[4]);
+    for (int i = 0; i < cycles; i++) cycle(i), cycle3(i);
+    printf("%d cycles of each version, %lu messages logged, %lu intermediate updates, %lu "
+           "early returns\n", cycles, messages, updates, early_returns);
+    if (!updates || !early_returns) {
+        fprintf(stderr, "the FMI 3.0 cycles met no event\n");
+        return 1;
+    }
+    if (argc == 6) {
+        long after = resident_kb(), limit = atol(argv[5]);
         printf("resident set: %ld kB after the warm-up, %ld kB after %d cycles (growth %ld kB, "
                "limit %ld kB)\n", before, after, cycles, after - before, limit);
         if (after - before > limit) return 1;
