@@ -1,28 +1,47 @@
-//! Arbitrary bytes as a serialized FMU state, through fmi2DeSerializeFMUstate on a real
-//! instance. The first byte chooses the form: odd, the rest is a payload that gets a valid
-//! header (so that the fuzzer reaches the payload decoder and the state checks); even, the
-//! rest is the whole blob (the header checks). A state the FMU accepts must restore, step
-//! without a crash, give finite outputs and repeat its step bit for bit.
+//! Arbitrary bytes as a serialized FMU state, through fmi2DeSerializeFMUstate or
+//! fmi3DeserializeFMUState on a real instance. The first byte chooses: bit 1 the version
+//! (set: FMI 3.0, on an instance with Event Mode and early return); bit 0 the form (set: the
+//! rest is a payload that gets a valid header of that version, so that the fuzzer reaches the
+//! payload decoder and the state checks; clear: the rest is the whole blob, for the header
+//! checks). A state the FMU accepts must restore, step without a crash, give finite outputs
+//! and repeat its step bit for bit.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
+use raildrive::fmi3::types::{fmi3Error, fmi3FMUState, fmi3Instance, fmi3OK, fmi3Status};
+use raildrive::fmi3::{
+    fmi3DeserializeFMUState, fmi3DoStep, fmi3FreeFMUState, fmi3Reset, fmi3SetFMUState,
+};
+use raildrive_fuzz::fmi3::{self as v3, Flags};
 use raildrive_fuzz::{
     checked, framed, header_prefix, instantiate, last_successful_time, read_reals,
 };
 use std::ptr::null_mut;
 use std::sync::LazyLock;
 
-/// One instance for the whole run, as an importer keeps one, and the header this binary writes.
+/// One instance of each version for the whole run, as an importer keeps one, and the header
+/// each version writes.
 struct Fixture {
     c: usize,
     prefix: Vec<u8>,
+    c3: usize,
+    prefix3: Vec<u8>,
 }
 
-static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| Fixture {
-    c: instantiate("deserialize", true) as usize,
-    prefix: header_prefix(),
+static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
+    let flags = Flags {
+        event_mode: true,
+        early_return: true,
+        ..Flags::default()
+    };
+    Fixture {
+        c: instantiate("deserialize", true) as usize,
+        prefix: header_prefix(),
+        c3: v3::instantiate("deserialize3", flags, null_mut()) as usize,
+        prefix3: v3::header_prefix(),
+    }
 });
 
 /// Steps the restored instance once (if its phase allows) and returns its outputs.
@@ -34,18 +53,33 @@ fn step_once(c: fmi2Component) -> Option<(fmi2Status, Vec<f64>)> {
     Some((status, outputs))
 }
 
-fuzz_target!(|data: &[u8]| {
-    let Some((&form, rest)) = data.split_first() else {
-        return;
+/// FMI 3.0: steps the restored instance once (if its phase allows) and returns its outputs.
+fn step_once3(c: fmi3Instance) -> Option<(fmi3Status, bool, Vec<f64>)> {
+    let t = v3::time(c)?;
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, f64::NAN);
+    // SAFETY: a live instance and four output slots.
+    let status = unsafe {
+        fmi3DoStep(
+            c,
+            t,
+            1e-3,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
     };
-    let fixture = &*FIXTURE;
+    let status = v3::checked("fmi3DoStep", status);
+    Some((status, early, v3::read_floats(c).unwrap_or_default()))
+}
+
+fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|x| x.to_bits()).collect()
+}
+
+fn fmi2(fixture: &Fixture, blob: &[u8]) {
     let c = fixture.c as fmi2Component;
-    let blob = if form & 1 == 1 {
-        framed(&fixture.prefix, rest)
-    } else {
-        rest.to_vec()
-    };
-    raildrive_fuzz::take_messages();
     let mut state: fmi2FMUstate = null_mut();
     // SAFETY: `blob` is readable for its length; `state` is an output slot holding NULL.
     let status =
@@ -66,10 +100,7 @@ fuzz_target!(|data: &[u8]| {
         let first = step_once(c);
         assert_eq!(fmi2SetFMUstate(c, state), fmi2OK, "restoring it again");
         let again = step_once(c);
-        let bits = |r: &Option<(fmi2Status, Vec<f64>)>| {
-            r.as_ref()
-                .map(|(s, v)| (*s, v.iter().map(|x| x.to_bits()).collect::<Vec<_>>()))
-        };
+        let bits = |r: &Option<(fmi2Status, Vec<f64>)>| r.as_ref().map(|(s, v)| (*s, bits(v)));
         assert_eq!(
             bits(&first),
             bits(&again),
@@ -77,5 +108,65 @@ fuzz_target!(|data: &[u8]| {
         );
         assert_eq!(fmi2FreeFMUstate(c, &mut state), fmi2OK);
         assert_eq!(fmi2Reset(c), fmi2OK);
+    }
+}
+
+fn fmi3(fixture: &Fixture, blob: &[u8]) {
+    let c = fixture.c3 as fmi3Instance;
+    let mut state: fmi3FMUState = null_mut();
+    // SAFETY: `blob` is readable for its length; `state` is an output slot holding NULL.
+    let status = unsafe { fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut state) };
+    if v3::checked("fmi3DeserializeFMUState", status) != fmi3OK {
+        assert_eq!(status, fmi3Error);
+        assert!(state.is_null(), "a refused state was stored");
+        return;
+    }
+    // SAFETY: the state just decoded, freed at the end.
+    unsafe {
+        // A state of Event Mode goes to this instance (it uses Event Mode); any other the
+        // FMU accepted must restore too.
+        assert_eq!(
+            fmi3SetFMUState(c, state),
+            fmi3OK,
+            "restoring an accepted state"
+        );
+        v3::read_floats(c);
+        let first = step_once3(c);
+        assert_eq!(fmi3SetFMUState(c, state), fmi3OK, "restoring it again");
+        let again = step_once3(c);
+        let bits = |r: &Option<(fmi3Status, bool, Vec<f64>)>| {
+            r.as_ref().map(|(s, e, v)| (*s, *e, bits(v)))
+        };
+        assert_eq!(
+            bits(&first),
+            bits(&again),
+            "a restored state repeats its step bit for bit"
+        );
+        assert_eq!(fmi3FreeFMUState(c, &mut state), fmi3OK);
+        assert_eq!(fmi3Reset(c), fmi3OK);
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&form, rest)) = data.split_first() else {
+        return;
+    };
+    let fixture = &*FIXTURE;
+    let fmi3_state = form & 2 == 2;
+    let prefix = if fmi3_state {
+        &fixture.prefix3
+    } else {
+        &fixture.prefix
+    };
+    let blob = if form & 1 == 1 {
+        framed(prefix, rest)
+    } else {
+        rest.to_vec()
+    };
+    raildrive_fuzz::take_messages();
+    if fmi3_state {
+        fmi3(fixture, &blob)
+    } else {
+        fmi2(fixture, &blob)
     }
 });

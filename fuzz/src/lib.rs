@@ -12,12 +12,14 @@
 #![feature(c_variadic)] // the importer's logger is a C variadic function
 #![allow(non_upper_case_globals)] // the C API's constants, matched by name
 
+pub mod fmi3;
 pub mod ops;
+pub mod ops3;
 pub mod seeds;
 
+use fmu_interface::FmiType;
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use fmu_interface::FmiType;
 use raildrive::model::variables::VARIABLES;
 use std::cell::RefCell;
 use std::ffi::CStr;
@@ -75,7 +77,19 @@ unsafe extern "C" fn keep(
         category: text(category, "category"),
         text: text(message, "message"),
     };
+    keep_message(m);
+}
+
+/// Keeps one message of either version's logger.
+pub(crate) fn keep_message(m: Message) {
     MESSAGES.with_borrow_mut(|all| all.push(m));
+}
+
+/// The value reference of the variable `name`.
+pub fn vr(name: &str) -> u32 {
+    raildrive::model::variables::by_name(name)
+        .expect("a variable of the FMU")
+        .0
 }
 
 pub fn callbacks() -> fmi2CallbackFunctions {

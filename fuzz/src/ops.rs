@@ -20,10 +20,10 @@ use crate::{
     checked, instantiate, last_successful_time, message_count, messages_since, read_reals,
     serialize, snapshot,
 };
+use fmu_interface::Variable;
+use fmu_interface::{Causality, FmiType};
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use fmu_interface::{Causality, FmiType};
-use fmu_interface::Variable;
 use raildrive::model::variables::{VARIABLES, by_reference};
 use std::ffi::{CString, c_char};
 use std::ptr::{null, null_mut};
@@ -56,48 +56,51 @@ fn value_from(tag: u8, r: &mut Reader) -> f64 {
 /// Reads the input format; past the end every read is zero.
 pub struct Reader<'a>(&'a [u8]);
 
-impl Reader<'_> {
-    fn is_empty(&self) -> bool {
+impl<'a> Reader<'a> {
+    pub fn new(bytes: &'a [u8]) -> Self {
+        Reader(bytes)
+    }
+    pub(crate) fn is_empty(&self) -> bool {
         self.0.is_empty()
     }
-    fn bytes<const N: usize>(&mut self) -> [u8; N] {
+    pub(crate) fn bytes<const N: usize>(&mut self) -> [u8; N] {
         let mut out = [0; N];
         let n = N.min(self.0.len());
         out[..n].copy_from_slice(&self.0[..n]);
         self.0 = &self.0[n..];
         out
     }
-    fn u8(&mut self) -> u8 {
+    pub(crate) fn u8(&mut self) -> u8 {
         self.bytes::<1>()[0]
     }
-    fn bool(&mut self) -> bool {
+    pub(crate) fn bool(&mut self) -> bool {
         self.u8() & 1 == 1
     }
-    fn u32(&mut self) -> u32 {
+    pub(crate) fn u32(&mut self) -> u32 {
         u32::from_le_bytes(self.bytes())
     }
-    fn i32(&mut self) -> i32 {
+    pub(crate) fn i32(&mut self) -> i32 {
         i32::from_le_bytes(self.bytes())
     }
-    fn f64(&mut self) -> f64 {
+    pub(crate) fn f64(&mut self) -> f64 {
         f64::from_le_bytes(self.bytes())
     }
-    fn value(&mut self) -> f64 {
+    pub(crate) fn value(&mut self) -> f64 {
         let tag = self.u8();
         value_from(tag, self)
     }
     /// Small references (known variables and a few unknown ones) take one byte.
-    fn vr(&mut self) -> u32 {
+    pub(crate) fn vr(&mut self) -> u32 {
         match self.u8() {
             b @ 0..200 => u32::from(b),
             _ => self.u32(),
         }
     }
-    fn option(&mut self, f: impl FnOnce(&mut Self) -> f64) -> Option<f64> {
+    pub(crate) fn option(&mut self, f: impl FnOnce(&mut Self) -> f64) -> Option<f64> {
         self.bool().then(|| f(self))
     }
     /// Up to four elements.
-    fn list<T>(&mut self, f: impl Fn(&mut Self) -> T) -> Vec<T> {
+    pub(crate) fn list<T>(&mut self, f: impl Fn(&mut Self) -> T) -> Vec<T> {
         let n = self.u8() % 5;
         (0..n).map(|_| f(self)).collect()
     }
@@ -108,19 +111,19 @@ impl Reader<'_> {
 pub struct Writer(pub Vec<u8>);
 
 impl Writer {
-    fn u8(&mut self, b: u8) {
+    pub(crate) fn u8(&mut self, b: u8) {
         self.0.push(b);
     }
-    fn bool(&mut self, b: bool) {
+    pub(crate) fn bool(&mut self, b: bool) {
         self.u8(b.into());
     }
-    fn u32(&mut self, x: u32) {
+    pub(crate) fn u32(&mut self, x: u32) {
         self.0.extend_from_slice(&x.to_le_bytes());
     }
-    fn i32(&mut self, x: i32) {
+    pub(crate) fn i32(&mut self, x: i32) {
         self.0.extend_from_slice(&x.to_le_bytes());
     }
-    fn value(&mut self, x: f64) {
+    pub(crate) fn value(&mut self, x: f64) {
         let tag = match x {
             _ if x.is_nan() => 1,
             f64::INFINITY => 2,
@@ -134,7 +137,7 @@ impl Writer {
             self.0.extend_from_slice(&x.to_le_bytes());
         }
     }
-    fn vr(&mut self, vr: u32) {
+    pub(crate) fn vr(&mut self, vr: u32) {
         match u8::try_from(vr) {
             Ok(b) if b < 200 => self.u8(b),
             _ => {
@@ -143,13 +146,13 @@ impl Writer {
             }
         }
     }
-    fn option(&mut self, x: Option<f64>) {
+    pub(crate) fn option(&mut self, x: Option<f64>) {
         self.bool(x.is_some());
         if let Some(x) = x {
             self.value(x);
         }
     }
-    fn list<T: Copy>(&mut self, items: &[T], f: impl Fn(&mut Self, T)) {
+    pub(crate) fn list<T: Copy>(&mut self, items: &[T], f: impl Fn(&mut Self, T)) {
         assert!(items.len() < 5, "lists have up to four elements");
         self.u8(items.len() as u8);
         for x in items {
@@ -682,7 +685,7 @@ fn real_accepted(vr: u32, x: f64, phase: Phase) -> bool {
 }
 
 /// The range of an Integer or Boolean variable read with fmi2OK.
-fn in_range(vr: u32, x: i32) -> bool {
+pub(crate) fn in_range(vr: u32, x: i32) -> bool {
     let name = VARIABLES[vr as usize].name;
     match name {
         "mechanism" => x == 1 || x == 2,

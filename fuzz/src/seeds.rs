@@ -1,10 +1,17 @@
 //! The seed corpus (`fuzz/corpus/<target>/`), written by `cargo run --example write_seeds`:
 //! inputs that reach deep into the FMU, for the fuzzer to mutate.
 
+use crate::fmi3::{self, Flags};
 use crate::ops::{At, Kind, Op, encode};
+use crate::ops3::{self, Kind as Kind3, Op3};
 use crate::{HEADER_LEN, instantiate, serialize};
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
+use raildrive::fmi3::types::fmi3OK;
+use raildrive::fmi3::{
+    fmi3DoStep, fmi3EnterEventMode, fmi3EnterInitializationMode, fmi3EnterStepMode,
+    fmi3ExitInitializationMode, fmi3FreeInstance, fmi3Terminate, fmi3UpdateDiscreteStates,
+};
 use raildrive::model::variables::by_name;
 use std::ptr::null_mut;
 
@@ -255,13 +262,246 @@ pub fn serialized_states() -> Vec<(&'static str, Vec<u8>)> {
     seeds
 }
 
+/// FMI 3.0 call sequences (each within `ops::MAX_STEPS`): Event Mode with early return and
+/// an input set at the event, FMU states and their round trip; the intermediate-update
+/// callback asking for early returns; bad values, references and sequences.
+pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
+    let flags = Flags {
+        logging_on: true,
+        event_mode: true,
+        early_return: true,
+        callback: false,
+    };
+    let start = |flags, ask| {
+        [
+            Op3::Instantiate {
+                slot: 0,
+                flags,
+                ask,
+            },
+            Op3::EnterInitialization {
+                slot: 0,
+                tolerance: Some(1e-6),
+                start: 0.0,
+                stop: Some(30.0),
+            },
+        ]
+    };
+    let real = |name: &str, x: f64| Op3::Set {
+        slot: 0,
+        kind: Kind3::Float64,
+        vrs: vec![vr(name)],
+        values: vec![x],
+    };
+    let step = |h| Op3::DoStep {
+        slot: 0,
+        at: At::Now,
+        h,
+    };
+    let mut event_mode = start(flags, false).to_vec();
+    event_mode.extend([
+        real("r3", 0.502),
+        Op3::ExitInitialization { slot: 0 },
+        Op3::UpdateDiscreteStates { slot: 0 },
+        Op3::EnterStepMode { slot: 0 },
+        step(30.0),
+        Op3::GetState { slot: 0, state: 0 },
+        Op3::EnterEventMode { slot: 0 },
+        real("tau_ext", -500.0),
+        Op3::UpdateDiscreteStates { slot: 0 },
+        Op3::GetState { slot: 0, state: 1 },
+        Op3::RoundTrip {
+            slot: 0,
+            state: 1,
+            into: 1,
+            corrupt: None,
+        },
+        Op3::EnterStepMode { slot: 0 },
+        step(1.0),
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Float64,
+            vrs: vec![vr("M12"), vr("v20"), 51],
+        },
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Int32,
+            vrs: vec![vr("mode_2"), vr("slips_2")],
+        },
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Int64,
+            vrs: vec![vr("mechanism")],
+        },
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Boolean,
+            vrs: vec![vr("at_rest")],
+        },
+        Op3::GetOutputDerivatives {
+            slot: 0,
+            vrs: vec![vr("x")],
+            orders: vec![1],
+        },
+        Op3::SetState { slot: 0, state: 0 },
+        Op3::Terminate { slot: 0 },
+        Op3::Reset { slot: 0 },
+        Op3::FreeState { slot: 0, state: 0 },
+    ]);
+    let callback = Flags {
+        callback: true,
+        ..flags
+    };
+    let mut asking = start(
+        Flags {
+            event_mode: false,
+            ..callback
+        },
+        true,
+    )
+    .to_vec();
+    asking.extend([
+        Op3::ExitInitialization { slot: 0 },
+        step(27.0),
+        step(1.0),
+        Op3::Instantiate {
+            slot: 1,
+            flags: callback,
+            ask: false,
+        },
+        Op3::GetState { slot: 0, state: 0 },
+        Op3::SetState { slot: 1, state: 0 },
+        Op3::Free { slot: 0 },
+    ]);
+    let mut bad = vec![
+        Op3::Instantiate {
+            slot: 0,
+            flags: Flags::default(),
+            ask: false,
+        },
+        step(1.0),
+        Op3::ExitInitialization { slot: 0 },
+        Op3::EnterInitialization {
+            slot: 0,
+            tolerance: Some(f64::NAN),
+            start: 0.0,
+            stop: None,
+        },
+        Op3::EnterInitialization {
+            slot: 0,
+            tolerance: None,
+            start: 0.0,
+            stop: Some(10.0),
+        },
+        real("P2", -1.0),
+        real("J1", 0.0),
+        Op3::ExitInitialization { slot: 0 },
+        real("J1", 1.0),
+    ];
+    bad.extend([
+        Op3::ExitInitialization { slot: 0 },
+        Op3::EnterEventMode { slot: 0 },
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Int32,
+            vrs: vec![vr("mechanism"), 9999],
+        },
+        Op3::Set {
+            slot: 0,
+            kind: Kind3::Float64,
+            vrs: vec![51],
+            values: vec![1.0],
+        },
+        Op3::GetState { slot: 0, state: 0 },
+        Op3::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: Some(40),
+        },
+        Op3::DoStep {
+            slot: 0,
+            at: At::Off(0.5),
+            h: 1.0,
+        },
+        Op3::Free { slot: 0 },
+        Op3::Reset { slot: 0 },
+    ]);
+    vec![
+        ("fmi3_event_mode", event_mode),
+        ("fmi3_callback_asks", asking),
+        ("fmi3_bad_input", bad),
+    ]
+}
+
+/// FMI 3.0 states as deserialize_state inputs (form 3: FMI 3.0, framed payload): in every
+/// phase of an instance with Event Mode and early return.
+pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
+    let flags = Flags {
+        event_mode: true,
+        early_return: true,
+        ..Flags::default()
+    };
+    let c = fmi3::instantiate("seeds3", flags, null_mut());
+    let mut taken = vec![];
+    let mut take = |name: &'static str| {
+        let blob = fmi3::snapshot(c).expect("a state in every phase here");
+        taken.push((name, [&[3u8][..], &blob[HEADER_LEN..]].concat()));
+    };
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    let mut flags = [false; 5];
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        take("fmi3_instantiated");
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            fmi3OK
+        );
+        take("fmi3_initialization");
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        take("fmi3_event_mode");
+        let [a, b, d, e, f] = &mut flags;
+        assert_eq!(
+            fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut last),
+            fmi3OK
+        );
+        assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+        while last < 25.0 {
+            let t = last;
+            let s = fmi3DoStep(
+                c,
+                t,
+                27.0 - t,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            );
+            assert_eq!(s, fmi3OK);
+            assert_eq!(fmi3EnterEventMode(c), fmi3OK);
+            assert_eq!(fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut 0.0), fmi3OK);
+            assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+        }
+        take("fmi3_slipping");
+        assert_eq!(fmi3Terminate(c), fmi3OK);
+        take("fmi3_terminated");
+        fmi3FreeInstance(c);
+    }
+    taken
+}
+
 /// Both corpora, as (target, name, bytes).
 pub fn all() -> Vec<(&'static str, &'static str, Vec<u8>)> {
     let calls = call_sequences()
         .into_iter()
         .map(|(name, ops)| ("call_sequence", name, encode(&ops)));
+    let calls3 = call_sequences3()
+        .into_iter()
+        .map(|(name, ops)| ("call_sequence", name, ops3::encode(&ops)));
     let states = serialized_states()
         .into_iter()
+        .chain(serialized_states3())
         .map(|(name, bytes)| ("deserialize_state", name, bytes));
-    calls.chain(states).collect()
+    calls.chain(calls3).chain(states).collect()
 }
