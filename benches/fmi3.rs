@@ -1,11 +1,13 @@
 //! FMI 3.0 through the C ABI, beside FMI 2.0: the paper case as 60,000 `fmi3DoStep` +
 //! `fmi3GetFloat64` of every Real output at 1 ms steps (target: within 10 % of the same loop
-//! through `fmi2DoStep` + `fmi2GetReal`), and early return: the paper case in 1 s steps with
-//! and without `earlyReturnAllowed`. What an early return costs is the difference of those
-//! two runs over the number of early returns; what an ordinary step end costs is the
-//! difference of the 1 ms and the 1 s run over the 59,940 step ends more (the same
-//! integration, only more communication points). Target: the first no more than the second.
-//! `cargo bench --bench fmi3`; figures and the arithmetic in BENCHMARKS.md.
+//! through `fmi2DoStep` + `fmi2GetReal`); and what an early return costs against an ordinary
+//! step end (target: no more). For the second, both start from the same FMU state 1 ms before
+//! the paper case's first slip onset and end there, with one `fmi3DoStep` and one
+//! `fmi3GetFloat64` of every Real output: one by early return from a 1 s step, the other by a
+//! step whose end is the onset. The integration is the same; the difference of the two is what
+//! the early return costs more (or less) than a step end. The paper case in 1 s steps with and
+//! without early return shows the whole-run view. `cargo bench --bench fmi3`; figures in
+//! BENCHMARKS.md.
 
 #[path = "../tests/support/direct.rs"]
 mod direct;
@@ -13,16 +15,18 @@ mod direct;
 mod direct3;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use raildrive::fmi3::types::{fmi3FMUState, fmi3Instance, fmi3OK};
+use raildrive::fmi3::{fmi3FreeFMUState, fmi3GetFMUState, fmi3SetFMUState};
 use std::hint::black_box;
+use std::ptr::null_mut;
 
-/// Steps from 0 to 60 s at `h`, going on from early returns; reads every Real output after
-/// each step. Returns a checksum and the number of early returns.
-fn run3(early_return: bool, h: f64, vrs: &[u32], out: &mut [f64]) -> (f64, usize) {
-    let c = direct3::instance(60.0, early_return, false);
-    let n = (60.0 / h).round() as usize;
+/// The paper case from 0 through the communication points `points`, going on from early
+/// returns (with `early_return`); reads every Real output after each return. Returns a
+/// checksum and the number of early returns.
+fn run3(early_return: bool, points: &[f64], vrs: &[u32], out: &mut [f64]) -> (f64, usize) {
+    let c = direct3::instance(60.0, early_return, false, &[]);
     let (mut sum, mut early_returns, mut t) = (0.0, 0, 0.0);
-    for k in 1..=n {
-        let next = k as f64 * h;
+    for &next in points {
         loop {
             let (_, early, last) = direct3::step(c, t, next - t);
             direct3::read(c, vrs, out);
@@ -36,6 +40,43 @@ fn run3(early_return: bool, h: f64, vrs: &[u32], out: &mut [f64]) -> (f64, usize
     }
     direct3::free(c);
     (sum, early_returns)
+}
+
+/// Communication points every `h` to 60 s.
+fn grid(h: f64) -> Vec<f64> {
+    let n = (60.0 / h).round() as usize;
+    (1..=n).map(|k| k as f64 * h).collect()
+}
+
+/// An instance at `start` on the paper case, with or without early return (going on from the
+/// early returns before it), and its FMU state there.
+fn at(start: f64, early_return: bool) -> (fmi3Instance, fmi3FMUState) {
+    let c = direct3::instance(60.0, early_return, false, &[]);
+    let mut t = 0.0;
+    while t < start {
+        t = direct3::step(c, t, start - t).2;
+    }
+    let mut s = null_mut();
+    // SAFETY: a live instance and an output slot.
+    assert_eq!(unsafe { fmi3GetFMUState(c, &mut s) }, fmi3OK);
+    (c, s)
+}
+
+/// From the FMU state `s` at `t`, one `fmi3DoStep` by `h` and a `fmi3GetFloat64` of every
+/// Real output; returns where the step ended.
+fn restore_step_read(
+    c: fmi3Instance,
+    s: fmi3FMUState,
+    t: f64,
+    h: f64,
+    vrs: &[u32],
+    out: &mut [f64],
+) -> f64 {
+    // SAFETY: a live instance and one of its states.
+    unsafe { fmi3SetFMUState(c, s) };
+    let (_, _, last) = direct3::step(c, t, h);
+    direct3::read(c, vrs, out);
+    last
 }
 
 fn compare(c: &mut Criterion) {
@@ -56,22 +97,53 @@ fn compare(c: &mut Criterion) {
             black_box(s)
         })
     });
+    let ms = grid(1e-3);
     g.bench_function("fmi3_paper_60s_1ms_dostep_getfloat64", |b| {
-        b.iter(|| black_box(run3(false, 1e-3, &vrs, &mut out)))
+        b.iter(|| black_box(run3(false, &ms, &vrs, &mut out)))
     });
+    let seconds = grid(1.0);
     for (name, early) in [
         ("fmi3_paper_60s_1s_steps", false),
         ("fmi3_paper_60s_1s_steps_early_return", true),
     ] {
         g.bench_function(name, |b| {
             b.iter(|| {
-                let (s, returns) = run3(early, 1.0, &vrs, &mut out);
+                let (s, returns) = run3(early, &seconds, &vrs, &mut out);
                 assert_eq!(returns > 0, early);
                 black_box(s)
             })
         });
     }
+    // Early return against an ordinary step end at the same time, from the same FMU state
+    // 1 ms before the first slip onset: the same integration, one call each.
+    let start = 25.34;
+    let (early, s_early) = at(start, true);
+    let (plain, s_plain) = at(start, false);
+    let onset = restore_step_read(early, s_early, start, 1.0, &vrs, &mut out);
+    assert!(
+        onset > start && onset < start + 1e-3,
+        "the slip onset at {onset}"
+    );
+    g.bench_function("fmi3_from_25.34s_early_return_at_the_slip_onset", |b| {
+        b.iter(|| {
+            let t = restore_step_read(early, s_early, start, 1.0, &vrs, &mut out);
+            assert_eq!(t, onset);
+            black_box(out[0])
+        })
+    });
+    g.bench_function("fmi3_from_25.34s_step_end_at_the_slip_onset", |b| {
+        b.iter(|| {
+            let t = restore_step_read(plain, s_plain, start, onset - start, &vrs, &mut out);
+            assert_eq!(t, onset);
+            black_box(out[0])
+        })
+    });
     g.finish();
+    for (c, mut s) in [(early, s_early), (plain, s_plain)] {
+        // SAFETY: a live instance and its state, freed once.
+        unsafe { fmi3FreeFMUState(c, &mut s) };
+        direct3::free(c);
+    }
 }
 
 criterion_group!(benches, compare);
