@@ -1,8 +1,8 @@
 //! FMI 3.0 through the C ABI, beside FMI 2.0: the paper case as 60,000 `fmi3DoStep` +
 //! `fmi3GetFloat64` of every Real output at 1 ms steps (target: within 10 % of the same loop
 //! through `fmi2DoStep` + `fmi2GetReal`); and what an early return costs against an ordinary
-//! step end (target: no more). For the second, both start from the same FMU state 1 ms before
-//! the paper case's first slip onset and end there, with one `fmi3DoStep` and one
+//! step end (target: no more). For the second, both start from the same FMU state at 25.34 s,
+//! 0.55 ms before the paper case's first slip onset, and end there, with one `fmi3DoStep` and one
 //! `fmi3GetFloat64` of every Real output: one by early return from a 1 s step, the other by a
 //! step whose end is the onset. The integration is the same; the difference of the two is what
 //! the early return costs more (or less) than a step end. The paper case in 1 s steps with and
@@ -115,7 +115,7 @@ fn compare(c: &mut Criterion) {
         });
     }
     // Early return against an ordinary step end at the same time, from the same FMU state
-    // 1 ms before the first slip onset: the same integration, one call each.
+    // 0.55 ms before the first slip onset: the same integration, one call each.
     let start = 25.34;
     let (early, s_early) = at(start, true);
     let (plain, s_plain) = at(start, false);

@@ -48,7 +48,7 @@ fn stepping_reading_and_setting_allocate_nothing() {
 /// one with eventHandlingNeeded, Event Mode with an input set at the event. Returns the
 /// allocations and the number of early returns.
 fn fmi3_run(early_return: bool, event_mode: bool) -> (usize, usize) {
-    let c = direct3::instance(60.0, early_return, event_mode);
+    let c = direct3::instance(60.0, early_return, event_mode, &[]);
     let outputs = direct::real_outputs();
     let (p3, tau) = (direct::vr("P3"), direct::vr("tau_ext"));
     let mut out = vec![0.0; outputs.len()];

@@ -4,12 +4,20 @@
 
 use raildrive::fmi3::types::*;
 use raildrive::fmi3::*;
+use raildrive::model::variables::by_name;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
 /// A co-simulation instance in Step Mode at t = 0, stop time `stop`, logging off, no
-/// callbacks; with `event_mode`, Event Mode after initialization has been left already.
-pub fn instance(stop: f64, early_return: bool, event_mode: bool) -> fmi3Instance {
+/// callbacks, with the Float64 parameters or inputs `values` (name, value) set in
+/// initialization mode; with `event_mode`, the Event Mode after initialization has been left
+/// already.
+pub fn instance(
+    stop: f64,
+    early_return: bool,
+    event_mode: bool,
+    values: &[(&str, f64)],
+) -> fmi3Instance {
     let token = CString::new(instantiation_token()).unwrap();
     // SAFETY: valid strings; no callbacks.
     unsafe {
@@ -32,6 +40,10 @@ pub fn instance(stop: f64, early_return: bool, event_mode: bool) -> fmi3Instance
             fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, stop),
             fmi3OK
         );
+        for (name, x) in values {
+            let vr = by_name(name).expect("a variable").0;
+            assert_eq!(fmi3SetFloat64(c, &vr, 1, x, 1), fmi3OK);
+        }
         assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
         if event_mode {
             update_discrete_states(c);
