@@ -335,11 +335,6 @@ impl Drop for Fmu3 {
     }
 }
 
-/// The value references of the Float64 parameters and inputs.
-pub fn knowns() -> Vec<u32> {
-    crate::capi::knowns()
-}
-
 /// What docs/interface.md "Bad input" demands of a refused FMI 3.0 call, as
 /// [`crate::capi::assert_refused`] for FMI 2.0: `fmi3Error`; a message that starts with the
 /// instance's and the function's name and contains each of `says`; the instance exactly as before (its FMU state
@@ -349,7 +344,7 @@ pub fn knowns() -> Vec<u32> {
 pub fn assert_refused(f: &Fmu3, function: &str, says: &[String], call: impl FnOnce(&Fmu3) -> u32) {
     let before = f.get_state();
     let bytes = f.serialize(before);
-    let knowns = knowns();
+    let knowns = crate::capi::knowns();
     let read = |f: &Fmu3| {
         let mut v = vec![f64::NAN; knowns.len()];
         // SAFETY: arrays of knowns.len() elements.
