@@ -786,16 +786,21 @@ impl Session3 {
             ),
         };
         if status == fmi3OK && kind == Kind::Float64 {
-            // A set value reads back (once values exist).
+            // A set value reads back (once values exist; the last one, for a reference set
+            // twice).
             let c = self.pointer(slot);
             let mut back = vec![f64::NAN; n];
             // SAFETY: arrays of n elements.
             if unsafe { fmi3GetFloat64(c, vrs.as_ptr(), n, back.as_mut_ptr(), n) } == fmi3OK {
-                let same = back
-                    .iter()
-                    .zip(values)
-                    .all(|(a, b)| a.to_bits() == b.to_bits());
-                assert!(same, "{function}: set {values:?}, read back {back:?}");
+                for (i, vr) in vrs[..n].iter().enumerate() {
+                    let last = vrs[..n].iter().rposition(|v| v == vr).expect("present");
+                    let (got, set) = (back[i], values[last]);
+                    assert_eq!(
+                        got.to_bits(),
+                        set.to_bits(),
+                        "{function}: {vr} = {set} read back as {got}"
+                    );
+                }
             }
         }
     }
