@@ -1,13 +1,13 @@
 //! What the fuzz targets share: instances of the FMU driven through its exported `fmi2*`
-//! functions in this process (the code the shipped binary has, built with the sanitizer), a
+//! functions (and `fmi3*`, [`fmi3`]) in this process (the code the shipped binary has, built with the sanitizer), a
 //! logger that keeps every message, and the checks every call must pass.
 //!
 //! A panic inside the FMU aborts the fuzzer even where the FMU catches it at its boundary:
 //! libfuzzer-sys installs a panic hook that aborts. So a caught panic, which an importer only
 //! sees as `fmi2Error` and an "internal error" message, is a finding here too.
 //!
-//! [`ops`] is the call-sequence target's input format and its oracle; [`seeds`] the seed
-//! corpus.
+//! [`ops`] is the call-sequence target's input format and its oracle for FMI 2.0, [`ops3`]
+//! for FMI 3.0; [`seeds`] the seed corpus of both.
 
 #![feature(c_variadic)] // the importer's logger is a C variadic function
 #![allow(non_upper_case_globals)] // the C API's constants, matched by name
