@@ -1,23 +1,25 @@
 //! What the fuzz targets share: instances of the FMU driven through its exported `fmi2*`
-//! functions in this process (the code the shipped binary has, built with the sanitizer), a
+//! functions (and `fmi3*`, [`fmi3`]) in this process (the code the shipped binary has, built with the sanitizer), a
 //! logger that keeps every message, and the checks every call must pass.
 //!
 //! A panic inside the FMU aborts the fuzzer even where the FMU catches it at its boundary:
 //! libfuzzer-sys installs a panic hook that aborts. So a caught panic, which an importer only
 //! sees as `fmi2Error` and an "internal error" message, is a finding here too.
 //!
-//! [`ops`] is the call-sequence target's input format and its oracle; [`seeds`] the seed
-//! corpus.
+//! [`ops`] is the call-sequence target's input format and its oracle for FMI 2.0, [`ops3`]
+//! for FMI 3.0; [`seeds`] the seed corpus of both.
 
 #![feature(c_variadic)] // the importer's logger is a C variadic function
 #![allow(non_upper_case_globals)] // the C API's constants, matched by name
 
+pub mod fmi3;
 pub mod ops;
+pub mod ops3;
 pub mod seeds;
 
+use fmu_interface::FmiType;
 use raildrive::fmi::types::*;
 use raildrive::fmi::*;
-use fmu_interface::FmiType;
 use raildrive::model::variables::VARIABLES;
 use std::cell::RefCell;
 use std::ffi::CStr;
@@ -75,7 +77,19 @@ unsafe extern "C" fn keep(
         category: text(category, "category"),
         text: text(message, "message"),
     };
+    keep_message(m);
+}
+
+/// Keeps one message of either version's logger.
+pub(crate) fn keep_message(m: Message) {
     MESSAGES.with_borrow_mut(|all| all.push(m));
+}
+
+/// The value reference of the variable `name`.
+pub fn vr(name: &str) -> u32 {
+    raildrive::model::variables::by_name(name)
+        .expect("a variable of the FMU")
+        .0
 }
 
 pub fn callbacks() -> fmi2CallbackFunctions {
