@@ -1,7 +1,8 @@
 //! Benchmarks through the C ABI: the exported `fmi2*` functions called as a minimal
 //! co-simulation master would, FMU state get/set/serialize, and how the cost grows with
-//! simulated time, slip events and the communication step. `cargo bench --bench fmi`;
-//! targets and figures in BENCHMARKS.md.
+//! simulated time, slip events and the communication step; and a minimal model-exchange
+//! master (forward Euler with event-indicator checks) over the paper case, with the cost of
+//! one evaluation. `cargo bench --bench fmi`; targets and figures in BENCHMARKS.md.
 
 #[path = "../tests/support/direct.rs"]
 mod direct;
@@ -138,5 +139,34 @@ fn growth(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, master, states, growth);
+/// Model exchange: one evaluation (fmi2SetTime + fmi2SetContinuousStates +
+/// fmi2GetDerivatives + fmi2GetEventIndicators) at the wound-up state of 20 s, and the paper
+/// case's 60 s by forward Euler at 1 ms (60,000 evaluations, the events at the indicators'
+/// sign changes).
+fn model_exchange(c: &mut Criterion) {
+    let mut g = c.benchmark_group("model_exchange");
+    g.sample_size(20);
+    let inst = direct::me_instance(&[]);
+    let mut at = direct::Euler::new(inst, 0.0);
+    at.run_to(20.0, 1e-3);
+    g.bench_function("evaluation", |b| {
+        b.iter(|| {
+            at.evaluate();
+            black_box(at.dx[1] + at.z[0])
+        })
+    });
+    free(inst);
+    g.bench_function("paper_60s_euler_1ms", |b| {
+        b.iter(|| {
+            let inst = direct::me_instance(&[]);
+            let mut m = direct::Euler::new(inst, 0.0);
+            m.run_to(60.0, 1e-3);
+            free(inst);
+            black_box(m.events)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, master, states, growth, model_exchange);
 criterion_main!(benches);

@@ -4,12 +4,21 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{e1d81e34-e369-d27e-1220-b42111d4269d}"
+  guid="{49ca063b-1408-4ad6-5556-67272ee6f2e5}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="8">
+  <ModelExchange
+    modelIdentifier="RailDrive"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="RailDrive"
     needsExecutionTool="false"
@@ -45,6 +54,16 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -286,6 +305,70 @@
     <ScalarVariable name="mechanism_code" valueReference="50" description="mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="e2" valueReference="51" description="twist of branch 2: phi1 + delta - phi2 (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="e3" valueReference="52" description="twist of branch 3: phi1 - delta - phi3 (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="der(phi1)" valueReference="53" description="rotor speed, as the derivative of phi1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="47"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="der(w1)" valueReference="54" description="rotor acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="25"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="der(e2)" valueReference="55" description="twist rate of branch 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="52"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="der(w2)" valueReference="56" description="acceleration of wheel 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="26"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="der(e3)" valueReference="57" description="twist rate of branch 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="53"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="der(w3)" valueReference="58" description="acceleration of wheel 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="27"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="der(delta)" valueReference="59" description="rate of the differential's half angle (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="50"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="der(x)" valueReference="60" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="29"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(v)" valueReference="61" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="28"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(E_motor)" valueReference="62" description="motor power" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="42"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="der(W_slip_2)" valueReference="63" description="friction power at contact 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="40"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="der(W_slip_3)" valueReference="64" description="friction power at contact 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="41"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="der(E_damping)" valueReference="65" description="power dissipated by the branch damping" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="45"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="der(E_rolling)" valueReference="66" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="46"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -316,6 +399,22 @@
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="54" dependencies="25"/>
+      <Unknown index="55" dependencies="16 25 26 27 52 53"/>
+      <Unknown index="56" dependencies="25 26 27 52 53"/>
+      <Unknown index="57" dependencies="17 18 19 20 25 26 27 52 53"/>
+      <Unknown index="58" dependencies="25 26 27 52 53"/>
+      <Unknown index="59" dependencies="17 18 19 20 25 26 27 52 53"/>
+      <Unknown index="60" dependencies="25 26 27 52 53"/>
+      <Unknown index="61" dependencies="28"/>
+      <Unknown index="62" dependencies="17 18 19 20 25 26 27 52 53"/>
+      <Unknown index="63" dependencies="16 25"/>
+      <Unknown index="64" dependencies="17 19 26 28"/>
+      <Unknown index="65" dependencies="18 20 27 28"/>
+      <Unknown index="66" dependencies="25 26 27 52 53"/>
+      <Unknown index="67" dependencies="19 20 26 27"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
@@ -343,6 +442,24 @@
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
+      <Unknown index="47"/>
+      <Unknown index="50"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -89,12 +89,71 @@ pub trait Model:
     /// Checks a deserialized model before it is used: a foreign or tampered state is refused.
     fn validate(&self) -> Result<(), ValueError>;
 
+    // Model Exchange: the importer's solver integrates the model. Time, continuous state and
+    // inputs are what the importer sets; the model evaluates, and decides its discrete state
+    // (the contact modes) at events.
+
+    /// The length of the continuous-state vector.
+    const STATES: usize;
+    /// A continuous-state vector ([`Model::STATES`] components, zero by default), for
+    /// buffers that must not allocate.
+    type StateVector: AsRef<[f64]> + AsMut<[f64]> + Default + Copy;
+
+    /// Hands the integration over to the importer: from now on [`Model::advance_to`] is not
+    /// called, and time and state may be set.
+    fn hand_over_integration(&mut self);
+
+    /// Sets the time (inputs that are ramps are evaluated there); any finite time, since an
+    /// importer's solver evaluates ahead and steps back.
+    fn set_time(&mut self, t: f64);
+
+    /// The continuous-state vector ([`Model::STATES`] components).
+    fn continuous_states(&self) -> &[f64];
+
+    /// Sets the continuous-state vector; `x` has [`Model::STATES`] finite components.
+    fn set_continuous_states(&mut self, x: &[f64]);
+
+    /// The time derivative of the continuous-state vector, in the current modes.
+    fn derivatives(&self, dx: &mut [f64]);
+
+    /// The event indicators (the interface's `event_indicators` of them): positive while the
+    /// current modes are consistent, crossing zero where an event is due.
+    fn event_indicators(&self, z: &mut [f64]);
+
+    /// The nominal magnitude of each continuous state, for the importer's error weights.
+    fn nominals(&self, n: &mut [f64]);
+
+    /// The directional derivative of [`Model::derivatives`] along the state direction `dx`
+    /// and the input direction `du`, in the current modes: the Jacobian times a vector.
+    fn directional_derivative(&self, dx: &[f64], du: &Self::Inputs, out: &mut [f64]);
+
+    /// The importer accepted a step at the present time and state (running maxima).
+    fn completed_step(&mut self);
+
+    /// At an event: decides the modes for the present time, state and inputs, with the same
+    /// decision as [`Model::advance_to`] makes, projecting the state onto the new
+    /// constraints; every change goes to `on_event`.
+    fn update_discrete_states(
+        &mut self,
+        on_event: &mut dyn FnMut(&Self::Event),
+    ) -> Result<DiscreteUpdate, AdvanceError>;
+
     /// Input values under their declared rules; slopes need only be finite.
     fn validate_ramp(ramp: &InputRamp<Self::Inputs>) -> Result<(), ValueError> {
         let m = Self::interface();
         m.validate_inputs(&ramp.value)?;
         m.validate_slopes(&ramp.slope)
     }
+}
+
+/// What [`Model::update_discrete_states`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DiscreteUpdate {
+    /// The continuous states changed (projected onto the new constraints).
+    pub states_changed: bool,
+    /// The new modes are not yet consistent at this instant: another update is needed
+    /// (FMI's `newDiscreteStatesNeeded`).
+    pub again: bool,
 }
 
 /// Where [`Model::advance_to_event`] stopped.

@@ -33,3 +33,21 @@ fn stepping_reading_and_setting_allocate_nothing() {
     assert!(out.iter().all(|v| v.is_finite()));
     direct::free(c);
 }
+
+#[test]
+fn model_exchange_evaluations_and_events_allocate_nothing() {
+    // The paper case to 30 s by forward Euler at 1 ms (the first slip at 25.34 s and the stick
+    // after it are events): fmi2SetTime, fmi2SetContinuousStates, fmi2GetDerivatives,
+    // fmi2GetEventIndicators, fmi2CompletedIntegratorStep and the event iterations.
+    let c = direct::me_instance(&[]);
+    let mut master = direct::Euler::new(c, 0.0);
+    let allocations = counting::allocations_in(|| master.run_to(30.0, 1e-3));
+    assert_eq!(allocations, 0);
+    assert!(
+        master.events >= 3,
+        "{} events: the start-up, the slip and the stick",
+        master.events
+    );
+    assert!(master.x.iter().all(|v| v.is_finite()));
+    direct::free(c);
+}

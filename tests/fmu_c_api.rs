@@ -134,12 +134,12 @@ fn instantiate_refuses_what_it_cannot_serve() {
     let cs = sys::fmi2Type_fmi2CoSimulation;
     let name = "refusals";
     let messages = || -> Vec<String> { messages_of(name).into_iter().map(|(_, m)| m).collect() };
-    assert!(instantiate(name, sys::fmi2Type_fmi2ModelExchange, guid(), false).is_null());
+    assert!(instantiate(name, 7, guid(), false).is_null());
     assert!(
         messages()
             .last()
             .unwrap()
-            .contains("fmuType = 0 is not supported")
+            .contains("fmuType = 7 is not an FMI 2.0 interface")
     );
     assert!(instantiate(name, cs, "{bad}", false).is_null());
     assert!(

@@ -4,7 +4,7 @@
 
 use fmu_interface::fmi2::model_description;
 use fmu_interface::{Causality, DefaultExperiment, ModelInterface};
-use raildrive::glue::CAPABILITIES;
+use raildrive::glue::{CAPABILITIES, MODEL_EXCHANGE};
 use raildrive::model::variables::{DEFAULT_EXPERIMENT, RAILDRIVE, VARIABLES, by_name};
 use raildrive::model::{Drive, Params};
 
@@ -76,6 +76,7 @@ fn shallow() -> ModelInterface<Drive> {
         log_categories: m.log_categories,
         experiment: DefaultExperiment { ..*e },
         variables: m.variables,
+        event_indicators: m.event_indicators,
         default_params: m.default_params,
         default_inputs: m.default_inputs,
     }
@@ -83,7 +84,8 @@ fn shallow() -> ModelInterface<Drive> {
 
 #[test]
 fn guid_changes_with_the_interface() {
-    let guid = |m: &ModelInterface<Drive>| model_description(m, &CAPABILITIES).guid;
+    let guid =
+        |m: &ModelInterface<Drive>| model_description(m, &CAPABILITIES, Some(&MODEL_EXCHANGE)).guid;
     let original = guid(&RAILDRIVE);
     assert_eq!(
         guid(&shallow()),
@@ -109,7 +111,7 @@ fn guid_changes_with_the_interface() {
             variant(RAILDRIVE.description, VARIABLES, heavier),
         ),
     ] {
-        let g = model_description(&changed, &CAPABILITIES);
+        let g = model_description(&changed, &CAPABILITIES, Some(&MODEL_EXCHANGE));
         assert_ne!(g.guid, original, "{what}");
         assert!(g.xml.contains(&format!("guid=\"{}\"", g.guid)), "{what}");
     }

@@ -254,8 +254,14 @@ def _input_derivative_buffers_fixed():
 
 
 def simulate(case: Case, fmu: str, interval: float = 0.001, stop: float | None = None,
-             set_input_derivatives: bool = True, debug_logging: bool = True) -> Run:
-    """One fmpy.simulate_fmu run of a case, with the FMI calls and the FMU's log recorded."""
+             set_input_derivatives: bool = True, debug_logging: bool = True,
+             solver: str | None = None, rtol: float | None = None,
+             step_finished=None) -> Run:
+    """One fmpy.simulate_fmu run of a case, with the FMI calls and the FMU's log recorded:
+    co-simulation, or with `solver` ('CVode', 'Euler') model exchange, where fmpy integrates
+    and applies the inputs of the table at its own evaluations (it stops at their steps), and
+    samples only the output grid (record_events=False). `rtol` replaces the case's;
+    `step_finished` is fmpy's callback after every step."""
     from fmpy import simulate_fmu
 
     run = Run(case.name, interval, None)
@@ -274,15 +280,22 @@ def simulate(case: Case, fmu: str, interval: float = 0.001, stop: float | None =
                         message.decode("utf-8", "replace")))
 
     inputs = case.inputs
+    exchange = {}
+    if solver is not None:
+        set_input_derivatives = False
+        exchange = dict(fmi_type="ModelExchange", solver=solver, record_events=False,
+                        step_size=interval)
     if set_input_derivatives:
         inputs = inputs_for_derivatives(inputs)
     with _input_derivative_buffers_fixed():
         run.result = simulate_fmu(
-            fmu, fmi_type="CoSimulation", start_time=case.start,
-            stop_time=case.stop if stop is None else stop, relative_tolerance=case.rtol,
+            fmu, **({"fmi_type": "CoSimulation"} | exchange), start_time=case.start,
+            stop_time=case.stop if stop is None else stop,
+            relative_tolerance=case.rtol if rtol is None else rtol,
             output_interval=interval, start_values=dict(case.params), input=inputs,
             set_input_derivatives=set_input_derivatives and inputs is not None,
-            debug_logging=debug_logging, logger=logger, fmi_call_logger=call_logger)
+            debug_logging=debug_logging, logger=logger, fmi_call_logger=call_logger,
+            step_finished=step_finished)
     return run
 
 
@@ -352,8 +365,10 @@ def check_cross_check(case: Case, result) -> tuple:
     return [problem], stats
 
 
-def check_contact_events(case: Case, run_or_result, logged=None) -> tuple:
-    """Same sequence of contact-mode changes as the reference, event times within 2 ms.
+def check_contact_events(case: Case, run_or_result, logged=None,
+                         tol: float = EVENT_TIME_TOL) -> tuple:
+    """Same sequence of contact-mode changes as the reference, event times within `tol`
+    (2 ms unless given).
 
     The FMU's sequence comes from its mode_2/mode_3 outputs on the 1 ms grid; a change seen
     between samples t_a < t_b lies in (t_a, t_b]. Where the FMU logged that change (logEvents)
@@ -398,11 +413,11 @@ def check_contact_events(case: Case, run_or_result, logged=None) -> tuple:
             where = "t in (%.3f, %.3f] s (from the samples)" % (ta, tb)
         stats["event_dt"].append(dt)
         stats["max_event_dt"] = max(stats["max_event_dt"], abs(dt))
-        if abs(dt) > EVENT_TIME_TOL:
+        if abs(dt) > tol:
             problems.append(
                 "%s: contact event wheel %d %+d -> %+d: FMU at %s, reference at t = %.6f s: "
                 "off by %.2f ms (limit %.1f ms)"
-                % (case.name, w, o, n, where, e.time, dt * 1e3, EVENT_TIME_TOL * 1e3))
+                % (case.name, w, o, n, where, e.time, dt * 1e3, tol * 1e3))
     return problems, stats
 
 

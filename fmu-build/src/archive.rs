@@ -20,9 +20,9 @@ const REQUIRED: [&str; 4] = [
     "model.png",
 ];
 
-/// The 34 functions of the FMI 2.0 co-simulation API: the binary exports these and the FMI 3.0
-/// ones below, no others.
-const FMI2_CO_SIMULATION: [&str; 34] = [
+/// The 44 functions of the FMI 2.0 API, co-simulation and model exchange: the binary exports
+/// these and the FMI 3.0 ones below, no others.
+const FMI2_FUNCTIONS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -57,6 +57,16 @@ const FMI2_CO_SIMULATION: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 /// Every function of the FMI 3.0 API (fmi3Functions.h): the common ones, the co-simulation
@@ -278,11 +288,16 @@ fn check_model_description(xml: &str) -> Vec<String> {
         Some(cs) => problems.push(format!("modelIdentifier is {:?}", cs.modelIdentifier)),
         None => problems.push("modelDescription.xml has no CoSimulation element".into()),
     }
+    match &md.modelExchange {
+        Some(me) if me.modelIdentifier == "RailDrive" => {}
+        Some(me) => problems.push(format!("modelIdentifier is {:?}", me.modelIdentifier)),
+        None => problems.push("modelDescription.xml has no ModelExchange element".into()),
+    }
     problems
 }
 
 /// The binary's dynamic symbol table, read from the ELF file itself (no binutils needed):
-/// the 34 FMI 2.0 and the 75 FMI 3.0 functions defined, nothing else exported.
+/// the 44 FMI 2.0 and the 75 FMI 3.0 functions defined, nothing else exported.
 fn check_exports(binary: &[u8]) -> Vec<String> {
     let file = match object::File::parse(binary) {
         Ok(f) => f,
@@ -294,7 +309,7 @@ fn check_exports(binary: &[u8]) -> Vec<String> {
         .filter_map(|s| s.name().ok())
         .filter(|n| !n.is_empty())
         .collect();
-    let expected: BTreeSet<&str> = FMI2_CO_SIMULATION
+    let expected: BTreeSet<&str> = FMI2_FUNCTIONS
         .into_iter()
         .chain(FMI3_CO_SIMULATION)
         .collect();

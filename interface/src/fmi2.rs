@@ -19,6 +19,14 @@ pub struct CoSimulation {
     pub provides_directional_derivative: bool,
 }
 
+/// The model-exchange capabilities the FMI 2.0 glue implements (the `ModelExchange` element).
+pub struct ModelExchange {
+    pub completed_integrator_step_not_needed: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
 /// A generated model description.
 pub struct Generated {
     pub xml: String,
@@ -26,11 +34,16 @@ pub struct Generated {
     pub guid: String,
 }
 
-/// The model description of `m` with the capabilities `cs`.
-pub fn model_description<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation) -> Generated {
-    let guid = format_guid(fnv1a_128(render(m, cs, "").as_bytes()));
+/// The model description of `m` with the co-simulation capabilities `cs` and, when given,
+/// the model-exchange ones `me`.
+pub fn model_description<Q: Quantities>(
+    m: &ModelInterface<Q>,
+    cs: &CoSimulation,
+    me: Option<&ModelExchange>,
+) -> Generated {
+    let guid = format_guid(fnv1a_128(render(m, cs, me, "").as_bytes()));
     Generated {
-        xml: render(m, cs, &guid),
+        xml: render(m, cs, me, &guid),
         guid,
     }
 }
@@ -119,8 +132,14 @@ pub(crate) fn write_header(w: &mut String) {
     );
 }
 
-fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -> String {
+fn render<Q: Quantities>(
+    m: &ModelInterface<Q>,
+    cs: &CoSimulation,
+    me: Option<&ModelExchange>,
+    guid: &str,
+) -> String {
     let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
+    let states = m.continuous_states();
     let mut x = String::new();
     let w = &mut x;
     write_header(w);
@@ -129,11 +148,26 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
         w,
         "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{name}\"\n  guid=\"{guid}\"\n  \
          description=\"{}\"\n  version=\"{}\"\n  generationTool=\"RailDrive (fmu-interface)\"\n  \
-         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
+         variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"{}\">",
         esc(m.description),
         esc(m.version),
+        if me.is_some() { m.event_indicators } else { 0 },
     );
     let b = |x: bool| if x { "true" } else { "false" };
+    if let Some(me) = me {
+        let _ = writeln!(
+            w,
+            "  <ModelExchange\n    modelIdentifier=\"{name}\"\n    needsExecutionTool=\"false\"\n    \
+             completedIntegratorStepNotNeeded=\"{}\"\n    \
+             canBeInstantiatedOnlyOncePerProcess=\"false\"\n    \
+             canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"{}\"\n    \
+             canSerializeFMUstate=\"{}\"\n    providesDirectionalDerivative=\"{}\"/>",
+            b(me.completed_integrator_step_not_needed),
+            b(me.can_get_and_set_fmu_state),
+            b(me.can_serialize_fmu_state),
+            b(me.provides_directional_derivative),
+        );
+    }
     let _ = writeln!(
         w,
         "  <CoSimulation\n    modelIdentifier=\"{name}\"\n    needsExecutionTool=\"false\"\n    \
@@ -208,26 +242,45 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, guid: &str) -
         if let Some(start) = format_start(v, &params, &inputs) {
             let _ = write!(w, " start=\"{start}\"");
         }
+        if let crate::Access::Derivative { state, .. } = v.access {
+            let _ = write!(w, " derivative=\"{}\"", states[state].0 + 1);
+        }
         w.push_str("/>\n    </ScalarVariable>\n");
     }
     w.push_str("  </ModelVariables>\n");
 
-    // Outputs are the only initial unknowns: a co-simulation FMU without exposed states or
-    // calculated parameters (FMI 2.0, 2.2.8).
-    let unknowns = |w: &mut String, deps: fn(&Variable<Q>) -> &'static [&'static str]| {
-        for (i, v) in m.of(Causality::Output) {
-            let _ = writeln!(
-                w,
-                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
-                i + 1,
-                indices(m, deps(v))
-            );
+    // Outputs and derivatives with their dependencies; the initial unknowns are the outputs,
+    // the continuous states and their derivatives (FMI 2.0, 2.2.8), in index order: those that
+    // are outputs with their declared initial dependencies, the others on all knowns (no
+    // `dependencies` attribute).
+    let unknown = |w: &mut String, vr: u32, deps: Option<&[&str]>| {
+        let _ = write!(w, "      <Unknown index=\"{}\"", vr + 1);
+        if let Some(deps) = deps {
+            let _ = write!(w, " dependencies=\"{}\"", indices(m, deps));
         }
+        w.push_str("/>\n");
     };
     w.push_str("  <ModelStructure>\n    <Outputs>\n");
-    unknowns(w, |v| v.depends_on);
-    w.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    unknowns(w, |v| v.initially_depends_on);
+    for (vr, v) in m.of(Causality::Output) {
+        unknown(w, vr, Some(v.depends_on));
+    }
+    w.push_str("    </Outputs>\n");
+    if !states.is_empty() {
+        w.push_str("    <Derivatives>\n");
+        for &(_, der) in &states {
+            unknown(w, der, Some(m.variables[der as usize].depends_on));
+        }
+        w.push_str("    </Derivatives>\n");
+    }
+    w.push_str("    <InitialUnknowns>\n");
+    for (vr, v) in m.variables.iter().enumerate() {
+        let vr = vr as u32;
+        if v.causality() == Causality::Output {
+            unknown(w, vr, Some(v.initially_depends_on));
+        } else if states.iter().any(|&(s, d)| s == vr || d == vr) {
+            unknown(w, vr, None);
+        }
+    }
     w.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     x
 }

@@ -61,6 +61,8 @@ pub struct ModelInterface<Q: Quantities> {
     pub experiment: DefaultExperiment,
     /// In value-reference order: a variable's value reference is its index.
     pub variables: &'static [Variable<Q>],
+    /// The number of event indicators (Model Exchange): the model's switching functions.
+    pub event_indicators: usize,
     /// The parameters and inputs the start values are taken from.
     pub default_params: fn() -> Q::Params,
     pub default_inputs: fn() -> Q::Inputs,
@@ -86,6 +88,29 @@ impl<Q: Quantities> ModelInterface<Q> {
             .enumerate()
             .filter(move |(_, v)| v.causality() == c)
             .map(|(i, v)| (i as u32, v))
+    }
+
+    /// The continuous states in state-vector order: entry k is (value reference of state k,
+    /// value reference of its derivative), from the [`Access::Derivative`] declarations.
+    /// Panics if a derivative names no variable or the states are not 0, 1, ... in order:
+    /// every test that generates a description then fails.
+    pub fn continuous_states(&self) -> Vec<(u32, u32)> {
+        let mut states = Vec::new();
+        for (vr, v) in self.variables.iter().enumerate() {
+            if let Access::Derivative { state, of } = v.access {
+                assert_eq!(
+                    state,
+                    states.len(),
+                    "derivative {} out of state-vector order",
+                    v.name
+                );
+                let (of_vr, _) = self
+                    .by_name(of)
+                    .unwrap_or_else(|| panic!("{} is the derivative of unknown {of:?}", v.name));
+                states.push((of_vr, vr as u32));
+            }
+        }
+        states
     }
 
     /// Every Real parameter under its rule, in table order.

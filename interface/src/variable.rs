@@ -55,6 +55,13 @@ pub enum Access<Q: Quantities> {
     Output(usize),
     /// A Real local (inspectable, not an output): the model's real signal with this index.
     Local(usize),
+    /// A Real local that is component `.0` of the model's continuous-state vector (a state
+    /// that no output or signal shows).
+    State(usize),
+    /// A Real local: the time derivative of component `state` of the continuous-state
+    /// vector, whose variable is named `of` (FMI 2.0's `derivative` attribute). Its
+    /// `depends_on` lists the states and inputs it depends on (`ModelStructure/Derivatives`).
+    Derivative { state: usize, of: &'static str },
     /// An Integer output.
     IntegerOutput(fn(&Q::Model) -> i32),
     /// A Boolean output.
@@ -142,6 +149,7 @@ pub struct Variable<Q: Quantities> {
     pub rule: Rule,
     /// Outputs: the inputs the output depends on directly, within one instant (its
     /// `ModelStructure/Outputs` dependencies). Empty: a function of the state only.
+    /// Derivatives: the states and inputs it depends on (`ModelStructure/Derivatives`).
     pub depends_on: &'static [&'static str],
     /// Outputs: the parameters and inputs the output's value at the start depends on (its
     /// `InitialUnknowns` dependencies).
@@ -251,6 +259,35 @@ impl<Q: Quantities> Variable<Q> {
         Self::real(name, Access::Local(signal), unit, Rule::FINITE, description)
     }
 
+    /// A Real local: component `index` of the continuous-state vector.
+    pub const fn state(
+        name: &'static str,
+        index: usize,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(name, Access::State(index), unit, Rule::FINITE, description)
+    }
+
+    /// A Real local: the derivative of continuous state `state`, the variable named `of`,
+    /// depending on the states and inputs `depends_on`.
+    pub const fn derivative(
+        name: &'static str,
+        (state, of): (usize, &'static str),
+        unit: &'static str,
+        depends_on: &'static [&'static str],
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            Access::Derivative { state, of },
+            unit,
+            Rule::FINITE,
+            description,
+        )
+        .depends_on(depends_on)
+    }
+
     pub const fn integer_output(
         name: &'static str,
         get: fn(&Q::Model) -> i32,
@@ -294,9 +331,12 @@ impl<Q: Quantities> Variable<Q> {
     pub fn fmi_type(&self) -> FmiType {
         match self.access {
             Access::EnumParameter { .. } => FmiType::Enumeration,
-            Access::Parameter(_) | Access::Input(_) | Access::Output(_) | Access::Local(_) => {
-                FmiType::Real
-            }
+            Access::Parameter(_)
+            | Access::Input(_)
+            | Access::Output(_)
+            | Access::Local(_)
+            | Access::State(_)
+            | Access::Derivative { .. } => FmiType::Real,
             Access::IntegerParameter { .. } | Access::IntegerOutput(_) => FmiType::Integer,
             Access::BooleanOutput(_) => FmiType::Boolean,
         }
@@ -316,7 +356,7 @@ impl<Q: Quantities> Variable<Q> {
             | Access::EnumParameter { .. }
             | Access::IntegerParameter { .. } => Causality::Parameter,
             Access::Input(_) => Causality::Input,
-            Access::Local(_) => Causality::Local,
+            Access::Local(_) | Access::State(_) | Access::Derivative { .. } => Causality::Local,
             Access::Output(_) | Access::IntegerOutput(_) | Access::BooleanOutput(_) => {
                 Causality::Output
             }

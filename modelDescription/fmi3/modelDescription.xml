@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailDrive"
-  instantiationToken="{e7d5718c-4ad3-aab1-7ed8-cd9b265a4d8f}"
+  instantiationToken="{84f47055-e88b-70a1-b878-0246219a415e}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -48,6 +48,16 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
@@ -85,7 +95,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" tolerance="0.0000000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="51" causality="independent" variability="continuous" unit="s" description="simulation time"/>
+    <Float64 name="time" valueReference="67" causality="independent" variability="continuous" unit="s" description="simulation time"/>
     <Enumeration name="mechanism" valueReference="0" description="1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="Mechanism" start="1"/>
     <Float64 name="J1" valueReference="1" description="rotor moment of inertia, reduced to the wheel axis" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="850"/>
     <Float64 name="J2" valueReference="2" description="moment of inertia of the left branch (wheel 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="400"/>
@@ -137,6 +147,22 @@
     <Float64 name="phi3" valueReference="48" description="angle of wheel 3" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="delta" valueReference="49" description="differential: half the angle between its output shafts (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Int32 name="mechanism_code" valueReference="50" description="mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="e2" valueReference="51" description="twist of branch 2: phi1 + delta - phi2 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="e3" valueReference="52" description="twist of branch 3: phi1 - delta - phi3 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="der(phi1)" valueReference="53" description="rotor speed, as the derivative of phi1" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(w1)" valueReference="54" description="rotor acceleration" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(e2)" valueReference="55" description="twist rate of branch 2" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(w2)" valueReference="56" description="acceleration of wheel 2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(e3)" valueReference="57" description="twist rate of branch 3" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(w3)" valueReference="58" description="acceleration of wheel 3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(delta)" valueReference="59" description="rate of the differential's half angle (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(x)" valueReference="60" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(v)" valueReference="61" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="der(E_motor)" valueReference="62" description="motor power" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(W_slip_2)" valueReference="63" description="friction power at contact 2" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(W_slip_3)" valueReference="64" description="friction power at contact 3" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(E_damping)" valueReference="65" description="power dissipated by the branch damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(E_rolling)" valueReference="66" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>

@@ -1,5 +1,7 @@
-//! The 34 functions of the FMI 2.0 co-simulation API, as Rust functions generic over the
-//! model; [`export_fmi2!`](crate::export_fmi2) exports them under their C names for one model.
+//! The 44 functions of the FMI 2.0 API (the common, co-simulation and model-exchange ones), as
+//! Rust functions generic over the model; [`export_fmi2!`](crate::export_fmi2) exports them
+//! under their C names for one model. An instance is one of co-simulation or model exchange
+//! (`fmuType`); the functions of the other interface refuse it.
 //!
 //! Every function that takes an instance goes through [`guarded`]: the instance pointer must
 //! be one this binary handed out and has not freed; the instance's phase must be one the
@@ -11,14 +13,15 @@
 //! Array arguments may be null only when their length is zero; every other null pointer is an
 //! `fmi2Error`. Unsupported functions (directional derivatives, `fmi2CancelStep`) return
 //! `fmi2Error` with a message; status kinds the FMU cannot report return `fmi2Discard`, as
-//! FMI 2.0 (4.2.3) says.
+//! FMI 2.0 (4.2.3) says. Directional derivatives are provided to model-exchange instances.
 
 #![allow(non_snake_case, non_upper_case_globals)] // the C API's own names
 
-use super::fmu_state::FmuState;
+use super::fmu_state::{FmuState, Interface};
 use super::logger::{Category, Logger};
 use super::phase::{
-    ANY, ANY_BUT_ERROR, INITIALIZATION, INSTANTIATED, Phase, READABLE, SETTABLE, SIMULATED, STATUS,
+    ANY, ANY_BUT_ERROR, CONTINUOUS_TIME, EVALUABLE, EVENT_MODE, EVENT_OR_CONTINUOUS,
+    INITIALIZATION, INSTANTIATED, NOMINALS, Phase, READABLE, SETTABLE, SIMULATED, STATUS,
     STEP_COMPLETE, STEPPING,
 };
 use super::registry::{INSTANCES, Registry, STATES};
@@ -284,13 +287,18 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         if name.is_none_or(CStr::is_empty) {
             return refuse("instanceName must be a non-empty string".into());
         }
-        if fmuType != fmi2CoSimulation {
-            return refuse(format!(
-                "fmuType = {fmuType} is not supported: {} is a co-simulation FMU \
-                 (fmuType {fmi2CoSimulation})",
-                M::interface().name
-            ));
-        }
+        let interface = match fmuType {
+            fmi2CoSimulation => Interface::CoSimulation,
+            fmi2ModelExchange => Interface::ModelExchange,
+            _ => {
+                return refuse(format!(
+                    "fmuType = {fmuType} is not an FMI 2.0 interface: {} supports \
+                     model exchange (fmuType {fmi2ModelExchange}) and co-simulation \
+                     (fmuType {fmi2CoSimulation})",
+                    M::interface().name
+                ));
+            }
+        };
         // SAFETY: a non-null fmuGUID is a NUL-terminated string.
         match unsafe { string(fmuGUID, "fmuGUID") } {
             Err(Error(why)) => return refuse(why),
@@ -305,7 +313,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         }
         let instance = Box::new(Instance::<M> {
             logger,
-            state: FmuState::default(),
+            state: FmuState::new(interface),
         });
         let c = Box::into_raw(instance).cast::<c_void>();
         INSTANCES.insert(c);
@@ -395,9 +403,9 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    /// Back to the state after fmi2Instantiate; the log settings stay.
+    /// Back to the state after fmi2Instantiate; the log settings and the interface stay.
     fn fmi2Reset() in ANY => |inst| {
-        inst.state = FmuState::default();
+        inst.state = FmuState::new(inst.state.interface);
         Ok(Outcome::Ok)
     }
 
@@ -471,9 +479,18 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
+    /// A state of the other interface (co-simulation, model exchange) is refused.
     fn fmi2SetFMUstate(FMUstate: fmi2FMUstate) in ANY => |inst| {
         // SAFETY: checked against the registry.
-        inst.state = unsafe { fmu_state::<M>(FMUstate, "FMUstate") }?.clone();
+        let state = unsafe { fmu_state::<M>(FMUstate, "FMUstate") }?;
+        if state.interface != inst.state.interface {
+            return Err(Error(format!(
+                "FMUstate was saved by an instance for {}; this instance is for {}",
+                state.interface.name(),
+                inst.state.interface.name()
+            )));
+        }
+        inst.state.clone_from(state);
         Ok(Outcome::Ok)
     }
 
@@ -525,15 +542,30 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
+    /// Model exchange: the exact Jacobian of the state derivatives in the current modes,
+    /// times the seed. Co-simulation instances do not provide it.
     fn fmi2GetDirectionalDerivative(
-        _vUnknown_ref: *const fmi2ValueReference,
-        _nUnknown: usize,
-        _vKnown_ref: *const fmi2ValueReference,
-        _nKnown: usize,
-        _dvKnown: *const fmi2Real,
-        _dvUnknown: *mut fmi2Real,
-    ) in ANY => |_inst| {
-        Err(Error("directional derivatives are not supported (providesDirectionalDerivative = false)".into()))
+        vUnknown_ref: *const fmi2ValueReference,
+        nUnknown: usize,
+        vKnown_ref: *const fmi2ValueReference,
+        nKnown: usize,
+        dvKnown: *const fmi2Real,
+        dvUnknown: *mut fmi2Real,
+    ) in ANY => |inst| {
+        if inst.state.interface == Interface::CoSimulation {
+            return Err(Error("directional derivatives are not supported in co-simulation (providesDirectionalDerivative = false there; an instance for model exchange provides them)".into()));
+        }
+        // SAFETY: FMI 2.0 arguments.
+        let (unknowns, knowns, seed, out) = unsafe {
+            (
+                array(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
+                array(vKnown_ref, nKnown, "vKnown_ref[]")?,
+                array(dvKnown, nKnown, "dvKnown[]")?,
+                array_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
+            )
+        };
+        inst.state.get_directional_derivative(unknowns, knowns, seed, out)?;
+        Ok(Outcome::Ok)
     }
 
     /// First-order input derivatives: the inputs are linear within the next steps.
@@ -543,6 +575,7 @@ with_instance! {
         order: *const fmi2Integer,
         value: *const fmi2Real,
     ) in SETTABLE => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         // SAFETY: FMI 2.0 arguments.
         let (vr, order, value) = unsafe {
             (array(vr, nvr, "vr[]")?, array(order, nvr, "order[]")?, array(value, nvr, "value[]")?)
@@ -557,6 +590,7 @@ with_instance! {
         order: *const fmi2Integer,
         value: *mut fmi2Real,
     ) in SIMULATED => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         // SAFETY: FMI 2.0 arguments.
         let (vr, order, value) = unsafe {
             (array(vr, nvr, "vr[]")?, array(order, nvr, "order[]")?, array_mut(value, nvr, "value[]")?)
@@ -576,17 +610,20 @@ with_instance! {
         state.do_step(currentCommunicationPoint, communicationStepSize, &mut |e| logger.event(e))
     }
 
-    fn fmi2CancelStep() in ANY => |_inst| {
+    fn fmi2CancelStep() in ANY => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         Err(Error("fmi2DoStep is synchronous: there is no step in progress to cancel".into()))
     }
 
-    fn fmi2GetStatus(s: fmi2StatusKind, _value: *mut fmi2Status) in STATUS => |_inst| {
+    fn fmi2GetStatus(s: fmi2StatusKind, _value: *mut fmi2Status) in STATUS => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         status_unavailable(s)
     }
 
     /// fmi2LastSuccessfulTime: the time the instance reached (after a discard, where it
     /// stopped).
     fn fmi2GetRealStatus(s: fmi2StatusKind, value: *mut fmi2Real) in STATUS => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         if s != fmi2LastSuccessfulTime {
             return status_unavailable(s);
         }
@@ -595,13 +632,15 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    fn fmi2GetIntegerStatus(s: fmi2StatusKind, _value: *mut fmi2Integer) in STATUS => |_inst| {
+    fn fmi2GetIntegerStatus(s: fmi2StatusKind, _value: *mut fmi2Integer) in STATUS => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         status_unavailable(s)
     }
 
     /// fmi2Terminated: true after a discard the simulation cannot go on from, and after
     /// fmi2Terminate.
     fn fmi2GetBooleanStatus(s: fmi2StatusKind, value: *mut fmi2Boolean) in STATUS => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         if s != fmi2Terminated {
             return status_unavailable(s);
         }
@@ -610,12 +649,110 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    fn fmi2GetStringStatus(s: fmi2StatusKind, _value: *mut fmi2String) in STATUS => |_inst| {
+    fn fmi2GetStringStatus(s: fmi2StatusKind, _value: *mut fmi2String) in STATUS => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         status_unavailable(s)
+    }
+
+    // Model exchange (FMI 2.0, 3.2.3).
+
+    fn fmi2EnterEventMode() in CONTINUOUS_TIME => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        inst.state.enter_event_mode();
+        Ok(Outcome::Ok)
+    }
+
+    /// Decides the contact modes at the present time and state (the event iteration); no
+    /// time events (the inputs are the importer's, the model has no clock of its own).
+    fn fmi2NewDiscreteStates(eventInfo: *mut fmi2EventInfo) in EVENT_MODE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 argument.
+        let info = unsafe { out(eventInfo, "eventInfo") }?;
+        let Instance { logger, state } = inst;
+        let (outcome, e) = state.new_discrete_states(&mut |e| logger.event(e))?;
+        let flag = |b: bool| if b { fmi2True } else { fmi2False };
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: flag(e.new_discrete_states_needed),
+            terminateSimulation: flag(e.terminate_simulation),
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: flag(e.values_of_continuous_states_changed),
+            nextEventTimeDefined: fmi2False,
+            nextEventTime: 0.0,
+        };
+        Ok(outcome)
+    }
+
+    fn fmi2EnterContinuousTimeMode() in EVENT_MODE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        inst.state.enter_continuous_time_mode();
+        Ok(Outcome::Ok)
+    }
+
+    /// Folds the accepted state into the running maxima; never asks for an event (the
+    /// event indicators locate every one).
+    fn fmi2CompletedIntegratorStep(
+        _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+        enterEventMode: *mut fmi2Boolean,
+        terminateSimulation: *mut fmi2Boolean,
+    ) in CONTINUOUS_TIME => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let (enter, terminate) = unsafe {
+            (out(enterEventMode, "enterEventMode")?, out(terminateSimulation, "terminateSimulation")?)
+        };
+        inst.state.completed_integrator_step()?;
+        (*enter, *terminate) = (fmi2False, fmi2False);
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetTime(time: fmi2Real) in EVENT_OR_CONTINUOUS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        inst.state.set_time(time)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) in CONTINUOUS_TIME => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let x = unsafe { array(x, nx, "x[]") }?;
+        inst.state.set_continuous_states(x)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let dx = unsafe { array_mut(derivatives, nx, "derivatives[]") }?;
+        inst.state.get_derivatives(dx)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetEventIndicators(eventIndicators: *mut fmi2Real, ni: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let z = unsafe { array_mut(eventIndicators, ni, "eventIndicators[]") }?;
+        inst.state.get_event_indicators(z)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let x = unsafe { array_mut(x, nx, "x[]") }?;
+        inst.state.get_continuous_states(x)?;
+        Ok(Outcome::Ok)
+    }
+
+    fn fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize) in NOMINALS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 2.0 arguments.
+        let n = unsafe { array_mut(x_nominal, nx, "x_nominal[]") }?;
+        inst.state.get_nominals(n)?;
+        Ok(Outcome::Ok)
     }
 }
 
-/// Exports the FMI 2.0 co-simulation functions for the model `$model` under their C names
+/// Exports the FMI 2.0 functions (co-simulation and model exchange) for the model `$model` under their C names
 /// (one model per binary), with `guid()`: the GUID its model description has. Each exported
 /// function forwards to the generic one of [`crate::glue::exports`]; `tests/abi_types.rs`
 /// checks every signature against the standard's headers.
@@ -699,6 +836,23 @@ macro_rules! export_fmi2 {
                 -> fmi2Status;
             fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String)
                 -> fmi2Status;
+            fmi2EnterEventMode(c: fmi2Component) -> fmi2Status;
+            fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> fmi2Status;
+            fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status;
+            fmi2CompletedIntegratorStep(c: fmi2Component,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean,
+                terminateSimulation: *mut fmi2Boolean) -> fmi2Status;
+            fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status;
+            fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize)
+                -> fmi2Status;
+            fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize)
+                -> fmi2Status;
+            fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize)
+                -> fmi2Status;
+            fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize)
+                -> fmi2Status;
+            fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real,
+                nx: usize) -> fmi2Status;
         );
     };
     (@forward $model:ty; $($name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty;)*) => {$(

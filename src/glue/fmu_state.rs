@@ -38,6 +38,22 @@ pub struct Failure {
     pub terminal: bool,
 }
 
+/// The FMI 2.0 interface an instance was instantiated for (`fmuType`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "co-simulation",
+            Interface::ModelExchange => "model exchange",
+        }
+    }
+}
+
 /// The state of one simulation: FMI phase, experiment, parameters, inputs, model.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(bound = "")]
@@ -51,6 +67,8 @@ pub struct FmuState<M: Model> {
     /// The simulated model, from `fmi2ExitInitializationMode` on.
     pub model: Option<M>,
     pub failure: Option<Failure>,
+    /// Co-simulation or model exchange: which state machine the phase follows.
+    pub interface: Interface,
 }
 
 impl<M: Model> Default for FmuState<M> {
@@ -71,6 +89,7 @@ impl<M: Model> Default for FmuState<M> {
             },
             model: None,
             failure: None,
+            interface: Interface::CoSimulation,
         }
     }
 }
@@ -95,6 +114,26 @@ pub fn non_finite_output<M: Model>(model: &M) -> Option<(&'static str, f64)> {
 }
 
 impl<M: Model> FmuState<M> {
+    /// The state after `fmi2Instantiate` or `fmi2Reset` of an instance for `interface`.
+    pub fn new(interface: Interface) -> Self {
+        FmuState {
+            interface,
+            ..FmuState::default()
+        }
+    }
+
+    /// Refuses a function of the other interface than the instance's.
+    pub fn require(&self, interface: Interface) -> Result<()> {
+        if self.interface == interface {
+            return Ok(());
+        }
+        Err(Error(format!(
+            "illegal call: a function of {}, but the instance was instantiated for {}",
+            interface.name(),
+            self.interface.name()
+        )))
+    }
+
     /// The solver settings of this experiment.
     pub fn settings(&self) -> Settings {
         Settings {
@@ -166,11 +205,17 @@ impl<M: Model> FmuState<M> {
     /// Validates the parameters and starts the model; on an error the instance stays in
     /// initialization mode, so the importer can correct the values.
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        let model = self
+        let mut model = self
             .initial_model()
             .map_err(|Error(e)| Error(format!("{e}; the instance stays in initialization mode")))?;
+        self.phase = match self.interface {
+            Interface::CoSimulation => Phase::StepComplete,
+            Interface::ModelExchange => {
+                model.hand_over_integration();
+                Phase::EventMode
+            }
+        };
         self.model = Some(model);
-        self.phase = Phase::StepComplete;
         Ok(())
     }
 

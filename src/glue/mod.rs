@@ -3,16 +3,19 @@
 //! values in [`exports`], everything else is safe Rust.
 //!
 //! - [`types`]: the C types of the FMI 2.0 headers.
-//! - [`exports`]: the 34 `fmi2*` functions as generic Rust functions, each guarded by the
+//! - [`exports`]: the 44 `fmi2*` functions as generic Rust functions, each guarded by the
 //!   phases it is allowed in (`phase`), with panics caught at the boundary; the macro
 //!   [`export_fmi2!`](crate::export_fmi2) exports them for one model under their C names.
 //! - `fmu_state`: what an instance simulates (the FMU state), and its life cycle.
+//! - `exchange`: the model-exchange operations of the FMU state (event iteration, states,
+//!   derivatives, event indicators, directional derivatives).
 //! - `values`: getting and setting variables by value reference, through the model's
 //!   variable declarations.
 //! - `snapshot`: the serialized FMU state.
 //! - `logger`: the importer's logger and the log categories.
 //! - `registry`: the pointers handed out, so that a bad one is an error, not a crash.
 
+mod exchange;
 pub mod exports;
 pub mod fmi3;
 mod fmu_state;
@@ -27,7 +30,7 @@ mod values;
 pub use values::PANIC_PROBE;
 
 use crate::boundary::Model;
-use fmu_interface::fmi2::{CoSimulation, Generated, model_description};
+use fmu_interface::fmi2::{CoSimulation, Generated, ModelExchange, model_description};
 use fmu_state::FmuState;
 use logger::Logger;
 
@@ -41,9 +44,18 @@ pub const CAPABILITIES: CoSimulation = CoSimulation {
     provides_directional_derivative: false,
 };
 
-/// The FMI 2.0 model description of model `M`, as the glue implements it.
+/// What the FMI 2.0 model-exchange glue implements, as its model description states it.
+pub const MODEL_EXCHANGE: ModelExchange = ModelExchange {
+    completed_integrator_step_not_needed: false,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: true,
+};
+
+/// The FMI 2.0 model description of model `M`, as the glue implements it: one archive with
+/// both interfaces.
 pub fn fmi2_description<M: Model>() -> Generated {
-    model_description(M::interface(), &CAPABILITIES)
+    model_description(M::interface(), &CAPABILITIES, Some(&MODEL_EXCHANGE))
 }
 
 /// Why a call failed (`fmi2Error`); logged under `logStatusError`, prefixed with the

@@ -1,5 +1,9 @@
-//! The FMI 2.0 co-simulation state machine (FMI 2.0, 4.2.4): the phases an instance goes
-//! through and, for every function, the phases it may be called in.
+//! The FMI 2.0 state machines of co-simulation (FMI 2.0, 4.2.4) and of model exchange
+//! (3.2.3): the phases an instance goes through and, for every function, the phases it may be
+//! called in. The two share the phases from instantiation to initialization and after
+//! termination; between them a co-simulation instance steps (`StepComplete`, `StepFailed`),
+//! a model-exchange one alternates between `EventMode` and `ContinuousTimeMode`. The functions
+//! of one interface refuse an instance of the other (`FmuState::require`).
 //!
 //! An `fmi2Error` that rejects a call (bad argument, illegal call sequence, invalid value)
 //! leaves the instance exactly as it was, phase included, so the importer may go on; that is
@@ -25,13 +29,18 @@ pub enum Phase {
     Terminated,
     /// A panic was caught: only reads, state restore, reset and free.
     Error,
-    /// FMI 3.0 only (after the FMI 2.0 phases, so that their serialized codes stay): Event
-    /// Mode, between `fmi3EnterEventMode` (or `fmi3ExitInitializationMode` with
-    /// `eventModeUsed`) and `fmi3EnterStepMode`.
+    /// Event Mode (after the first phases, so that their serialized codes stay): FMI 3.0
+    /// co-simulation's, between `fmi3EnterEventMode` (or `fmi3ExitInitializationMode` with
+    /// `eventModeUsed`) and `fmi3EnterStepMode`; FMI 2.0 model exchange's, after
+    /// `fmi2ExitInitializationMode` or `fmi2EnterEventMode` and until
+    /// `fmi2EnterContinuousTimeMode`.
     EventMode,
     /// FMI 3.0 only: inside the importer's intermediate-update callback, during
     /// `fmi3DoStep`; only reads are allowed. Never in a saved FMU state.
     IntermediateUpdate,
+    /// FMI 2.0 model exchange: between `fmi2EnterContinuousTimeMode` and
+    /// `fmi2EnterEventMode` (or `fmi2Terminate`).
+    ContinuousTimeMode,
 }
 
 use Phase::*;
@@ -47,16 +56,20 @@ impl Phase {
             Error => "error",
             EventMode => "event mode",
             IntermediateUpdate => "intermediate update mode",
+            ContinuousTimeMode => "continuous-time mode",
         }
     }
 }
 
-/// Sets of phases a function is allowed in.
+/// Sets of phases a function is allowed in. (Event Mode and Continuous-Time Mode are
+/// model exchange's; a co-simulation FMI 2.0 instance never enters them.)
 pub const ANY: &[Phase] = &[
     Instantiated,
     InitializationMode,
     StepComplete,
     StepFailed,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     Error,
 ];
@@ -65,24 +78,57 @@ pub const ANY_BUT_ERROR: &[Phase] = &[
     InitializationMode,
     StepComplete,
     StepFailed,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
 ];
 pub const INSTANTIATED: &[Phase] = &[Instantiated];
 pub const INITIALIZATION: &[Phase] = &[InitializationMode];
 pub const STEP_COMPLETE: &[Phase] = &[StepComplete];
 /// `fmi2Terminate`.
-pub const STEPPING: &[Phase] = &[StepComplete, StepFailed];
+pub const STEPPING: &[Phase] = &[StepComplete, StepFailed, EventMode, ContinuousTimeMode];
 /// `fmi2GetXXX`: once values exist (initialization mode on).
 pub const READABLE: &[Phase] = &[
     InitializationMode,
     StepComplete,
     StepFailed,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     Error,
 ];
 /// `fmi2SetXXX`, `fmi2SetRealInputDerivatives`; each variable's causality narrows it further.
-pub const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+pub const SETTABLE: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+];
 /// `fmi2GetRealOutputDerivatives`: once the drive exists.
 pub const SIMULATED: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
 /// `fmi2GetXXXStatus`.
 pub const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
+/// `fmi2NewDiscreteStates`, `fmi2EnterContinuousTimeMode`.
+pub const EVENT_MODE: &[Phase] = &[EventMode];
+/// `fmi2EnterEventMode`, `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
+pub const CONTINUOUS_TIME: &[Phase] = &[ContinuousTimeMode];
+/// `fmi2SetTime`.
+pub const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode];
+/// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
+/// `fmi2GetDirectionalDerivative` (model exchange).
+pub const EVALUABLE: &[Phase] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+/// `fmi2GetNominalsOfContinuousStates`.
+pub const NOMINALS: &[Phase] = &[
+    Instantiated,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];

@@ -15,7 +15,7 @@
 //! A blob that fails any check (or whose decoded state is inconsistent) is refused with a
 //! message; nothing is ever taken from it half-way.
 
-use super::fmu_state::{FmuState, non_finite_output};
+use super::fmu_state::{FmuState, Interface, non_finite_output};
 use super::phase::Phase;
 use super::{Error, Result, Version};
 use crate::boundary::Model;
@@ -24,8 +24,9 @@ use fmu_interface::fnv::fnv1a_128;
 
 const MAGIC: &[u8; 8] = b"RDFMUST\0";
 /// Bump when the layout of [`FmuState`] (or of a model's state) changes. (2: the drive's
-/// evaluation no longer keeps the applied forces.)
-const FORMAT_VERSION: u32 = 2;
+/// evaluation no longer keeps the applied forces; 3: model exchange, the instance's
+/// interface and the drive's `external`.)
+const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 52;
 
 fn interface_hash<M: Model>(version: Version) -> u128 {
@@ -138,10 +139,24 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
         return Err(format!("experiment {e:?}"));
     }
     M::validate_ramp(&s.ramp).map_err(|e| format!("input {e}"))?;
-    let initialized = matches!(
-        s.phase,
-        Phase::StepComplete | Phase::StepFailed | Phase::Terminated
-    ) || (version == Version::Fmi3 && s.phase == Phase::EventMode);
+    // Each interface's own phases: stepping for co-simulation (FMI 3.0's Event Mode too),
+    // Event and Continuous-Time Mode for FMI 2.0 model exchange; FMI 3.0 has no model
+    // exchange here.
+    let initialized = match (version, s.interface) {
+        (_, Interface::CoSimulation) => {
+            matches!(
+                s.phase,
+                Phase::StepComplete | Phase::StepFailed | Phase::Terminated
+            ) || (version == Version::Fmi3 && s.phase == Phase::EventMode)
+        }
+        (Version::Fmi2, Interface::ModelExchange) => matches!(
+            s.phase,
+            Phase::EventMode | Phase::ContinuousTimeMode | Phase::Terminated
+        ),
+        (Version::Fmi3, Interface::ModelExchange) => {
+            return Err("a model-exchange state in FMI 3.0".into());
+        }
+    };
     match &s.model {
         Some(model) if initialized => {
             M::validate_params(&s.params).map_err(|e| format!("parameter {e}"))?;

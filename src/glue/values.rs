@@ -63,7 +63,7 @@ impl<M: Model> FmuState<M> {
     /// which has the inputs set since the last step (see `set`); in initialization mode one
     /// made from the values set so far, and not kept. (No `Cow` here: moving one copies a
     /// whole model on every call.)
-    fn with_model<R>(&self, f: impl FnOnce(&M) -> Result<R>) -> Result<R> {
+    pub(super) fn with_model<R>(&self, f: impl FnOnce(&M) -> Result<R>) -> Result<R> {
         match &self.model {
             Some(model) => f(model),
             None => f(&self
@@ -116,12 +116,21 @@ impl<M: Model> FmuState<M> {
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         // A master reads many outputs at once: all of them are computed in one pass, once.
         let signals = OnceCell::new();
+        let derivatives = OnceCell::new();
         self.get(vrs, out, FmiType::Real, |s, access, model| match access {
             Access::Parameter(f) => (f.get)(&s.params),
             Access::Input(f) => (f.get)(&s.ramp.value),
             Access::Output(i) | Access::Local(i) => {
                 signals.get_or_init(|| computed(model).reals()).as_ref()[*i]
             }
+            Access::State(i) => computed(model).continuous_states()[*i],
+            Access::Derivative { state, .. } => derivatives
+                .get_or_init(|| {
+                    let mut dx = M::StateVector::default();
+                    computed(model).derivatives(dx.as_mut());
+                    dx
+                })
+                .as_ref()[*state],
             _ => unreachable!("only the accesses above are of type Real"),
         })?;
         self.finite(vrs, out, "")

@@ -10,7 +10,7 @@ use super::inputs::InputFunction;
 use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
 use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal};
-use crate::boundary::{AdvanceError, Model, Reached, Settings};
+use crate::boundary::{AdvanceError, DiscreteUpdate, Model, Reached, Settings};
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
@@ -18,7 +18,7 @@ use fmu_interface::{Rule, ValueError};
 use serde::{Deserialize, Serialize};
 
 /// Two events closer than this (s) are one event: their elements are decided together.
-const SIMULTANEOUS: f64 = 1e-9;
+pub(super) const SIMULTANEOUS: f64 = 1e-9;
 /// Events located to this width (s), relative to max(1, |t|).
 const EVENT_WIDTH: f64 = 1e-12;
 /// Mode decisions within this width of the first of them (s, relative to max(1, |t|)) form
@@ -75,6 +75,9 @@ pub struct Drive {
     /// burst and the changes since (see [`BURST_WIDTH`]).
     pub(super) burst_start: f64,
     pub(super) burst_events: u32,
+    /// The importer integrates (Model Exchange, [`Model::hand_over_integration`]): `t` and `y` are
+    /// what it set, and the segment is unused.
+    pub(super) external: bool,
 }
 
 impl Drive {
@@ -208,7 +211,7 @@ impl Drive {
 
     /// Decides the modes after the elements `fired` at the present, reports and counts the
     /// changes, and restarts the integration.
-    fn on_event_at_now(
+    pub(super) fn on_event_at_now(
         &mut self,
         fired: [bool; 4],
         on_event: &mut dyn FnMut(&ModeEvent),
@@ -455,6 +458,7 @@ impl Model for Drive {
             restart_pending: false,
             burst_start: f64::NAN,
             burst_events: 0,
+            external: false,
         };
         // The start need not be consistent with "all stuck" (a lifted wheel, say).
         drive.settle(&mut |_| {}).map_err(|_| ValueError {
@@ -539,6 +543,52 @@ impl Model for Drive {
 
     fn validate(&self) -> Result<(), ValueError> {
         self.check_restored()
+    }
+
+    const STATES: usize = DIM;
+    type StateVector = Vector;
+
+    fn hand_over_integration(&mut self) {
+        self.external = true;
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.exchange_set_time(t);
+    }
+
+    fn continuous_states(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.exchange_set_states(x);
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) {
+        dx.copy_from_slice(&self.exchange_derivatives());
+    }
+
+    fn event_indicators(&self, z: &mut [f64]) {
+        z.copy_from_slice(&self.exchange_indicators());
+    }
+
+    fn nominals(&self, n: &mut [f64]) {
+        n.copy_from_slice(&self.exchange_nominals());
+    }
+
+    fn directional_derivative(&self, dx: &[f64], du: &Inputs, out: &mut [f64]) {
+        out.copy_from_slice(&self.exchange_tangent(dx, du));
+    }
+
+    fn completed_step(&mut self) {
+        self.exchange_fold_peaks();
+    }
+
+    fn update_discrete_states(
+        &mut self,
+        on_event: &mut dyn FnMut(&ModeEvent),
+    ) -> Result<DiscreteUpdate, AdvanceError> {
+        self.exchange_update(on_event)
     }
 }
 

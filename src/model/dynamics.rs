@@ -53,6 +53,10 @@ pub(crate) mod ix {
     pub const E_ROLL: usize = 13;
 }
 
+/// Number of switching functions ([`switching`]): two per element. They are the event
+/// indicators of Model Exchange.
+pub(crate) const EVENT_INDICATORS: usize = 8;
+
 /// Element indices: contacts 2, 3 and wheel rotations 2, 3.
 pub(crate) const C2: usize = 0;
 pub(crate) const C3: usize = 1;
@@ -265,6 +269,20 @@ impl ModeSystem {
 }
 
 impl ModeSystem {
+    /// The accelerations a = acc·Q for applied forces `q` (linear in q: it maps force rates
+    /// to accelerations too). At rest only the rotor moves, a = (Q_0 / J1, 0, 0, 0).
+    pub fn acceleration(&self, q: &[f64; 4]) -> [f64; 4] {
+        let mut a = [0.0; 4];
+        if self.rest {
+            a[0] = self.acc[0][0] * q[0];
+        } else {
+            for (ai, row) in a.iter_mut().zip(&self.acc) {
+                *ai = dot4(row, q);
+            }
+        }
+        a
+    }
+
     /// The reaction λ_e of stuck element `e` for applied forces `q` (linear in q; also maps
     /// force rates to reaction rates). Not for the rest set.
     pub fn reaction(&self, e: usize, q: &[f64; 4]) -> f64 {
@@ -306,7 +324,7 @@ impl Eval {
     }
 
     /// Power into or out of each energy store, in state-derivative order (see [`ix`]).
-    fn rates(&self, y: &Vector, p: &Params, sys: &ModeSystem, dy: &mut Vector) {
+    pub fn rates(&self, y: &Vector, p: &Params, sys: &ModeSystem, dy: &mut Vector) {
         dy[ix::PHI1] = y[ix::W1];
         dy[ix::W1] = self.a[0];
         dy[ix::E2] = self.de2;
@@ -383,13 +401,11 @@ pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> 
     let k = &limits.kin;
     let mut lam = [-k[0] * d[0], -k[1] * d[1], -k[2] * d[2], -k[3] * d[3]];
     let q = applied_forces(p, m_motor, m12, m13, &lam);
-    let mut a = [0.0; 4];
+    let a = sys.acceleration(&q);
     if sys.rest {
-        a[0] = sys.acc[0][0] * q[0];
         lam = rest_forces(p, u, q[1], q[2]);
     } else {
         for i in 0..4 {
-            a[i] = dot4(&sys.acc[i], &q);
             if d[i] == 0.0 {
                 lam[i] = dot4(&sys.lam[i], &q);
             }
@@ -447,8 +463,8 @@ impl crate::solver::Rhs<DIM> for Rhs<'_> {
 
 /// Switching functions, one pair per element, positive while the mode set is consistent:
 /// stuck: S_e - λ_e and S_e + λ_e; sliding: d_e g_e (and an inactive +1).
-pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; 8] {
-    let mut h = [1.0; 8];
+pub(crate) fn switching(sys: &ModeSystem, ev: &Eval) -> [f64; EVENT_INDICATORS] {
+    let mut h = [1.0; EVENT_INDICATORS];
     for e in 0..4 {
         match sys.modes[e] {
             Mode::Stuck => {

@@ -3,6 +3,7 @@
 
 mod drive;
 mod dynamics;
+mod exchange;
 mod inputs;
 mod modes;
 mod outputs;
@@ -10,6 +11,7 @@ mod params;
 mod peaks;
 mod restore;
 mod signals;
+mod tangent;
 pub mod variables;
 
 pub use crate::boundary::{AdvanceError, Model, Settings};

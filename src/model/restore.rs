@@ -46,11 +46,9 @@ impl Drive {
         {
             return Err(bad("stopTime", ts));
         }
-        if !(0.0..=1.0).contains(&self.seg_end)
-            || self.seg.h < 0.0
-            || self.t < self.seg.t0
-            || self.t > self.seg_t_end()
-        {
+        // (Under Model Exchange the time is the importer's, apart from the unused segment.)
+        let in_segment = self.external || (self.t >= self.seg.t0 && self.t <= self.seg_t_end());
+        if !(0.0..=1.0).contains(&self.seg_end) || self.seg.h < 0.0 || !in_segment {
             return Err(bad("time", self.t));
         }
         // The absolute tolerances depend on the start inputs; they must be positive exactly
@@ -89,7 +87,8 @@ impl Drive {
         let burst_ok = if self.burst_start.is_nan() {
             self.burst_events == 0
         } else {
-            self.burst_start <= self.t && self.burst_events <= MAX_EVENTS_IN_BURST + 1
+            (self.external || self.burst_start <= self.t)
+                && self.burst_events <= MAX_EVENTS_IN_BURST + 1
         };
         if !burst_ok {
             return Err(bad("event guard", self.burst_start));

@@ -6,6 +6,7 @@
 //! checks of parameters and inputs are the rules declared here. Adding a parameter therefore
 //! touches the model (a field of [`Params`] and its default) and one line of [`VARIABLES`].
 
+use super::dynamics::{EVENT_INDICATORS, ix};
 use super::{Drive, Inputs, Mechanism, Params, Signal, Wheel};
 use fmu_interface::{
     DefaultExperiment, EnumType, LogCategory, ModelInterface, Quantities, Rule, Unit, Variable,
@@ -29,6 +30,7 @@ pub static RAILDRIVE: ModelInterface<Drive> = ModelInterface {
     log_categories: LOG_CATEGORIES,
     experiment: DEFAULT_EXPERIMENT,
     variables: VARIABLES,
+    event_indicators: EVENT_INDICATORS,
     default_params: Params::default,
     default_inputs: Inputs::default,
 };
@@ -69,6 +71,21 @@ const UNITS: &[Unit] = &[
         name: "rad/s",
         base: &[("s", -1), ("rad", 1)],
         display: &[("rpm", 60.0 / (2.0 * std::f64::consts::PI))],
+    },
+    Unit {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        display: &[],
+    },
+    Unit {
+        name: "rad/s2",
+        base: &[("s", -2), ("rad", 1)],
+        display: &[],
+    },
+    Unit {
+        name: "W",
+        base: &[("kg", 1), ("m", 2), ("s", -3)],
+        display: &[("kW", 0.001)],
     },
     Unit {
         name: "N",
@@ -148,6 +165,16 @@ const ANY: Rule = Rule::FINITE;
 /// inside steps: the model decides them when time next advances.)
 const FRICTION_INPUTS: &[&str] = &["f0_2", "f0_3", "P2", "P3"];
 
+/// What the rotor's acceleration depends on: the branch moments (twists and speeds) and the
+/// motor's torque; no constraint acts on the rotor. Every dependency list is checked against
+/// the exact Jacobian in every mode set of both mechanisms (`model::tangent`'s tests).
+const ROTOR_ACCELERATION: &[&str] = &["w1", "e2", "w2", "e3", "w3", "tau_ext"];
+/// What the wheels' and the vehicle's accelerations depend on, over all contact modes: the
+/// branch moments and the sliding elements' forces (friction coefficients and loads).
+const ACCELERATION: &[&str] = &["w1", "e2", "w2", "e3", "w3", "f0_2", "f0_3", "P2", "P3"];
+/// What the twist rates depend on (the differential's delta' takes all of them).
+const TWIST_RATE: &[&str] = &["w1", "e2", "w2", "e3", "w3"];
+
 type V = Variable<Drive>;
 
 /// All variables; a value reference is an index into this table.
@@ -204,6 +231,22 @@ pub static VARIABLES: &[V] = &[
     V::local("phi3", Signal::Phi3 as usize, "rad", "angle of wheel 3"),
     V::local("delta", Signal::Delta as usize, "rad", "differential: half the angle between its output shafts (0 for the rigid axle)"),
     V::integer_parameter("mechanism_code", (0, 2), |p| p.mechanism_code, Params::set_mechanism_code, "mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential"),
+    V::state("e2", ix::E2, "rad", "twist of branch 2: phi1 + delta - phi2 (a continuous state)"),
+    V::state("e3", ix::E3, "rad", "twist of branch 3: phi1 - delta - phi3 (a continuous state)"),
+    V::derivative("der(phi1)", (ix::PHI1, "phi1"), "rad/s", &["w1"], "rotor speed, as the derivative of phi1"),
+    V::derivative("der(w1)", (ix::W1, "w1"), "rad/s2", ROTOR_ACCELERATION, "rotor acceleration"),
+    V::derivative("der(e2)", (ix::E2, "e2"), "rad/s", TWIST_RATE, "twist rate of branch 2"),
+    V::derivative("der(w2)", (ix::W2, "w2"), "rad/s2", ACCELERATION, "acceleration of wheel 2"),
+    V::derivative("der(e3)", (ix::E3, "e3"), "rad/s", TWIST_RATE, "twist rate of branch 3"),
+    V::derivative("der(w3)", (ix::W3, "w3"), "rad/s2", ACCELERATION, "acceleration of wheel 3"),
+    V::derivative("der(delta)", (ix::DELTA, "delta"), "rad/s", TWIST_RATE, "rate of the differential's half angle (0 for the rigid axle)"),
+    V::derivative("der(x)", (ix::X, "x"), "m/s", &["v"], "vehicle velocity, as the derivative of x"),
+    V::derivative("der(v)", (ix::V, "v"), "m/s2", ACCELERATION, "vehicle acceleration"),
+    V::derivative("der(E_motor)", (ix::E_MOTOR, "E_motor"), "W", &["w1", "tau_ext"], "motor power"),
+    V::derivative("der(W_slip_2)", (ix::W_SLIP2, "W_slip_2"), "W", &["w2", "v", "f0_2", "P2"], "friction power at contact 2"),
+    V::derivative("der(W_slip_3)", (ix::W_SLIP3, "W_slip_3"), "W", &["w3", "v", "f0_3", "P3"], "friction power at contact 3"),
+    V::derivative("der(E_damping)", (ix::E_DAMP, "E_damping"), "W", TWIST_RATE, "power dissipated by the branch damping"),
+    V::derivative("der(E_rolling)", (ix::E_ROLL, "E_rolling"), "W", &["w2", "w3", "P2", "P3"], "power dissipated by rolling resistance"),
 ];
 
 /// The value reference and declaration of the variable named `name`, if any.

@@ -21,13 +21,27 @@ pub unsafe fn instantiate(
     callbacks: *const fmi2CallbackFunctions,
     logging_on: bool,
 ) -> fmi2Component {
+    // SAFETY: forwarded.
+    unsafe { instantiate_for(fmi2CoSimulation, name, callbacks, logging_on) }
+}
+
+/// [`instantiate`] for the interface `kind` (`fmi2CoSimulation`, `fmi2ModelExchange`).
+///
+/// # Safety
+/// As [`instantiate`].
+pub unsafe fn instantiate_for(
+    kind: fmi2Type,
+    name: &str,
+    callbacks: *const fmi2CallbackFunctions,
+    logging_on: bool,
+) -> fmi2Component {
     let name = CString::new(name).expect("no NUL in the name");
     let guid = CString::new(guid()).expect("no NUL in the GUID");
     // SAFETY: valid strings; the caller vouches for the callbacks.
     let c = unsafe {
         fmi2Instantiate(
             name.as_ptr(),
-            fmi2CoSimulation,
+            kind,
             guid.as_ptr(),
             null(),
             callbacks,
@@ -98,4 +112,150 @@ pub fn step_and_read(
 pub fn free(c: fmi2Component) {
     // SAFETY: a live instance, freed once.
     unsafe { fmi2FreeInstance(c) }
+}
+
+/// The number of continuous states and of event indicators of the model description.
+pub const NX: usize = 14;
+pub const NZ: usize = 8;
+
+/// A model-exchange instance, logging off, initialized with the Real parameters or inputs
+/// `values` and through the initial event iteration: in continuous-time mode at t = 0.
+pub fn me_instance(values: &[(&str, f64)]) -> fmi2Component {
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    // SAFETY: valid callbacks for the duration of each call.
+    unsafe {
+        let c = instantiate_for(fmi2ModelExchange, "direct me", &callbacks, false);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        for (n, v) in values {
+            let vr = by_name(n).expect("a variable").0;
+            assert_eq!(fmi2SetReal(c, &vr, 1, v), fmi2OK);
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        event_iteration(c);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2OK);
+        c
+    }
+}
+
+/// fmi2NewDiscreteStates until no new discrete states are needed (in event mode); true if
+/// the continuous states changed.
+pub fn event_iteration(c: fmi2Component) -> bool {
+    let mut changed = false;
+    loop {
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2False,
+            terminateSimulation: fmi2False,
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: fmi2False,
+            nextEventTimeDefined: fmi2False,
+            nextEventTime: 0.0,
+        };
+        // SAFETY: a live instance and an event info to write.
+        assert_eq!(unsafe { fmi2NewDiscreteStates(c, &mut info) }, fmi2OK);
+        assert_eq!(info.terminateSimulation, fmi2False);
+        changed |= info.valuesOfContinuousStatesChanged != fmi2False;
+        if info.newDiscreteStatesNeeded == fmi2False {
+            return changed;
+        }
+    }
+}
+
+/// A minimal model-exchange master: forward Euler with step `h`, the event indicators checked
+/// after every step. One evaluation is fmi2SetTime + fmi2SetContinuousStates +
+/// fmi2GetDerivatives + fmi2GetEventIndicators. Holds the instance's time and states.
+pub struct Euler {
+    pub c: fmi2Component,
+    pub t: f64,
+    pub x: [f64; NX],
+    pub dx: [f64; NX],
+    pub z: [f64; NZ],
+    /// Times of the events the indicators showed.
+    pub events: usize,
+}
+
+impl Euler {
+    /// A master over an instance of [`me_instance`], at its current time `t`.
+    pub fn new(c: fmi2Component, t: f64) -> Euler {
+        let mut e = Euler {
+            c,
+            t,
+            x: [0.0; NX],
+            dx: [0.0; NX],
+            z: [0.0; NZ],
+            events: 0,
+        };
+        // SAFETY: a live instance in continuous-time mode and arrays of their lengths.
+        unsafe {
+            assert_eq!(fmi2GetContinuousStates(c, e.x.as_mut_ptr(), NX), fmi2OK);
+            assert_eq!(fmi2GetEventIndicators(c, e.z.as_mut_ptr(), NZ), fmi2OK);
+        }
+        e.evaluate();
+        e
+    }
+
+    /// One evaluation at (t, x): derivatives and event indicators.
+    #[inline]
+    pub fn evaluate(&mut self) {
+        // SAFETY: a live instance in continuous-time mode and arrays of their lengths.
+        unsafe {
+            let ok = fmi2SetTime(self.c, self.t) == fmi2OK
+                && fmi2SetContinuousStates(self.c, self.x.as_ptr(), NX) == fmi2OK
+                && fmi2GetDerivatives(self.c, self.dx.as_mut_ptr(), NX) == fmi2OK
+                && fmi2GetEventIndicators(self.c, self.z.as_mut_ptr(), NZ) == fmi2OK;
+            assert!(ok, "an evaluation failed at t = {}", self.t);
+        }
+    }
+
+    /// One Euler step of `h`; at a sign change of an indicator, the event iteration at the
+    /// step's end.
+    pub fn step(&mut self, h: f64) {
+        let before = self.z;
+        for (x, dx) in self.x.iter_mut().zip(&self.dx) {
+            *x += h * dx;
+        }
+        self.t += h;
+        self.evaluate();
+        let mut enter = fmi2False;
+        let mut terminate = fmi2False;
+        // SAFETY: a live instance in continuous-time mode, two flags to write.
+        unsafe {
+            assert_eq!(
+                fmi2CompletedIntegratorStep(self.c, fmi2True, &mut enter, &mut terminate),
+                fmi2OK
+            );
+        }
+        let crossed = before
+            .iter()
+            .zip(&self.z)
+            .any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+        if crossed || enter != fmi2False {
+            self.events += 1;
+            // SAFETY: a live instance; the event iteration, then the states it projected.
+            unsafe {
+                assert_eq!(fmi2EnterEventMode(self.c), fmi2OK);
+                if event_iteration(self.c) {
+                    assert_eq!(
+                        fmi2GetContinuousStates(self.c, self.x.as_mut_ptr(), NX),
+                        fmi2OK
+                    );
+                }
+                assert_eq!(fmi2EnterContinuousTimeMode(self.c), fmi2OK);
+            }
+            self.evaluate();
+        }
+    }
+
+    /// Steps of `h` until `t_end`.
+    pub fn run_to(&mut self, t_end: f64, h: f64) {
+        while self.t < t_end - 0.5 * h {
+            self.step(h);
+        }
+    }
 }

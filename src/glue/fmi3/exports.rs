@@ -109,6 +109,8 @@ fn phase_words(phase: Phase) -> &'static str {
             "intermediate update mode (inside the intermediate-update callback only fmi3GetXXX \
              is allowed)"
         }
+        // (FMI 2.0 model exchange's only: an FMI 3.0 instance never enters it.)
+        Phase::ContinuousTimeMode => "continuous-time mode",
     }
 }
 
