@@ -38,6 +38,42 @@ const _: sys::fmi2GetRealStatusTYPE = Some(fmi::fmi2GetRealStatus);
 const _: sys::fmi2GetIntegerStatusTYPE = Some(fmi::fmi2GetIntegerStatus);
 const _: sys::fmi2GetBooleanStatusTYPE = Some(fmi::fmi2GetBooleanStatus);
 const _: sys::fmi2GetStringStatusTYPE = Some(fmi::fmi2GetStringStatus);
+// Model exchange.
+const _: sys::fmi2EnterEventModeTYPE = Some(fmi::fmi2EnterEventMode);
+const _: sys::fmi2EnterContinuousTimeModeTYPE = Some(fmi::fmi2EnterContinuousTimeMode);
+const _: sys::fmi2CompletedIntegratorStepTYPE = Some(fmi::fmi2CompletedIntegratorStep);
+const _: sys::fmi2SetTimeTYPE = Some(fmi::fmi2SetTime);
+const _: sys::fmi2SetContinuousStatesTYPE = Some(fmi::fmi2SetContinuousStates);
+const _: sys::fmi2GetDerivativesTYPE = Some(fmi::fmi2GetDerivatives);
+const _: sys::fmi2GetEventIndicatorsTYPE = Some(fmi::fmi2GetEventIndicators);
+const _: sys::fmi2GetContinuousStatesTYPE = Some(fmi::fmi2GetContinuousStates);
+const _: sys::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi::fmi2GetNominalsOfContinuousStates);
+// fmi2NewDiscreteStates takes the event info struct, checked as the callbacks are below.
+const _: unsafe extern "C" fn(sys::fmi2Component, *mut types::fmi2EventInfo) -> sys::fmi2Status =
+    fmi::fmi2NewDiscreteStates;
+
+/// Compiles only if the two event info structs have the same fields with the same types.
+const fn _same_event_info_fields(e: types::fmi2EventInfo) -> sys::fmi2EventInfo {
+    sys::fmi2EventInfo {
+        newDiscreteStatesNeeded: e.newDiscreteStatesNeeded,
+        terminateSimulation: e.terminateSimulation,
+        nominalsOfContinuousStatesChanged: e.nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged: e.valuesOfContinuousStatesChanged,
+        nextEventTimeDefined: e.nextEventTimeDefined,
+        nextEventTime: e.nextEventTime,
+    }
+}
+
+const _: () = {
+    type A = types::fmi2EventInfo;
+    type B = sys::fmi2EventInfo;
+    assert!(size_of::<A>() == size_of::<B>() && align_of::<A>() == align_of::<B>());
+    assert!(offset_of!(A, nextEventTime) == offset_of!(B, nextEventTime));
+    assert!(
+        offset_of!(A, valuesOfContinuousStatesChanged)
+            == offset_of!(B, valuesOfContinuousStatesChanged)
+    );
+};
 
 // fmi2Instantiate takes the callbacks struct, a distinct Rust type in each crate: its
 // signature is checked with the crate's own struct, and the struct field by field below.

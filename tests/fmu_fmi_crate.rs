@@ -5,7 +5,7 @@
 mod packaged;
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::{FmiImport, FmiStatus};
 use packaged::{fmu, vr, vrs};
@@ -53,8 +53,28 @@ fn the_model_description_is_read_and_matches_the_binary() {
 }
 
 #[test]
-fn model_exchange_is_refused() {
-    assert!(import().instantiate_me("me", false, true).is_err());
+fn model_exchange_runs_through_the_importer() {
+    let import = import();
+    let mut me = import.instantiate_me("me", false, true).unwrap();
+    me.setup_experiment(None, 0.0, None).unwrap();
+    me.enter_initialization_mode().unwrap();
+    me.exit_initialization_mode().unwrap();
+    let mut flags = fmi::EventFlags::default();
+    me.new_discrete_states(&mut flags).unwrap();
+    assert!(!flags.discrete_states_need_update && !flags.terminate_simulation);
+    me.enter_continuous_time_mode().unwrap();
+    let (mut x, mut dx) = ([0.0; 14], [0.0; 14]);
+    me.set_time(0.5).unwrap();
+    x[1] = 0.25; // w1
+    me.set_continuous_states(&x).unwrap();
+    me.get_derivatives(&mut dx).unwrap();
+    assert_eq!(dx[0], 0.25, "der(phi1) = w1");
+    let mut back = [0.0; 14];
+    me.get_continuous_states(&mut back).unwrap();
+    assert_eq!(back, x);
+    let mut z = [0.0; 8];
+    me.get_event_indicators(&mut z).unwrap();
+    assert!(z.iter().all(|v| v.is_finite()));
 }
 
 #[test]
