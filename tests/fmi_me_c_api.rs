@@ -100,7 +100,7 @@ const ME_FUNCTIONS: &[(&str, &[&str], Call)] = &[
     ("fmi2Reset", ANY, |f| unsafe { lib().fmi2Reset(f.c) }),
     ("fmi2GetReal", READABLE, |f| { let mut v = 0.0; unsafe { lib().fmi2GetReal(f.c, &vr("der(w1)"), 1, &mut v) } }),
     ("fmi2SetReal", SETTABLE, |f| f.set_real("tau_ext", 1.0)),
-    ("fmi2EnterEventMode", CONTINUOUS, |f| unsafe { lib().fmi2EnterEventMode(f.c) }),
+    ("fmi2EnterEventMode", STEPPING, |f| unsafe { lib().fmi2EnterEventMode(f.c) }),
     ("fmi2NewDiscreteStates", EVENT, |f| { let mut i = info(); unsafe { lib().fmi2NewDiscreteStates(f.c, &mut i) } }),
     ("fmi2EnterContinuousTimeMode", EVENT, |f| unsafe { lib().fmi2EnterContinuousTimeMode(f.c) }),
     ("fmi2CompletedIntegratorStep", CONTINUOUS, |f| { let (mut e, mut t) = (0, 0); unsafe { lib().fmi2CompletedIntegratorStep(f.c, 1, &mut e, &mut t) } }),

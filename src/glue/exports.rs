@@ -656,7 +656,8 @@ with_instance! {
 
     // Model exchange (FMI 2.0, 3.2.3).
 
-    fn fmi2EnterEventMode() in CONTINUOUS_TIME => |inst| {
+    /// Also in Event Mode (a second call changes nothing), as FMI 2.0's table allows.
+    fn fmi2EnterEventMode() in EVENT_OR_CONTINUOUS => |inst| {
         inst.state.require(Interface::ModelExchange)?;
         inst.state.enter_event_mode();
         Ok(Outcome::Ok)

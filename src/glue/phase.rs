@@ -111,9 +111,9 @@ pub const SIMULATED: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
 pub const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
 /// `fmi2NewDiscreteStates`, `fmi2EnterContinuousTimeMode`.
 pub const EVENT_MODE: &[Phase] = &[EventMode];
-/// `fmi2EnterEventMode`, `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
+/// `fmi2CompletedIntegratorStep`, `fmi2SetContinuousStates`.
 pub const CONTINUOUS_TIME: &[Phase] = &[ContinuousTimeMode];
-/// `fmi2SetTime`.
+/// `fmi2SetTime`, `fmi2EnterEventMode`.
 pub const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode];
 /// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
 /// `fmi2GetDirectionalDerivative` (model exchange).
