@@ -501,6 +501,55 @@ fn step_rows(rows: &mut Vec<Row>) {
     }
 }
 
+/// Model exchange: array lengths that are not the model's, null arrays, states, times and
+/// seeds that are not finite, references that are no state derivative, state or input.
+fn model_exchange_rows(rows: &mut Vec<Row>) {
+    type Bad = (&'static str, &'static str, &'static str, Call);
+    #[rustfmt::skip]
+    let table: &[Bad] = &[
+        ("continuous-time mode", "fmi2SetContinuousStates", "nx = 13 is not the number of continuous states, 14", |f| unsafe { lib().fmi2SetContinuousStates(f.c, [0.0; NX].as_ptr(), NX - 1) }),
+        ("continuous-time mode", "fmi2SetContinuousStates", "x[] is a null pointer", |f| unsafe { lib().fmi2SetContinuousStates(f.c, null(), NX) }),
+        ("continuous-time mode", "fmi2SetContinuousStates", "x[3] = NaN (w2) is invalid: must be a finite number", |f| {
+            let mut x = [0.0; NX];
+            x[3] = f64::NAN;
+            unsafe { lib().fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }
+        }),
+        ("continuous-time mode", "fmi2SetContinuousStates", "x[0] = inf (phi1)", |f| {
+            let mut x = [0.0; NX];
+            x[0] = f64::INFINITY;
+            unsafe { lib().fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }
+        }),
+        ("continuous-time mode", "fmi2SetTime", "time = NaN must be a finite number", |f| unsafe { lib().fmi2SetTime(f.c, f64::NAN) }),
+        ("event mode", "fmi2SetTime", "time = -inf must be a finite number", |f| unsafe { lib().fmi2SetTime(f.c, f64::NEG_INFINITY) }),
+        ("event mode", "fmi2GetDerivatives", "nx = 15 is not the number of continuous states, 14", |f| unsafe { lib().fmi2GetDerivatives(f.c, [0.0; NX + 1].as_mut_ptr(), NX + 1) }),
+        ("event mode", "fmi2GetDerivatives", "derivatives[] is a null pointer", |f| unsafe { lib().fmi2GetDerivatives(f.c, null_mut(), NX) }),
+        ("continuous-time mode", "fmi2GetEventIndicators", "ni = 7 is not the number of event indicators, 8", |f| unsafe { lib().fmi2GetEventIndicators(f.c, [0.0; NZ].as_mut_ptr(), NZ - 1) }),
+        ("continuous-time mode", "fmi2GetContinuousStates", "nx = 0 is not the number of continuous states", |f| unsafe { lib().fmi2GetContinuousStates(f.c, null_mut(), 0) }),
+        ("instantiated", "fmi2GetNominalsOfContinuousStates", "x_nominal[] is a null pointer", |f| unsafe { lib().fmi2GetNominalsOfContinuousStates(f.c, null_mut(), NX) }),
+        ("event mode", "fmi2NewDiscreteStates", "eventInfo is a null pointer", |f| unsafe { lib().fmi2NewDiscreteStates(f.c, null_mut()) }),
+        ("continuous-time mode", "fmi2CompletedIntegratorStep", "terminateSimulation is a null pointer", |f| { let mut e = 0; unsafe { lib().fmi2CompletedIntegratorStep(f.c, 1, &mut e, null_mut()) } }),
+        ("continuous-time mode", "fmi2GetDirectionalDerivative", "vUnknown_ref 20 is not a state derivative (der(...))", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("M12"), 1, &vr("w1"), 1, &1.0, &mut dv) }
+        }),
+        ("continuous-time mode", "fmi2GetDirectionalDerivative", "vKnown_ref 1 is not a continuous state or an input (J1)", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("J1"), 1, &1.0, &mut dv) }
+        }),
+        ("continuous-time mode", "fmi2GetDirectionalDerivative", "dvKnown = NaN (value reference 15) is invalid", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &f64::NAN, &mut dv) }
+        }),
+        ("event mode", "fmi2GetDirectionalDerivative", "dvUnknown[] is a null pointer", |f| unsafe {
+            lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &1.0, null_mut())
+        }),
+    ];
+    for &(phase, function, says, call) in table {
+        let make: Box<dyn Fn(&str) -> Fmu> = Box::new(move |name| me_in_phase(name, phase));
+        rows.push(row(make, function, &[says.to_string()], call));
+    }
+}
+
 #[test]
 fn every_bad_input_is_refused_with_a_reason_and_changes_nothing() {
     let mut rows = vec![];
@@ -509,6 +558,7 @@ fn every_bad_input_is_refused_with_a_reason_and_changes_nothing() {
     reference_rows(&mut rows);
     null_rows(&mut rows);
     step_rows(&mut rows);
+    model_exchange_rows(&mut rows);
     for (i, r) in rows.iter().enumerate() {
         let f = (r.make)(&format!("bad input {i} {}", r.function));
         assert_refused(&f, r.function, &r.says, &r.call);

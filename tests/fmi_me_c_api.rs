@@ -1,8 +1,8 @@
 //! Model exchange through the packaged binary's C API (fmi-sys bindings): the FMI 2.0 ME state
 //! machine for every function (the co-simulation ones refused), the FMU state of an ME
 //! instance (its phase and time kept, bit-identical continuation, refused by a co-simulation
-//! instance and the other way round), and the bad arguments of the ME functions, each checked
-//! as `capi::assert_refused` says.
+//! instance and the other way round). The bad arguments of the ME functions are rows of
+//! `fmi_bad_input.rs`.
 
 mod capi;
 mod packaged;
@@ -10,60 +10,7 @@ mod packaged;
 use capi::*;
 use fmi_sys::fmi2 as sys;
 use packaged::{guid, vr};
-use std::ptr::{null, null_mut};
-
-const NX: usize = 14;
-const NZ: usize = 8;
-
-const ME_PHASES: [&str; 5] = [
-    "instantiated",
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
-
-fn info() -> sys::fmi2EventInfo {
-    sys::fmi2EventInfo {
-        newDiscreteStatesNeeded: 0,
-        terminateSimulation: 0,
-        nominalsOfContinuousStatesChanged: 0,
-        valuesOfContinuousStatesChanged: 0,
-        nextEventTimeDefined: 0,
-        nextEventTime: 0.0,
-    }
-}
-
-/// A model-exchange instance in `phase` (one of [`ME_PHASES`]).
-fn me_in_phase(name: &str, phase: &str) -> Fmu {
-    let c = instantiate(name, sys::fmi2Type_fmi2ModelExchange, guid(), false);
-    assert!(!c.is_null(), "instantiate {name} for model exchange");
-    let f = Fmu {
-        c,
-        name: name.into(),
-    };
-    let l = lib();
-    // SAFETY: a live instance; each call's arguments are valid.
-    unsafe {
-        if phase == "instantiated" {
-            return f;
-        }
-        assert_eq!(l.fmi2EnterInitializationMode(f.c), OK);
-        if phase == "initialization mode" {
-            return f;
-        }
-        assert_eq!(l.fmi2ExitInitializationMode(f.c), OK);
-        let mut i = info();
-        assert_eq!(l.fmi2NewDiscreteStates(f.c, &mut i), OK);
-        match phase {
-            "event mode" => {}
-            "continuous-time mode" => assert_eq!(l.fmi2EnterContinuousTimeMode(f.c), OK),
-            "terminated" => assert_eq!(l.fmi2Terminate(f.c), OK),
-            _ => panic!("no phase {phase}"),
-        }
-    }
-    f
-}
+use std::ptr::null_mut;
 
 const ANY: &[&str] = &ME_PHASES;
 const NONE: &[&str] = &[];
@@ -219,54 +166,6 @@ fn an_fmu_state_keeps_the_phase_time_and_states_and_stays_with_its_interface() {
     );
     cs.free_state(cs_state);
     f.free_state(saved);
-}
-
-#[test]
-fn bad_arguments_of_the_model_exchange_functions_are_refused() {
-    type Bad = (&'static str, &'static str, &'static str, Call);
-    #[rustfmt::skip]
-    let rows: &[Bad] = &[
-        ("continuous-time mode", "fmi2SetContinuousStates", "nx = 13 is not the number of continuous states, 14", |f| unsafe { lib().fmi2SetContinuousStates(f.c, [0.0; NX].as_ptr(), NX - 1) }),
-        ("continuous-time mode", "fmi2SetContinuousStates", "x[] is a null pointer", |f| unsafe { lib().fmi2SetContinuousStates(f.c, null(), NX) }),
-        ("continuous-time mode", "fmi2SetContinuousStates", "x[3] = NaN (w2) is invalid: must be a finite number", |f| {
-            let mut x = [0.0; NX];
-            x[3] = f64::NAN;
-            unsafe { lib().fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }
-        }),
-        ("continuous-time mode", "fmi2SetContinuousStates", "x[0] = inf (phi1)", |f| {
-            let mut x = [0.0; NX];
-            x[0] = f64::INFINITY;
-            unsafe { lib().fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }
-        }),
-        ("continuous-time mode", "fmi2SetTime", "time = NaN must be a finite number", |f| unsafe { lib().fmi2SetTime(f.c, f64::NAN) }),
-        ("event mode", "fmi2SetTime", "time = -inf must be a finite number", |f| unsafe { lib().fmi2SetTime(f.c, f64::NEG_INFINITY) }),
-        ("event mode", "fmi2GetDerivatives", "nx = 15 is not the number of continuous states, 14", |f| unsafe { lib().fmi2GetDerivatives(f.c, [0.0; NX + 1].as_mut_ptr(), NX + 1) }),
-        ("event mode", "fmi2GetDerivatives", "derivatives[] is a null pointer", |f| unsafe { lib().fmi2GetDerivatives(f.c, null_mut(), NX) }),
-        ("continuous-time mode", "fmi2GetEventIndicators", "ni = 7 is not the number of event indicators, 8", |f| unsafe { lib().fmi2GetEventIndicators(f.c, [0.0; NZ].as_mut_ptr(), NZ - 1) }),
-        ("continuous-time mode", "fmi2GetContinuousStates", "nx = 0 is not the number of continuous states", |f| unsafe { lib().fmi2GetContinuousStates(f.c, null_mut(), 0) }),
-        ("instantiated", "fmi2GetNominalsOfContinuousStates", "x_nominal[] is a null pointer", |f| unsafe { lib().fmi2GetNominalsOfContinuousStates(f.c, null_mut(), NX) }),
-        ("event mode", "fmi2NewDiscreteStates", "eventInfo is a null pointer", |f| unsafe { lib().fmi2NewDiscreteStates(f.c, null_mut()) }),
-        ("continuous-time mode", "fmi2CompletedIntegratorStep", "terminateSimulation is a null pointer", |f| { let mut e = 0; unsafe { lib().fmi2CompletedIntegratorStep(f.c, 1, &mut e, null_mut()) } }),
-        ("continuous-time mode", "fmi2GetDirectionalDerivative", "vUnknown_ref 20 is not a state derivative (der(...))", |f| {
-            let mut dv = 0.0;
-            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("M12"), 1, &vr("w1"), 1, &1.0, &mut dv) }
-        }),
-        ("continuous-time mode", "fmi2GetDirectionalDerivative", "vKnown_ref 1 is not a continuous state or an input (J1)", |f| {
-            let mut dv = 0.0;
-            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("J1"), 1, &1.0, &mut dv) }
-        }),
-        ("continuous-time mode", "fmi2GetDirectionalDerivative", "dvKnown = NaN (value reference 15) is invalid", |f| {
-            let mut dv = 0.0;
-            unsafe { lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &f64::NAN, &mut dv) }
-        }),
-        ("event mode", "fmi2GetDirectionalDerivative", "dvUnknown[] is a null pointer", |f| unsafe {
-            lib().fmi2GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &1.0, null_mut())
-        }),
-    ];
-    for (i, (phase, function, says, call)) in rows.iter().enumerate() {
-        let f = me_in_phase(&format!("me bad {i} {function}"), phase);
-        assert_refused(&f, function, &[says.to_string()], call);
-    }
 }
 
 #[test]

@@ -403,3 +403,57 @@ pub fn assert_refused(
         );
     }
 }
+
+/// The numbers of continuous states and event indicators (model exchange).
+pub const NX: usize = 14;
+pub const NZ: usize = 8;
+
+pub const ME_PHASES: [&str; 5] = [
+    "instantiated",
+    "initialization mode",
+    "event mode",
+    "continuous-time mode",
+    "terminated",
+];
+
+pub fn info() -> sys::fmi2EventInfo {
+    sys::fmi2EventInfo {
+        newDiscreteStatesNeeded: 0,
+        terminateSimulation: 0,
+        nominalsOfContinuousStatesChanged: 0,
+        valuesOfContinuousStatesChanged: 0,
+        nextEventTimeDefined: 0,
+        nextEventTime: 0.0,
+    }
+}
+
+/// A model-exchange instance in `phase` (one of [`ME_PHASES`]).
+pub fn me_in_phase(name: &str, phase: &str) -> Fmu {
+    let c = instantiate(name, sys::fmi2Type_fmi2ModelExchange, guid(), false);
+    assert!(!c.is_null(), "instantiate {name} for model exchange");
+    let f = Fmu {
+        c,
+        name: name.into(),
+    };
+    let l = lib();
+    // SAFETY: a live instance; each call's arguments are valid.
+    unsafe {
+        if phase == "instantiated" {
+            return f;
+        }
+        assert_eq!(l.fmi2EnterInitializationMode(f.c), OK);
+        if phase == "initialization mode" {
+            return f;
+        }
+        assert_eq!(l.fmi2ExitInitializationMode(f.c), OK);
+        let mut i = info();
+        assert_eq!(l.fmi2NewDiscreteStates(f.c, &mut i), OK);
+        match phase {
+            "event mode" => {}
+            "continuous-time mode" => assert_eq!(l.fmi2EnterContinuousTimeMode(f.c), OK),
+            "terminated" => assert_eq!(l.fmi2Terminate(f.c), OK),
+            _ => panic!("no phase {phase}"),
+        }
+    }
+    f
+}
