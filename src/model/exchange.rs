@@ -110,3 +110,68 @@ impl Drive {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::Model as _;
+    use crate::model::drive::MAX_EVENTS_IN_BURST;
+    use crate::model::dynamics::ix;
+    use crate::model::{Params, Settings};
+
+    /// The paper drive at rest at t = 0, handed over to an importer, its shafts set to the
+    /// twist `e` by the importer (a branch moment far above the rolling capacity: the wheels
+    /// must start to turn).
+    fn twisted(e: f64) -> Drive {
+        let mut d = Drive::new(
+            Params::default(),
+            Inputs::default(),
+            Settings::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
+        d.hand_over_integration();
+        let mut x = d.y;
+        x[ix::E2] = e;
+        x[ix::E3] = e;
+        d.set_continuous_states(&x);
+        d
+    }
+
+    #[test]
+    fn an_inconsistent_state_set_by_the_importer_is_decided_at_once() {
+        let mut d = twisted(0.01);
+        let mut z = [0.0; EVENT_INDICATORS];
+        d.event_indicators(&mut z);
+        assert!(
+            z.iter().any(|&h| h < 0.0),
+            "the rest condition is violated: {z:?}"
+        );
+        let mut events = 0;
+        let u = d.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert!(events > 0 && !u.again, "{u:?} after {events} changes");
+        d.event_indicators(&mut z);
+        assert!(
+            z.iter().all(|&h| h >= 0.0),
+            "consistent after the decision: {z:?}"
+        );
+        let again = d.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert_eq!(
+            again,
+            DiscreteUpdate {
+                states_changed: false,
+                again: false
+            }
+        );
+    }
+
+    #[test]
+    fn a_burst_of_decisions_at_one_instant_is_chattering() {
+        let mut d = twisted(0.01);
+        d.burst_start = 0.0;
+        d.burst_events = MAX_EVENTS_IN_BURST;
+        let err = d.update_discrete_states(&mut |_| {}).unwrap_err();
+        assert!(matches!(err, AdvanceError::Chattering { .. }), "{err}");
+    }
+}
