@@ -1,5 +1,6 @@
 //! fmi2DoStep, fmi2GetReal and fmi2SetReal, and fmi3DoStep (with and without early return,
-//! with Event Mode updates), fmi3GetFloat64 and fmi3SetFloat64 allocate nothing (a counting
+//! with Event Mode updates), fmi3GetFloat64 and fmi3SetFloat64, and FMI 2.0 model exchange's
+//! evaluations and event iterations allocate nothing (a counting
 //! global allocator around a whole paper case with input changes, slips and events; logging
 //! off).
 
@@ -96,4 +97,22 @@ fn fmi3_stepping_reading_and_setting_allocate_nothing() {
     let (allocations, returns) = fmi3_run(true, true);
     assert_eq!(allocations, 0, "with Event Mode at every early return");
     assert!(returns >= 7, "{returns} early returns");
+}
+
+#[test]
+fn model_exchange_evaluations_and_events_allocate_nothing() {
+    // The paper case to 30 s by forward Euler at 1 ms (the first slip at 25.34 s and the stick
+    // after it are events): fmi2SetTime, fmi2SetContinuousStates, fmi2GetDerivatives,
+    // fmi2GetEventIndicators, fmi2CompletedIntegratorStep and the event iterations.
+    let c = direct::me_instance(&[]);
+    let mut master = direct::Euler::new(c, 0.0);
+    let allocations = counting::allocations_in(|| master.run_to(30.0, 1e-3));
+    assert_eq!(allocations, 0);
+    assert!(
+        master.events >= 3,
+        "{} events: the start-up, the slip and the stick",
+        master.events
+    );
+    assert!(master.x.iter().all(|v| v.is_finite()));
+    direct::free(c);
 }
