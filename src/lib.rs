@@ -21,6 +21,7 @@ pub mod boundary;
 pub mod glue;
 pub mod model;
 pub mod solver;
+pub mod vehicle;
 
 /// The RailDrive FMU's C API: every `fmi2*` function for [`model::Drive`], and its GUID.
 #[allow(unsafe_code)]

@@ -2,7 +2,7 @@
 //! [`Drive`], which simulates them with every mode change located as an event.
 
 mod drive;
-mod dynamics;
+pub(crate) mod dynamics;
 mod inputs;
 mod modes;
 mod outputs;
