@@ -344,6 +344,38 @@ pub(crate) fn delta_rate(p: &Params, [e2, e3, w1, w2, w3]: [f64; 5]) -> f64 {
     }
 }
 
+/// The two branches of a drive at one instant (docs/model.md §3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Branches {
+    /// delta' (zero for the rigid axle).
+    pub ddelta: f64,
+    /// Twist rates psi2' - w2 = w1 + delta' - w2 and psi3' - w3 = w1 - delta' - w3.
+    pub de2: f64,
+    pub de3: f64,
+    /// Branch moments M12 = c12 e2 + b12 e2', M13 = c13 e3 + b13 e3'.
+    pub m12: f64,
+    pub m13: f64,
+}
+
+/// The branches from the twists and the speeds [e2, e3, w1, w2, w3]. Linear: given the
+/// twists' rates and the accelerations [e2', e3', w1', w2', w3'] instead, it gives delta'',
+/// the twists' second derivatives and the moments' rates. Drive and vehicle share it.
+pub(crate) fn branches(p: &Params, [e2, e3, w1, w2, w3]: [f64; 5]) -> Branches {
+    let ddelta = match p.mechanism {
+        Mechanism::RigidAxle => 0.0,
+        Mechanism::Differential => delta_rate(p, [e2, e3, w1, w2, w3]),
+    };
+    let de2 = w1 + ddelta - w2;
+    let de3 = w1 - ddelta - w3;
+    Branches {
+        ddelta,
+        de2,
+        de3,
+        m12: p.c12 * e2 + p.b12 * de2,
+        m13: p.c13 * e3 + p.b13 * de3,
+    }
+}
+
 /// The generalized forces on u = (w1, w2, w3, v) applied by the motor (`m_motor`), the
 /// branches (`m12`, `m13`) and the element forces `lam` along the rows G_e (contact i acts on
 /// w_i with -r_i and on v with 1, rotation i on w_i). Linear: it maps rates to rates.
@@ -365,16 +397,13 @@ pub(crate) fn applied_forces(
 /// Evaluates the equations at state `y` under inputs `u` in the mode set `sys`.
 pub(crate) fn evaluate(p: &Params, sys: &ModeSystem, y: &Vector, u: &Inputs) -> Eval {
     let (w1, w2, w3, v) = (y[ix::W1], y[ix::W2], y[ix::W3], y[ix::V]);
-    let ddelta = match p.mechanism {
-        Mechanism::RigidAxle => 0.0,
-        Mechanism::Differential => {
-            delta_rate(p, [y[ix::E2], y[ix::E3], y[ix::W1], y[ix::W2], y[ix::W3]])
-        }
-    };
-    let de2 = w1 + ddelta - w2;
-    let de3 = w1 - ddelta - w3;
-    let m12 = p.c12 * y[ix::E2] + p.b12 * de2;
-    let m13 = p.c13 * y[ix::E3] + p.b13 * de3;
+    let Branches {
+        ddelta,
+        de2,
+        de3,
+        m12,
+        m13,
+    } = branches(p, [y[ix::E2], y[ix::E3], w1, w2, w3]);
     let m_motor = p.motor_a - p.motor_b * w1 + u.tau_ext;
     let limits = Limits::new(p, u);
     let g = [v - p.r2 * w2, v - p.r3 * w3, w2, w3];

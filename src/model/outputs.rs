@@ -3,9 +3,9 @@
 
 use super::Drive;
 use super::dynamics::{
-    C2, C3, DIM, Limits, Mode, R2, R3, applied_forces, contact_of, delta_rate, ix,
+    C2, C3, DIM, Limits, Mode, R2, R3, applied_forces, branches, contact_of, ix,
 };
-use super::{Mechanism, Signal, Wheel};
+use super::{Signal, Wheel};
 use crate::solver::Rhs as _;
 
 impl Drive {
@@ -54,13 +54,9 @@ impl Drive {
         let (p, y, ev) = (&self.params, &self.y, &self.now);
         let a = ev.a;
         let slope = self.inputs.ramp.slope;
-        // Second derivatives of the twists: de_i' = w1' ± delta'' - w_i'.
-        let dddelta = match p.mechanism {
-            Mechanism::RigidAxle => 0.0,
-            Mechanism::Differential => delta_rate(p, [ev.de2, ev.de3, a[0], a[1], a[2]]),
-        };
-        let dm12 = p.c12 * ev.de2 + p.b12 * (a[0] + dddelta - a[1]);
-        let dm13 = p.c13 * ev.de3 + p.b13 * (a[0] - dddelta - a[2]);
+        // The moments' rates: the branches of the twists' rates and the accelerations.
+        let rates = branches(p, [ev.de2, ev.de3, a[0], a[1], a[2]]);
+        let (dm12, dm13) = (rates.m12, rates.m13);
         let dm_motor = -p.motor_b * a[0] + slope.tau_ext;
         let mut dy = [0.0; DIM];
         self.rhs().eval(self.t, y, &mut dy);

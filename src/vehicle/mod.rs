@@ -10,6 +10,7 @@
 pub mod contact;
 pub mod forces;
 pub mod frame;
+pub mod rhs;
 pub mod support;
 pub mod track;
 
