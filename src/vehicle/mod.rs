@@ -12,6 +12,7 @@ pub mod forces;
 pub mod frame;
 pub mod rhs;
 pub mod support;
+pub mod switching;
 pub mod track;
 
 /// The wheels, in the order of every per-wheel array: front pair A (left A2, right A3), rear

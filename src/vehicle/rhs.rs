@@ -88,6 +88,8 @@ pub struct Segment<'a> {
 /// Everything the equations give at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Evaluation {
+    /// The inputs at the instant.
+    pub inputs: VehicleInputs,
     pub(crate) branches: [Branches; 2],
     pub m_motor: [f64; 2],
     pub w1_dot: [f64; 2],
@@ -151,6 +153,7 @@ impl Segment<'_> {
         let q_ddot = self.frame.accelerations(&support.loads, forces.total());
         let v0 = std::array::from_fn(|j| v - self.gear.radius[j] * y[speed_index(j)]);
         Evaluation {
+            inputs: u,
             branches,
             m_motor,
             w1_dot,
