@@ -8,6 +8,7 @@
 //! evaluate, each checked on its own against the exact results of docs/vehicle.md.
 
 pub mod contact;
+pub mod decision;
 pub mod forces;
 pub mod frame;
 pub mod rhs;

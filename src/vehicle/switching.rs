@@ -6,8 +6,8 @@
 //! | wheel j, 0 | in contact / lifted | P_j + LIFT_MARGIN / TOUCH_LEVEL - min(kv d_j, kv d_j + dv d_j') |
 //! | wheel j, 1 and 2 | sticking | f0_j P_j (1 + REL) + ABS - F_j and ... + F_j |
 //! | wheel j, 1 | slipping | c_j v0_j |
-//! | wheel j, 3 | slipping, turning | s_j w_j |
-//! | wheel j, 3 and 4 | slipping, held | k P_j (1 + REL) + ABS - R_j and ... + R_j |
+//! | wheel j, 3 | slipping, turning, vehicle moving | s_j w_j |
+//! | wheel j, 3 and 4 | slipping, held, vehicle moving | k P_j (1 + REL) + ABS - R_j and ... + R_j |
 //! | vehicle, 0 | moving | veh v |
 //! | vehicle, 0 and 1 | at rest | Dk (1 + REL) + ABS - N and ... + N |
 //! | axle a, 0 and 1 | on track interval [s_lo, s_hi] | s_hi - s_a and s_a - s_lo |
@@ -51,6 +51,10 @@ pub fn switching(seg: &Segment, y: &Vector, ev: &Evaluation) -> [f64; COUNT] {
             slot[2] = limit + f.f[j];
         } else {
             slot[1] = f64::from(w.c) * ev.v0[j];
+            // At rest w_j = -v0_j / r_j: the slip function covers the rotation.
+            if seg.mode.veh == 0 {
+                continue;
+            }
             if w.s != 0 {
                 slot[3] = f64::from(w.s) * y[speed_index(j)];
             } else {

@@ -1,0 +1,223 @@
+use super::*;
+use crate::boundary::InputRamp;
+use crate::model::Params;
+use crate::vehicle::forces::RunningGear;
+use crate::vehicle::frame::{Frame, FrameParams};
+use crate::vehicle::rhs::{DIM, VehicleInputs, ix};
+use crate::vehicle::switching::{COUNT, switching};
+use crate::vehicle::track::Track;
+
+const ROLLING: WheelMode = WheelMode {
+    on: true,
+    c: 0,
+    s: 1,
+};
+const HELD: WheelMode = WheelMode {
+    on: true,
+    c: 0,
+    s: 0,
+};
+
+struct Case {
+    drives: [Params; 2],
+    frame: Frame,
+    gear: RunningGear,
+    track: Track,
+    y: Vector,
+}
+
+/// Both groups alike on a perfect track at the static rest, both branches 2 twisted by
+/// `twist`, the vehicle at speed `v` with every wheel rolling.
+fn case(twist: f64, v: f64) -> Case {
+    let fp = FrameParams::default();
+    let frame = Frame::new(fp);
+    let drives = [Params::default(); 2];
+    let gear = RunningGear::new(&drives[0], &drives[1], fp.m);
+    let mut y = [0.0; DIM];
+    y[ix::Q..ix::Q + 3].copy_from_slice(&frame.rest(&[0.0; 4]).unwrap().q);
+    y[ix::V] = v;
+    for j in 0..4 {
+        y[speed_index(j)] = v / gear.radius[j];
+    }
+    for g in 0..2 {
+        y[ix::GROUP * g + ix::Q2] = twist;
+        y[ix::GROUP * g + ix::W1] = v / gear.radius[2 * g];
+    }
+    Case {
+        drives,
+        frame,
+        gear,
+        track: Track::default(),
+        y,
+    }
+}
+
+impl Case {
+    fn segment(&self, mode: VehicleMode, f0: [f64; 4]) -> Segment<'_> {
+        let zero = VehicleInputs {
+            tau_ext: [0.0; 2],
+            f0: [0.0; 4],
+            zr: [0.0; 4],
+        };
+        Segment {
+            drives: &self.drives,
+            frame: &self.frame,
+            gear: &self.gear,
+            track: &self.track,
+            mode,
+            axle: [-1, -1],
+            t0: 0.0,
+            inputs: InputRamp {
+                value: VehicleInputs { f0, ..zero },
+                slope: zero,
+            },
+        }
+    }
+}
+
+fn functions(seg: &Segment, mode: VehicleMode, y: &Vector) -> [f64; COUNT] {
+    let s = Segment { mode, ..*seg };
+    switching(&s, y, &s.evaluate(0.0, y))
+}
+
+/// At rest with the drive beyond the rolling capacity the rest function fires and the
+/// vehicle moves off forward with every wheel rolling; the decided mode restarts with no
+/// function below zero.
+#[test]
+fn a_drive_beyond_the_rolling_capacity_moves_off() {
+    let c = case(1e-3, 0.0);
+    let rest = VehicleMode {
+        wheels: [HELD; 4],
+        veh: 0,
+    };
+    let seg = c.segment(rest, [0.25; 4]);
+    let h = functions(&seg, rest, &c.y);
+    assert!(h[VEHICLE] < 0.0, "the rest holds: {}", h[VEHICLE]);
+    let mode = decide(&seg, Some(Fired::of_slot(&rest, VEHICLE)), 0.0, &c.y).unwrap();
+    assert_eq!(
+        mode,
+        VehicleMode {
+            wheels: [ROLLING; 4],
+            veh: 1
+        }
+    );
+    let h = functions(&seg, mode, &c.y);
+    assert!(h.iter().all(|&v| v >= 0.0), "{h:?}");
+}
+
+/// The chain of docs/vehicle.md section 4: A2's force passes its limit; its slip drops its
+/// force to the kinetic one, v' drops and B2's required force rises by J2 dv'/r^2, a few
+/// hundred N. B2 100 N inside its limit slips at the same instant; 2 kN inside, it sticks.
+#[test]
+fn a_slip_that_pushes_another_wheel_past_its_limit_is_one_decision() {
+    let c = case(0.01, 1.0);
+    let rolling = VehicleMode {
+        wheels: [ROLLING; 4],
+        veh: 1,
+    };
+    let probe = c.segment(rolling, [0.25; 4]);
+    let ev = probe.evaluate(0.0, &c.y);
+    let (force, load) = (ev.forces.f[0], ev.support.loads[0]);
+    assert!(force > 5e4, "a large traction on the left wheels: {force}");
+    assert_eq!(ev.forces.f[2], force, "both groups alike");
+    for (inside, chain) in [(100.0, true), (2000.0, false)] {
+        let f0 = [
+            force / load * (1.0 - 1e-6),
+            0.25,
+            (force + inside) / load,
+            0.25,
+        ];
+        let seg = c.segment(rolling, f0);
+        let h = functions(&seg, rolling, &c.y);
+        assert!(
+            h[1] < 0.0 && h[2 * PER_WHEEL + 1] > 0.0,
+            "only A2 fires: {h:?}"
+        );
+        let fired = Fired::of_slot(&rolling, 1);
+        assert_eq!(fired, Fired::Limit(0, 1));
+        let mode = decide(&seg, Some(fired), 0.0, &c.y).unwrap();
+        let spin = WheelMode {
+            on: true,
+            c: -1,
+            s: 1,
+        };
+        let b2 = if chain { spin } else { ROLLING };
+        assert_eq!(
+            mode.wheels,
+            [spin, ROLLING, b2, ROLLING],
+            "{inside} N inside"
+        );
+        assert_eq!(mode.veh, 1);
+    }
+}
+
+/// A lift-off frees the wheel of every friction mode, and a wheel touching down starts in
+/// the slip of its v0.
+#[test]
+fn contacts_change_first() {
+    let mut c = case(0.0, 1.0);
+    let rolling = VehicleMode {
+        wheels: [ROLLING; 4],
+        veh: 1,
+    };
+    let seg = c.segment(rolling, [0.25; 4]);
+    let mode = decide(&seg, Some(Fired::Lift(1)), 0.0, &c.y).unwrap();
+    let lifted = WheelMode {
+        on: false,
+        c: 0,
+        s: 0,
+    };
+    assert_eq!(mode.wheels, [ROLLING, lifted, ROLLING, ROLLING]);
+    // A3 lifted and turning slower than it would roll: it touches down skidding.
+    c.y[speed_index(1)] *= 0.9;
+    let up = VehicleMode {
+        wheels: [ROLLING, lifted, ROLLING, ROLLING],
+        veh: 1,
+    };
+    let seg = c.segment(up, [0.25; 4]);
+    let mode = decide(&seg, Some(Fired::Touch(1)), 0.0, &c.y).unwrap();
+    assert_eq!(
+        mode.wheels[1],
+        WheelMode {
+            on: true,
+            c: 1,
+            s: 1
+        }
+    );
+}
+
+#[test]
+fn slots_name_what_fired() {
+    let mode = VehicleMode {
+        wheels: [
+            ROLLING,
+            WheelMode {
+                on: true,
+                c: 1,
+                s: 0,
+            },
+            WheelMode {
+                on: false,
+                c: 0,
+                s: 0,
+            },
+            WheelMode {
+                on: true,
+                c: -1,
+                s: 1,
+            },
+        ],
+        veh: 1,
+    };
+    let at = |j: usize, k: usize| Fired::of_slot(&mode, PER_WHEEL * j + k);
+    assert_eq!(at(0, 0), Fired::Lift(0));
+    assert_eq!(at(0, 2), Fired::Limit(0, -1));
+    assert_eq!(at(1, 1), Fired::SlipZero(1));
+    assert_eq!(at(1, 4), Fired::Hold(1, -1));
+    assert_eq!(at(2, 0), Fired::Touch(2));
+    assert_eq!(at(3, 3), Fired::Rotation(3));
+    assert_eq!(Fired::of_slot(&mode, VEHICLE), Fired::Speed);
+    assert_eq!(Fired::of_slot(&mode, AXLES + 3), Fired::Knot(1));
+    let rest = VehicleMode { veh: 0, ..mode };
+    assert_eq!(Fired::of_slot(&rest, VEHICLE + 1), Fired::Rest(-1));
+}
