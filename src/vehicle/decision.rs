@@ -290,5 +290,31 @@ pub fn decide(
     })
 }
 
+/// Puts the quantities the decision set at zero exactly there before the restart
+/// (docs/vehicle.md section 4): a vehicle at rest or leaving rest has v = 0, a sticking wheel
+/// (or one whose slip just ended) rolls, w_j = v / r_j, a held wheel (or one whose rotation
+/// just reached zero) stands, w_j = 0. `old` is the mode before the decision, `new` the
+/// decided one.
+pub fn project(
+    seg: &Segment,
+    old: &VehicleMode,
+    new: &VehicleMode,
+    fired: Option<Fired>,
+    y: &mut Vector,
+) {
+    let veh_zero = old.veh == 0 || matches!(fired, Some(Fired::Speed | Fired::Rest(_)));
+    if new.veh == 0 || veh_zero {
+        y[super::rhs::ix::V] = 0.0;
+    }
+    let v = y[super::rhs::ix::V];
+    for (j, w) in new.wheels.iter().enumerate().filter(|(_, w)| w.on) {
+        if w.c == 0 || fired == Some(Fired::SlipZero(j)) {
+            y[speed_index(j)] = v / seg.gear.radius[j];
+        } else if w.s == 0 || fired == Some(Fired::Rotation(j)) {
+            y[speed_index(j)] = 0.0;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests;

@@ -221,3 +221,62 @@ fn slots_name_what_fired() {
     let rest = VehicleMode { veh: 0, ..mode };
     assert_eq!(Fired::of_slot(&rest, VEHICLE + 1), Fired::Rest(-1));
 }
+
+/// The projection: a vehicle come to rest stands exactly (v = 0, its sticking wheels held),
+/// a slip that ended rolls exactly, a rotation that reached zero stands.
+#[test]
+fn projection_puts_the_decided_zeros_exactly_at_zero() {
+    let mut c = case(0.0, 3e-17);
+    c.y[speed_index(3)] = 1e-3;
+    let moving = VehicleMode {
+        wheels: [
+            ROLLING,
+            ROLLING,
+            ROLLING,
+            WheelMode {
+                on: true,
+                c: -1,
+                s: 1,
+            },
+        ],
+        veh: 1,
+    };
+    let rest = VehicleMode {
+        wheels: [
+            HELD,
+            HELD,
+            HELD,
+            WheelMode {
+                on: true,
+                c: -1,
+                s: 0,
+            },
+        ],
+        veh: 0,
+    };
+    let seg = c.segment(moving, [0.25; 4]);
+    let mut y = c.y;
+    project(&seg, &moving, &rest, Some(Fired::Speed), &mut y);
+    assert_eq!(y[ix::V], 0.0);
+    for j in 0..4 {
+        assert_eq!(y[speed_index(j)], 0.0, "wheel {j}");
+    }
+    // A moving vehicle: B3's slip ends, A2's rotation reached zero while it skids.
+    let mut c = case(0.0, 2.0);
+    c.y[speed_index(3)] = 2.0 / c.gear.radius[3] * (1.0 + 1e-13);
+    let skid_held = WheelMode {
+        on: true,
+        c: 1,
+        s: 0,
+    };
+    let new = VehicleMode {
+        wheels: [skid_held, ROLLING, ROLLING, ROLLING],
+        veh: 1,
+    };
+    let seg = c.segment(moving, [0.25; 4]);
+    let mut y = c.y;
+    project(&seg, &moving, &new, Some(Fired::SlipZero(3)), &mut y);
+    assert_eq!(y[ix::V], 2.0);
+    assert_eq!(y[speed_index(0)], 0.0);
+    assert_eq!(y[speed_index(3)], 2.0 / c.gear.radius[3]);
+}
