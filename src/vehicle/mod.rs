@@ -12,6 +12,7 @@ pub mod decision;
 pub mod forces;
 pub mod frame;
 pub mod rhs;
+pub mod simulate;
 pub mod support;
 pub mod switching;
 pub mod track;
