@@ -1,7 +1,9 @@
 //! The unilateral contact of a wheel with its rail (docs/vehicle.md section 2): a massless
 //! Kelvin-Voigt spring-damper with compression d = zeta - u (rail height less tread height),
 //!
-//!     P = kv d + dv d'   in contact,   P = 0   lifted,
+//! ```text
+//! P = kv d + dv d'   in contact,   P = 0   lifted,
+//! ```
 //!
 //! and the switching functions of lift-off and touch-down with a force hysteresis.
 //!

@@ -14,7 +14,6 @@
 //! vehicle at rest has |N| <= Dk (and a wheel sticking), one leaving v = 0 accelerates in
 //! its direction.
 
-use super::contact::{LIFT_MARGIN, TOUCH_LEVEL};
 use super::forces::{VehicleMode, WheelMode};
 use super::rhs::{Segment, Vector, speed_index};
 use super::switching::{AXLES, PER_WHEEL, VEHICLE, with_margin};
@@ -198,19 +197,18 @@ fn settle_contacts(
     y: &Vector,
 ) -> (VehicleMode, [bool; 4]) {
     let ev = seg.evaluate(t, y);
-    let (law_kv, law_dv) = (seg.frame.params.kv, seg.frame.params.dv);
     let mut mode = seg.mode;
     let mut touched = [false; 4];
     for (j, w) in mode.wheels.iter_mut().enumerate() {
-        let (d, rate) = (ev.support.d[j], ev.support.d_rate[j]);
-        let p = law_kv * d + law_dv * rate;
-        if fired == Some(Fired::Lift(j)) || (w.on && p + LIFT_MARGIN < 0.0) {
+        // The contact's own switching function: below zero, its state has ended.
+        let past = ev.support.switching[j] < 0.0;
+        if fired == Some(Fired::Lift(j)) || (w.on && past) {
             *w = WheelMode {
                 on: false,
                 c: 0,
                 s: 0,
             };
-        } else if fired == Some(Fired::Touch(j)) || (!w.on && (law_kv * d).min(p) > TOUCH_LEVEL) {
+        } else if fired == Some(Fired::Touch(j)) || (!w.on && past) {
             *w = WheelMode {
                 on: true,
                 c: sign(ev.v0[j]),

@@ -6,7 +6,9 @@
 //! slope front up, roll slope left up); wheel j's tread is at u_j = X_j . q - e_j with
 //! X_j = (1, x_j, y_j). With G = (1, cx, cy):
 //!
-//!     (M G G^T + diag(0, Iy, Ix)) q'' = -M g G + sum_j P_j X_j + (0, h F_total, 0).
+//! ```text
+//! (M G G^T + diag(0, Iy, Ix)) q'' = -M g G + sum_j P_j X_j + (0, h F_total, 0).
+//! ```
 
 use fmu_interface::{Num, Rule, ValueError};
 use nalgebra::{Matrix3, Vector3};

@@ -6,7 +6,9 @@
 //! surrounding spaces are ignored, blank lines are skipped, a UTF-8 byte-order mark and CRLF
 //! line ends are accepted. Between knots the heights are linear, beyond the ends constant:
 //!
-//!     z(s) = z_k + (z_{k+1} - z_k) (s - s_k) / (s_{k+1} - s_k)   on [s_k, s_{k+1}].
+//! ```text
+//! z(s) = z_k + (z_{k+1} - z_k) (s - s_k) / (s_{k+1} - s_k)   on [s_k, s_{k+1}].
+//! ```
 //!
 //! Intervals are numbered k = -1 (before the first knot) to n - 1 (after the last one); the
 //! simulation restarts its integrator where an axle crosses a knot (the slope, and so the
