@@ -175,3 +175,130 @@ fn energy_balances_over_a_run() {
         "residual {residual} J of {supplied} J"
     );
 }
+
+/// The contact events of a run as (time, wheel, what): "slip" (stick -> skid or spin of a
+/// wheel in contact), "lift" and "touch".
+fn contact_events(changes: &[ModeChange]) -> Vec<(f64, usize, &'static str)> {
+    let mut out = Vec::new();
+    for ch in changes {
+        for (j, (o, n)) in ch.old.wheels.iter().zip(&ch.new.wheels).enumerate() {
+            if o.on && !n.on {
+                out.push((ch.time, j, "lift"));
+            } else if !o.on && n.on {
+                out.push((ch.time, j, "touch"));
+            } else if o.on && o.c == 0 && n.c != 0 {
+                out.push((ch.time, j, "slip"));
+            }
+        }
+    }
+    out
+}
+
+/// A run of the default vehicle with the drive parameters `drives`, the frame `fp` and the
+/// track `track` from its static start to `t_end`.
+fn run_case(fp: FrameParams, drives: [Params; 2], track: &Track, t_end: f64) -> Run {
+    let frame = Frame::new(fp);
+    let gear = RunningGear::new(&drives[0], &drives[1], fp.m);
+    let zero = VehicleInputs {
+        tau_ext: [0.0; 2],
+        f0: [0.0; 4],
+        zr: [0.0; 4],
+    };
+    let seg = Segment {
+        drives: &drives,
+        frame: &frame,
+        gear: &gear,
+        track,
+        mode: VehicleMode {
+            wheels: [WheelMode {
+                on: true,
+                c: 0,
+                s: 0,
+            }; 4],
+            veh: 0,
+        },
+        axle: [-1, -1],
+        t0: 0.0,
+        inputs: InputRamp {
+            value: VehicleInputs {
+                f0: [0.25; 4],
+                ..zero
+            },
+            slope: zero,
+        },
+    };
+    run(&seg, t_end, 1e-10).unwrap()
+}
+
+/// The reference's dip_left case (docs/vehicle.md section 9: the track file
+/// validation/tracks/dip_left.csv, a 40 mm dip under the left rail at s = 2.3..3.3 m,
+/// motor.a = 40 kN m, 8 s): 10 slips and 6 lift-offs, and the events the reference's table
+/// names within 2 ms of its times (as stated there, to 1 or 10 ms): B3 spins at 1.231 s and lifts at 1.276 s, A2 skids at
+/// 1.262 s and lifts at 1.286 s, B3 touches down at 2.07 s and A2 at 2.29 s, the rear left
+/// B2 meets the dip 4 m later, lifts at 6.70 s and touches down at 7.32 s.
+#[test]
+fn dip_left_as_the_reference() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/validation/tracks/dip_left.csv"
+    );
+    let track = Track::read(path).unwrap();
+    let drives = [Params {
+        motor_a: 40e3,
+        ..Params::default()
+    }; 2];
+    let got = contact_events(&run_case(FrameParams::default(), drives, &track, 8.0).changes);
+    let count = |what: &str| got.iter().filter(|e| e.2 == what).count();
+    assert_eq!((count("slip"), count("lift")), (10, 6), "{got:?}");
+    // The table states times to 1 ms or 10 ms: within 2 ms of the reference's time, the
+    // stated figure's rounding added.
+    for (time, unit, j, what) in [
+        (1.231, 1e-3, 3, "slip"),
+        (1.276, 1e-3, 3, "lift"),
+        (1.262, 1e-3, 0, "slip"),
+        (1.286, 1e-3, 0, "lift"),
+        (2.07, 1e-2, 3, "touch"),
+        (2.29, 1e-2, 0, "touch"),
+        (6.70, 1e-2, 2, "lift"),
+        (7.32, 1e-2, 2, "touch"),
+    ] {
+        let near = |e: &&(f64, usize, &str)| {
+            e.1 == j && e.2 == what && (e.0 - time).abs() <= 2e-3 + unit / 2.0
+        };
+        assert!(
+            got.iter().any(|e| near(&e)),
+            "no {what} of wheel {j} near {time} s: {got:?}"
+        );
+    }
+}
+
+/// The reference's warp_beyond case (docs/vehicle.md section 9: e_A2 = 30 mm, 3 s): the
+/// frame rests on A2-B3 with A3 touching at zero load; A3 spins at once (zero limit) and
+/// lifts as traction rocks the frame (6.2 ms); the traction moment rocks the frame onto B2,
+/// which touches down at 0.683 s, then slips at 0.839 s and lifts at 0.841 s. The run has
+/// these contact events in this order, each within 2 ms of the reference's time (the
+/// validation criterion), and nothing else changes contact.
+#[test]
+fn warp_beyond_lifts_and_touches_down_as_the_reference() {
+    let fp = FrameParams {
+        e: [0.03, 0.0, 0.0, 0.0],
+        ..FrameParams::default()
+    };
+    let run = run_case(fp, [Params::default(); 2], &Track::default(), 3.0);
+    let got = contact_events(&run.changes);
+    let expected = [
+        (0.0, 1, "slip"),
+        (0.0062, 1, "lift"),
+        (0.683, 2, "touch"),
+        (0.839, 2, "slip"),
+        (0.841, 2, "lift"),
+    ];
+    assert_eq!(got.len(), expected.len(), "{got:?}");
+    for (g, e) in got.iter().zip(&expected) {
+        assert_eq!((g.1, g.2), (e.1, e.2), "{got:?}");
+        assert!(
+            (g.0 - e.0).abs() <= 2e-3,
+            "{g:?} against the reference's {e:?}"
+        );
+    }
+}
