@@ -302,3 +302,45 @@ fn warp_beyond_lifts_and_touches_down_as_the_reference() {
         );
     }
 }
+
+/// The reference's offcentre_differential case (docs/vehicle.md section 9: the
+/// differential, cx = 0.4 m, cy = 0.5 m, motor.a = 40 kN m, 3 s): the light right wheels
+/// spin at the start-up (B3 at 7.7 ms, A3 at 27 ms) and stick again at 0.37 s (A3) and
+/// 1.82 s (B3); no other contact change. Each within 2 ms of the table's time, its
+/// rounding added.
+#[test]
+fn offcentre_differential_as_the_reference() {
+    let drives = [Params {
+        motor_a: 40e3,
+        mechanism: crate::model::Mechanism::Differential,
+        ..Params::default()
+    }; 2];
+    let fp = FrameParams {
+        cx: 0.4,
+        cy: 0.5,
+        ..FrameParams::default()
+    };
+    let run = run_case(fp, drives, &Track::default(), 3.0);
+    let mut got = Vec::new();
+    for ch in &run.changes {
+        for (j, (o, n)) in ch.old.wheels.iter().zip(&ch.new.wheels).enumerate() {
+            if o.c != n.c || o.on != n.on {
+                got.push((ch.time, j, o.c, n.c));
+            }
+        }
+    }
+    let expected = [
+        (0.0077, 1e-4, 3, 0, -1),
+        (0.027, 1e-3, 1, 0, -1),
+        (0.37, 1e-2, 1, -1, 0),
+        (1.82, 1e-2, 3, -1, 0),
+    ];
+    assert_eq!(got.len(), expected.len(), "{got:?}");
+    for (g, &(time, unit, j, old, new)) in got.iter().zip(&expected) {
+        assert_eq!((g.1, g.2, g.3), (j, old, new), "{got:?}");
+        assert!(
+            (g.0 - time).abs() <= 2e-3 + unit / 2.0,
+            "{g:?} against {time} s"
+        );
+    }
+}
