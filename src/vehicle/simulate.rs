@@ -48,6 +48,15 @@ pub struct Run {
     pub y: Vector,
     pub mode: VehicleMode,
     pub changes: Vec<ModeChange>,
+    /// E_released of section 6: the track springs' energy at the lift-offs less the same
+    /// at the touch-downs, J.
+    pub released: f64,
+}
+
+/// What a run records at its decisions.
+struct Record {
+    changes: Vec<ModeChange>,
+    released: f64,
 }
 
 /// Runs `seg` (its mode and axle intervals are replaced by the start's) from its static
@@ -82,10 +91,13 @@ pub fn run(seg: &Segment, t_end: f64, rtol: f64) -> Result<Run, RunError> {
         axle: axle0,
         ..*seg
     };
-    let mut changes = Vec::new();
+    let mut record = Record {
+        changes: Vec::new(),
+        released: 0.0,
+    };
     let mut t = 0.0;
     let start = y;
-    settle(&mut seg, None, t, &mut y, &mut changes)?;
+    settle(&mut seg, None, t, &mut y, &mut record)?;
     let tol = tolerance(rtol);
     let mut step: Option<Controller> = None;
     while t < t_end {
@@ -115,7 +127,7 @@ pub fn run(seg: &Segment, t_end: f64, rtol: f64) -> Result<Run, RunError> {
                 t = dense.t0 + theta * dense.h;
                 dense.eval(theta, &mut y);
                 let what = Fired::of_slot(&seg.mode, slot);
-                settle(&mut seg, Some(what), t, &mut y, &mut changes)?;
+                settle(&mut seg, Some(what), t, &mut y, &mut record)?;
                 step = None;
             }
         }
@@ -124,7 +136,8 @@ pub fn run(seg: &Segment, t_end: f64, rtol: f64) -> Result<Run, RunError> {
         start,
         y,
         mode: seg.mode,
-        changes,
+        changes: record.changes,
+        released: record.released,
     })
 }
 
@@ -165,10 +178,12 @@ fn settle(
     fired: Option<Fired>,
     t: f64,
     y: &mut Vector,
-    changes: &mut Vec<ModeChange>,
+    record: &mut Record,
 ) -> Result<(), RunError> {
     let mut next = fired;
-    let old_h = switching(seg, y, &seg.evaluate(t, y));
+    let at_stop = seg.evaluate(t, y);
+    let old_h = switching(seg, y, &at_stop);
+    let kv = seg.frame.params.kv;
     for _ in 0..MAX_EVENTS_AT_ONCE {
         let old = seg.mode;
         let new = decide(seg, next, t, y).map_err(|why| RunError::Unsettled { time: t, why })?;
@@ -180,7 +195,18 @@ fn settle(
         }
         seg.mode = new;
         if new != old {
-            changes.push(ModeChange { time: t, old, new });
+            record.changes.push(ModeChange { time: t, old, new });
+        }
+        // The track spring's energy kv d^2 / 2 leaves at a lift-off (section 6) and, with
+        // the opposite sign, appears at a touch-down (d is the frame's: the projection
+        // leaves it).
+        for (j, (o, n)) in old.wheels.iter().zip(&new.wheels).enumerate() {
+            let spring = 0.5 * kv * at_stop.support.d[j] * at_stop.support.d[j];
+            match (o.on, n.on) {
+                (true, false) => record.released += spring,
+                (false, true) => record.released -= spring,
+                _ => {}
+            }
         }
         let h = switching(seg, y, &seg.evaluate(t, y));
         let pending = (0..COUNT).find(|&k| {

@@ -247,7 +247,8 @@ fn dip_left_as_the_reference() {
         motor_a: 40e3,
         ..Params::default()
     }; 2];
-    let got = contact_events(&run_case(FrameParams::default(), drives, &track, 8.0).changes);
+    let run = run_case(FrameParams::default(), drives, &track, 8.0);
+    let got = contact_events(&run.changes);
     let count = |what: &str| got.iter().filter(|e| e.2 == what).count();
     assert_eq!((count("slip"), count("lift")), (10, 6), "{got:?}");
     // The table states times to 1 ms or 10 ms: within 2 ms of the reference's time, the
@@ -343,4 +344,68 @@ fn offcentre_differential_as_the_reference() {
             "{g:?} against {time} s"
         );
     }
+}
+
+/// The energy balance of section 6 with lift-offs and touch-downs: the dip_left run's
+/// residual, less the track energy released at its six lift-offs and the one found at its
+/// touch-downs, stays within 1e-6 of the motor work.
+#[test]
+fn energy_balances_with_lift_offs() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/validation/tracks/dip_left.csv"
+    );
+    let track = Track::read(path).unwrap();
+    let drives = [Params {
+        motor_a: 40e3,
+        ..Params::default()
+    }; 2];
+    let fp = FrameParams::default();
+    let run = run_case(fp, drives, &track, 8.0);
+    let frame = Frame::new(fp);
+    let gear = RunningGear::new(&drives[0], &drives[1], fp.m);
+    let zero = VehicleInputs {
+        tau_ext: [0.0; 2],
+        f0: [0.0; 4],
+        zr: [0.0; 4],
+    };
+    let segment = |mode: VehicleMode, axle: [isize; 2]| Segment {
+        drives: &drives,
+        frame: &frame,
+        gear: &gear,
+        track: &track,
+        mode,
+        axle,
+        t0: 0.0,
+        inputs: InputRamp {
+            value: VehicleInputs {
+                f0: [0.25; 4],
+                ..zero
+            },
+            slope: zero,
+        },
+    };
+    let all_on = VehicleMode {
+        wheels: [WheelMode {
+            on: true,
+            c: 0,
+            s: 0,
+        }; 4],
+        veh: 0,
+    };
+    let start = segment(all_on, [track.interval(fp.a, 1), track.interval(-fp.a, 1)])
+        .energy(0.0, &run.start);
+    let s_end = |a: f64| track.interval(run.y[ix::X] + a, 1);
+    let end = segment(run.mode, [s_end(fp.a), s_end(-fp.a)]).energy(8.0, &run.y);
+    let supplied = end.supplied - start.supplied;
+    assert!(
+        run.released > 0.0,
+        "lift-offs release track energy: {}",
+        run.released
+    );
+    let residual = end.residual(&start) - run.released;
+    assert!(
+        residual.abs() <= 1e-6 * supplied,
+        "residual {residual} J of {supplied} J"
+    );
 }
