@@ -3,7 +3,8 @@
 //! (set: FMI 3.0, on an instance with Event Mode and early return); bit 0 the form (set: the
 //! rest is a payload that gets a valid header of that version, so that the fuzzer reaches the
 //! payload decoder and the state checks; clear: the rest is the whole blob, for the header
-//! checks). A state the FMU accepts must restore, step without a crash, give finite outputs
+//! checks). A state the FMU accepts must restore (or, a model-exchange state, be refused by
+//! this co-simulation instance for that reason), step without a crash, give finite outputs
 //! and repeat its step bit for bit.
 #![no_main]
 
@@ -16,7 +17,8 @@ use raildrive::fmi3::{
 };
 use raildrive_fuzz::fmi3::{self as v3, Flags};
 use raildrive_fuzz::{
-    checked, framed, header_prefix, instantiate, last_successful_time, read_reals,
+    checked, framed, header_prefix, instantiate, last_successful_time, message_count,
+    messages_since, read_reals,
 };
 use std::ptr::null_mut;
 use std::sync::LazyLock;
@@ -91,11 +93,24 @@ fn fmi2(fixture: &Fixture, blob: &[u8]) {
     }
     // SAFETY: the state just decoded, freed at the end.
     unsafe {
-        assert_eq!(
-            fmi2SetFMUstate(c, state),
-            fmi2OK,
-            "restoring an accepted state"
-        );
+        let from = message_count();
+        let restored = fmi2SetFMUstate(c, state);
+        if restored != fmi2OK {
+            // The one refusal of a decoded state: a model-exchange state into this
+            // co-simulation instance (states of either interface decode; each is restored
+            // only into an instance of its own).
+            let said = messages_since(from);
+            assert!(
+                restored == fmi2Error
+                    && said
+                        .iter()
+                        .any(|m| m.text.contains("was saved by an instance for")),
+                "restoring an accepted state: status {restored}, {said:?}"
+            );
+            assert_eq!(fmi2FreeFMUstate(c, &mut state), fmi2OK);
+            assert_eq!(fmi2Reset(c), fmi2OK);
+            return;
+        }
         read_reals(c);
         let first = step_once(c);
         assert_eq!(fmi2SetFMUstate(c, state), fmi2OK, "restoring it again");
