@@ -182,7 +182,7 @@ pub enum Kind {
 /// Bad arguments of `fmi2Instantiate`, each of which must give NULL.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BadInstantiate {
-    ModelExchange,
+    UnknownType,
     WrongGuid,
     EmptyName,
     NullName,
@@ -321,7 +321,7 @@ impl Op {
             },
             1 => Op::InstantiateBad(
                 [
-                    BadInstantiate::ModelExchange,
+                    BadInstantiate::UnknownType,
                     BadInstantiate::WrongGuid,
                     BadInstantiate::EmptyName,
                     BadInstantiate::NullName,
@@ -1344,7 +1344,8 @@ fn instantiate_bad(bad: BadInstantiate) {
         &raw const callbacks,
     );
     match bad {
-        BadInstantiate::ModelExchange => kind = fmi2ModelExchange,
+        // (Model exchange, fmuType 0, is a valid instance now: 2 is no FMI 2.0 interface.)
+        BadInstantiate::UnknownType => kind = 2,
         BadInstantiate::WrongGuid => guid_p = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
         BadInstantiate::EmptyName => name = c"".as_ptr(),
         BadInstantiate::NullName => name = null(),
