@@ -5,9 +5,9 @@
 use std::path::PathBuf;
 
 fn main() {
-    println!("cargo:rerun-if-changed=src/glue/exports.map");
+    println!("cargo:rerun-if-changed=core/src/glue/exports.map");
     let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets it"));
-    let script = manifest.join("src/glue/exports.map");
+    let script = manifest.join("core/src/glue/exports.map");
     println!(
         "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
         script.display()

@@ -11,7 +11,7 @@ fn committed_fmi3_model_description_is_the_generated_one() {
     let committed = include_str!("../modelDescription/fmi3/modelDescription.xml");
     assert!(
         committed == raildrive::model_description_fmi3().xml,
-        "modelDescription/fmi3/modelDescription.xml differs from what src/model/variables.rs \
+        "modelDescription/fmi3/modelDescription.xml differs from what core/src/model/variables.rs \
          generates; regenerate with `cargo run -p fmu-build -- --write-model-description`"
     );
 }

@@ -1,5 +1,5 @@
 //! The committed `modelDescription/modelDescription.xml` and README's variable table must be
-//! what the variable declarations (src/model/variables.rs) generate, the GUID must follow the
+//! what the variable declarations (core/src/model/variables.rs) generate, the GUID must follow the
 //! interface, and the generated description must hold what docs/interface.md fixes.
 
 use fmu_interface::fmi2::model_description;
@@ -19,7 +19,7 @@ fn committed_model_description_is_the_generated_one() {
     let committed = include_str!("../modelDescription/modelDescription.xml");
     assert!(
         committed == xml(),
-        "modelDescription/modelDescription.xml differs from what src/model/variables.rs \
+        "modelDescription/modelDescription.xml differs from what core/src/model/variables.rs \
          generates; {REGENERATE}"
     );
 }
@@ -29,7 +29,7 @@ fn readme_variable_table_is_the_generated_one() {
     let readme = include_str!("../README.md");
     assert!(
         readme.contains(&fmu_interface::markdown::variable_table(&RAILDRIVE)),
-        "README.md's variable table differs from src/model/variables.rs; {REGENERATE}"
+        "README.md's variable table differs from core/src/model/variables.rs; {REGENERATE}"
     );
 }
 

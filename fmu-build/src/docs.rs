@@ -17,7 +17,7 @@ const PAPER_FIGURE: &str = "validation/figures/figure3.png";
 const COMMITTED_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
 const COMMITTED_DESCRIPTION_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
 const README: &str = "README.md";
-const TABLE_BEGIN: &str = "<!-- variables:begin (generated from src/model/variables.rs) -->\n";
+const TABLE_BEGIN: &str = "<!-- variables:begin (generated from core/src/model/variables.rs) -->\n";
 const TABLE_END: &str = "<!-- variables:end -->";
 
 fn html_escape(s: &str) -> String {
@@ -151,7 +151,7 @@ pub fn check_committed(root: &Path) -> Result<()> {
     for (path, content) in committed(root)? {
         if std::fs::read_to_string(root.join(path)).ok().as_deref() != Some(content.as_str()) {
             return Err(format!(
-                "{path} is out of date with the variable declarations (src/model/variables.rs); regenerate it with \
+                "{path} is out of date with the variable declarations (core/src/model/variables.rs); regenerate it with \
                  `cargo run -p fmu-build -- --write-model-description`"
             )
             .into());

@@ -27,7 +27,7 @@ usage: cargo run --release -p fmu-build [-- OPTIONS]
                               (default: <target dir>/fmu/fmi3/RailDrive.fmu)
   --write-model-description   regenerate modelDescription/modelDescription.xml and the
                               variable table of README.md from the variable declarations
-                              (src/model/variables.rs), then exit
+                              (core/src/model/variables.rs), then exit
   --check-model-description   fail if those two committed files are out of date, then exit";
 
 struct Options {

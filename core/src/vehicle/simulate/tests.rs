@@ -240,7 +240,7 @@ fn run_case(fp: FrameParams, drives: [Params; 2], track: &Track, t_end: f64) -> 
 fn dip_left_as_the_reference() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/validation/tracks/dip_left.csv"
+        "/../validation/tracks/dip_left.csv"
     );
     let track = Track::read(path).unwrap();
     let drives = [Params {
@@ -353,7 +353,7 @@ fn offcentre_differential_as_the_reference() {
 fn energy_balances_with_lift_offs() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/validation/tracks/dip_left.csv"
+        "/../validation/tracks/dip_left.csv"
     );
     let track = Track::read(path).unwrap();
     let drives = [Params {
