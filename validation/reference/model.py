@@ -435,16 +435,26 @@ def _violations(p, mode, d, zero, fiat):
             elif zero.s[i] and fiat != ("s", i):
                 if mode.s[i] * wd[i] <= 0:
                     out.append((("s", i), 0))
+    out += vehicle_violations(mode, zero, fiat, any_stick, d["N"], d["vd"],
+                              d["Dk"] * (1 + 1e-12) + 1e-12)
+    return out
+
+
+def vehicle_violations(mode, zero, fiat, any_stick, N, vd, margin):
+    """The rest variable's violated conditions (one drive or the whole vehicle alike): at rest,
+    a drive force N beyond the rolling capacity (its `margin`) moves the vehicle off, or any
+    N does once no wheel sticks; moving at v = 0, a vehicle must keep its direction."""
+    out = []
     if mode.veh == 0:
         if not any_stick:
-            out.append((("veh",), _sgn(d["N"]) or 1))
-        elif abs(d["N"]) > d["Dk"] * (1 + 1e-12) + 1e-12:
-            out.append((("veh",), _sgn(d["N"])))
+            out.append((("veh",), _sgn(N) or 1))
+        elif abs(N) > margin:
+            out.append((("veh",), _sgn(N)))
     elif zero.veh and fiat != ("veh",):
         if any_stick:
-            if mode.veh * d["vd"] <= 0:     # a vehicle leaving v = 0 must move that way
+            if mode.veh * vd <= 0:          # a vehicle leaving v = 0 must move that way
                 out.append((("veh",), 0))
-        elif mode.veh * d["vd"] < 0:        # no wheel sticks: veh only tracks sign(v)
+        elif mode.veh * vd < 0:             # no wheel sticks: veh only tracks sign(v)
             out.append((("veh",), -mode.veh))
     return out
 

@@ -64,8 +64,9 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .frame import GRAVITY, WHEELS, Frame
-from .model import (Params as DriveParams, PiecewiseLinear, SwitchingFunctions, branch_moments,
-                    integrate_segment, linear_segment, running_maxima)
+from .model import (Params as DriveParams, PiecewiseLinear, SwitchingFunctions, _sgn,
+                    branch_moments, integrate_segment, linear_segment, running_maxima,
+                    vehicle_violations)
 from .track import Track
 
 GROUPS = ("A", "B")
@@ -253,10 +254,6 @@ class Mode:
 
     def sticking(self, j):
         return self.on[j] and self.c[j] == 0
-
-
-def _sgn(x):
-    return 1 if x > 0 else (-1 if x < 0 else 0)
 
 
 def _ratio(num, den):
@@ -522,17 +519,7 @@ def _violations(ctx, mode, e, zero, fiat):
         elif zero.s[j] and fiat != ("s", j):
             if mode.s[j] * e["wd"][j] <= 0:
                 out.append((("s", j), 0))
-    if mode.veh == 0:
-        if not any_stick:
-            out.append((("veh",), _sgn(e["N"]) or 1))
-        elif abs(e["N"]) > _margin(e["Dk"]):
-            out.append((("veh",), _sgn(e["N"])))
-    elif zero.veh and fiat != ("veh",):
-        if any_stick:
-            if mode.veh * e["vd"] <= 0:     # a vehicle leaving v = 0 must move that way
-                out.append((("veh",), 0))
-        elif mode.veh * e["vd"] < 0:        # no wheel sticks: veh only tracks sign(v)
-            out.append((("veh",), -mode.veh))
+    out += vehicle_violations(mode, zero, fiat, any_stick, e["N"], e["vd"], _margin(e["Dk"]))
     return out
 
 
