@@ -104,24 +104,39 @@ impl Version {
     }
 }
 
-/// A string made once per process, model and `kind` by `make` (the GUID, the instantiation
-/// token), and leaked: it lives as long as the process, like the binary's code.
-fn once_per_model<M: Model>(kind: u8, make: fn() -> String) -> &'static str {
-    use std::any::TypeId;
+/// A value made once per process, model and `kind` by `make` (the GUID, the instantiation
+/// token, the hash a serialized state carries), and kept for the process's life, like the
+/// binary's code: strings are leaked to be `'static`. `make` runs without the lock held (it
+/// may ask for another value); two threads racing for the same value keep the first one.
+fn once_per_model<M: Model, T: Copy + Send + 'static>(kind: u8, make: impl FnOnce() -> T) -> T {
+    use std::any::{Any, TypeId};
     use std::sync::{Mutex, PoisonError};
-    static KNOWN: Mutex<Vec<(TypeId, u8, &'static str)>> = Mutex::new(Vec::new());
-    let mut known = KNOWN.lock().unwrap_or_else(PoisonError::into_inner);
+    type Known = Vec<(TypeId, u8, Box<dyn Any + Send>)>;
+    static KNOWN: Mutex<Known> = Mutex::new(Vec::new());
     let id = TypeId::of::<M>();
-    if let Some((_, _, g)) = known.iter().find(|(t, k, _)| *t == id && *k == kind) {
-        return g;
+    let look_up = |known: &Known| {
+        let found = known.iter().find(|(t, k, _)| *t == id && *k == kind);
+        found.and_then(|(_, _, v)| v.downcast_ref::<T>()).copied()
+    };
+    if let Some(value) = look_up(&KNOWN.lock().unwrap_or_else(PoisonError::into_inner)) {
+        return value;
     }
-    let g: &'static str = Box::leak(make().into_boxed_str());
-    known.push((id, kind, g));
-    g
+    let value = make();
+    let mut known = KNOWN.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(first) = look_up(&known) {
+        return first;
+    }
+    known.push((id, kind, Box::new(value)));
+    value
 }
 
 /// The GUID of model `M`'s FMI 2.0 model description: the hash of the description the glue
 /// generates from the variable declarations, made once per process and model.
 pub fn guid<M: Model>() -> &'static str {
-    once_per_model::<M>(2, || fmi2_description::<M>().guid)
+    once_per_model::<M, _>(2, || leak(fmi2_description::<M>().guid))
+}
+
+/// `s` for the rest of the process.
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
 }

@@ -30,7 +30,11 @@ const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 52;
 
 fn interface_hash<M: Model>(version: Version) -> u128 {
-    fnv1a_128(version.token::<M>().as_bytes())
+    let kind = match version {
+        Version::Fmi2 => 12,
+        Version::Fmi3 => 13,
+    };
+    super::once_per_model::<M, _>(kind, || fnv1a_128(version.token::<M>().as_bytes()))
 }
 
 fn options() -> impl Options {
