@@ -41,7 +41,9 @@ pub fn fmi3_description<M: Model>() -> Generated {
 
 /// The instantiation token of model `M`'s FMI 3.0 description, made once per process.
 pub fn instantiation_token<M: Model>() -> &'static str {
-    super::once_per_model::<M, _>(3, || super::leak(fmi3_description::<M>().instantiation_token))
+    super::once_per_model::<M, _>(3, || {
+        super::leak(fmi3_description::<M>().instantiation_token)
+    })
 }
 
 /// One FMI 3.0 instance: the logger, the state it simulates (the same [`FmuState`] as FMI
