@@ -1,15 +1,10 @@
-//! Hides every dynamic symbol of the FMU binary but the `fmi2*` functions (linker version
-//! script). (The model description and its GUID are generated from the variable declarations
-//! by the crate itself, so the build script needs nothing else.)
+//! Hides every dynamic symbol of the RailDrive FMU binary but the `fmi2*` and `fmi3*`
+//! functions (the linker version script core/src/glue/exports.map, through the helper every
+//! FMU crate's build script shares). The model description and its GUID are generated from
+//! the variable declarations by the crate itself, so the build script needs nothing else.
 
-use std::path::PathBuf;
+include!("core/src/glue/version_script.rs");
 
 fn main() {
-    println!("cargo:rerun-if-changed=core/src/glue/exports.map");
-    let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets it"));
-    let script = manifest.join("core/src/glue/exports.map");
-    println!(
-        "cargo:rustc-cdylib-link-arg=-Wl,--version-script={}",
-        script.display()
-    );
+    link_with_version_script("core/src/glue/exports.map");
 }

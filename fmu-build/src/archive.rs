@@ -8,17 +8,36 @@ use std::io::{Read, Write};
 use std::path::Path;
 use zip::write::SimpleFileOptions;
 
-/// The binary's path in the archive: FMI 2.0 wants `<modelIdentifier>.so`, no `lib` prefix.
-pub const BINARY: &str = "binaries/linux64/RailDrive.so";
-/// The same binary's path in the FMI 3.0 archive (platform tuple `x86_64-linux`).
-pub const BINARY3: &str = "binaries/x86_64-linux/RailDrive.so";
-const REQUIRED3: [&str; 3] = ["modelDescription.xml", BINARY3, "documentation/index.html"];
-const REQUIRED: [&str; 4] = [
-    "modelDescription.xml",
-    BINARY,
-    "documentation/index.html",
-    "model.png",
-];
+/// The FMI version of an archive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+/// The binary's path in the archive of the FMU `identifier`: FMI 2.0 wants
+/// `binaries/linux64/<modelIdentifier>.so`, no `lib` prefix; FMI 3.0 the platform tuple
+/// `x86_64-linux`.
+pub fn binary_path(version: Version, identifier: &str) -> String {
+    match version {
+        Version::Fmi2 => format!("binaries/linux64/{identifier}.so"),
+        Version::Fmi3 => format!("binaries/x86_64-linux/{identifier}.so"),
+    }
+}
+
+/// The entries an archive must hold: the icon only in FMI 2.0 (FMI 3.0 would want
+/// terminalsAndIcons/, which these FMUs do not have).
+fn required(version: Version, identifier: &str) -> Vec<String> {
+    let mut names = vec![
+        "modelDescription.xml".to_owned(),
+        binary_path(version, identifier),
+        "documentation/index.html".to_owned(),
+    ];
+    if version == Version::Fmi2 {
+        names.push("model.png".to_owned());
+    }
+    names
+}
 
 /// The 44 functions of the FMI 2.0 API, co-simulation and model exchange: the binary exports
 /// these and the FMI 3.0 ones below, no others.
@@ -154,8 +173,9 @@ const FMI3_CO_SIMULATION: [&str; 75] = [
 
 /// What goes into the archive.
 pub struct Contents {
-    /// Where the binary goes: [`BINARY`] (FMI 2.0) or [`BINARY3`] (FMI 3.0).
-    pub binary_path: &'static str,
+    pub version: Version,
+    /// The model identifier: the binary's name.
+    pub identifier: &'static str,
     pub model_description: String,
     pub binary: Vec<u8>,
     pub icon: Vec<u8>,
@@ -183,13 +203,13 @@ pub fn write(path: &Path, c: &Contents) -> Result<()> {
             file,
         ),
         (
-            c.binary_path.into(),
+            binary_path(c.version, c.identifier),
             &c.binary,
             file.unix_permissions(0o755),
         ),
     ];
-    // FMI 2.0's icon; FMI 3.0 would want terminalsAndIcons/, which this FMU does not have.
-    if c.binary_path == BINARY {
+    // FMI 2.0's icon; FMI 3.0 would want terminalsAndIcons/, which these FMUs do not have.
+    if c.version == Version::Fmi2 {
         entries.push(("model.png".into(), &c.icon, file));
     }
     for (name, bytes) in &c.documentation {
@@ -204,12 +224,12 @@ pub fn write(path: &Path, c: &Contents) -> Result<()> {
     Ok(())
 }
 
-/// Everything wrong with the FMI 3.0 archive at `path` whose description has the
-/// instantiation token `token` (empty: nothing). The description itself is checked by the
-/// FMI 3.0 importers of the tests (fmpy validate, the `fmi` crate).
-pub fn check3(path: &Path, token: &str) -> Result<Vec<String>> {
+/// Everything wrong with the FMI 3.0 archive at `path` of the FMU `identifier` whose
+/// description has the instantiation token `token` (empty: nothing). The description itself
+/// is checked by the FMI 3.0 importers of the tests (fmpy validate, the `fmi` crate).
+pub fn check3(path: &Path, identifier: &str, token: &str) -> Result<Vec<String>> {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
-    let mut problems = layout_problems(&zip, &REQUIRED3)?;
+    let mut problems = layout_problems(&zip, &required(Version::Fmi3, identifier))?;
     if !problems.is_empty() {
         return Ok(problems);
     }
@@ -221,19 +241,26 @@ pub fn check3(path: &Path, token: &str) -> Result<Vec<String>> {
             &format!("instantiationToken=\"{token}\""),
             "the binary's instantiation token",
         ),
-        ("modelIdentifier=\"RailDrive\"", "modelIdentifier RailDrive"),
+        (
+            &format!("modelIdentifier=\"{identifier}\""),
+            &format!("modelIdentifier {identifier}"),
+        ),
         ("hasEventMode=\"true\"", "hasEventMode"),
     ] {
         if !xml.contains(needed) {
             problems.push(format!("modelDescription.xml lacks {what}"));
         }
     }
-    problems.extend(check_exports(&read(BINARY3)?));
+    let binary = binary_path(Version::Fmi3, identifier);
+    problems.extend(check_exports(&binary, &read(&binary)?));
     Ok(problems)
 }
 
 /// Entries with a backslash and required entries missing from the archive.
-fn layout_problems(zip: &zip::ZipArchive<std::fs::File>, required: &[&str]) -> Result<Vec<String>> {
+fn layout_problems(
+    zip: &zip::ZipArchive<std::fs::File>,
+    required: &[String],
+) -> Result<Vec<String>> {
     let names = zip
         .file_names()
         .map(|n| n.map(|n| n.into_owned()))
@@ -243,7 +270,7 @@ fn layout_problems(zip: &zip::ZipArchive<std::fs::File>, required: &[&str]) -> R
         .filter(|n| n.contains('\\'))
         .map(|n| format!("entry {n:?} has a backslash (FMI wants forward slashes)"))
         .collect();
-    for need in required.iter().filter(|n| !names.contains(**n)) {
+    for need in required.iter().filter(|n| !names.contains(*n)) {
         problems.push(format!("the archive lacks {need}"));
     }
     Ok(problems)
@@ -256,24 +283,26 @@ fn read_entry(zip: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Result<Ve
     Ok(bytes)
 }
 
-/// Everything wrong with the archive at `path` (empty: nothing).
-pub fn check(path: &Path) -> Result<Vec<String>> {
+/// Everything wrong with the FMI 2.0 archive at `path` of the FMU `identifier` (empty:
+/// nothing).
+pub fn check(path: &Path, identifier: &str) -> Result<Vec<String>> {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(path)?)?;
-    let mut problems = layout_problems(&zip, &REQUIRED)?;
+    let mut problems = layout_problems(&zip, &required(Version::Fmi2, identifier))?;
     if !problems.is_empty() {
         return Ok(problems);
     }
     let mut read = |name: &str| read_entry(&mut zip, name);
     let xml = String::from_utf8(read("modelDescription.xml")?)?;
-    problems.extend(check_model_description(&xml));
-    problems.extend(check_exports(&read(BINARY)?));
+    problems.extend(check_model_description(&xml, identifier));
+    let binary = binary_path(Version::Fmi2, identifier);
+    problems.extend(check_exports(&binary, &read(&binary)?));
     if !read("model.png")?.starts_with(b"\x89PNG\r\n\x1a\n") {
         problems.push("model.png is not a PNG file".into());
     }
     Ok(problems)
 }
 
-fn check_model_description(xml: &str) -> Vec<String> {
+fn check_model_description(xml: &str, identifier: &str) -> Vec<String> {
     let md = match ModelDescription::from_string(xml) {
         Ok(md) => md,
         Err(e) => return vec![format!("modelDescription.xml does not parse: {e}")],
@@ -284,12 +313,12 @@ fn check_model_description(xml: &str) -> Vec<String> {
         .map(|p| format!("modelDescription.xml: {}", p.message))
         .collect();
     match &md.coSimulation {
-        Some(cs) if cs.modelIdentifier == "RailDrive" => {}
+        Some(cs) if cs.modelIdentifier == identifier => {}
         Some(cs) => problems.push(format!("modelIdentifier is {:?}", cs.modelIdentifier)),
         None => problems.push("modelDescription.xml has no CoSimulation element".into()),
     }
     match &md.modelExchange {
-        Some(me) if me.modelIdentifier == "RailDrive" => {}
+        Some(me) if me.modelIdentifier == identifier => {}
         Some(me) => problems.push(format!("modelIdentifier is {:?}", me.modelIdentifier)),
         None => problems.push("modelDescription.xml has no ModelExchange element".into()),
     }
@@ -298,10 +327,10 @@ fn check_model_description(xml: &str) -> Vec<String> {
 
 /// The binary's dynamic symbol table, read from the ELF file itself (no binutils needed):
 /// the 44 FMI 2.0 and the 75 FMI 3.0 functions defined, nothing else exported.
-fn check_exports(binary: &[u8]) -> Vec<String> {
+fn check_exports(name: &str, binary: &[u8]) -> Vec<String> {
     let file = match object::File::parse(binary) {
         Ok(f) => f,
-        Err(e) => return vec![format!("{BINARY} is not an object file: {e}")],
+        Err(e) => return vec![format!("{name} is not an object file: {e}")],
     };
     let exported: BTreeSet<&str> = file
         .dynamic_symbols()
@@ -316,11 +345,11 @@ fn check_exports(binary: &[u8]) -> Vec<String> {
     let mut problems = Vec::new();
     let missing: Vec<&str> = expected.difference(&exported).copied().collect();
     if !missing.is_empty() {
-        problems.push(format!("{BINARY} lacks {}", missing.join(", ")));
+        problems.push(format!("{name} lacks {}", missing.join(", ")));
     }
     let extra: Vec<&str> = exported.difference(&expected).copied().collect();
     if !extra.is_empty() {
-        problems.push(format!("{BINARY} also exports {}", extra.join(", ")));
+        problems.push(format!("{name} also exports {}", extra.join(", ")));
     }
     problems
 }

@@ -1,5 +1,5 @@
 //! The workspace's location and target directory (from `cargo metadata`, so that
-//! `CARGO_TARGET_DIR` and `.cargo/config` are honoured), and the release build of the FMU
+//! `CARGO_TARGET_DIR` and `.cargo/config` are honoured), and the release build of an FMU
 //! binary.
 
 use crate::Result;
@@ -60,16 +60,19 @@ impl Workspace {
         })
     }
 
-    /// Builds the FMU's shared library in release mode and returns its path.
-    pub fn build_cdylib(&self) -> Result<PathBuf> {
+    /// Builds the shared library of cargo package `package` (library name `lib`) in release
+    /// mode and returns its path.
+    pub fn build_cdylib(&self, package: &str, lib: &str) -> Result<PathBuf> {
         let status = cargo()
             .current_dir(&self.root)
-            .args(["build", "--release", "--lib", "-p", "raildrive"])
+            .args(["build", "--release", "--lib", "-p", package])
             .status()?;
         if !status.success() {
-            return Err(format!("cargo build of the FMU binary failed ({status})").into());
+            return Err(
+                format!("cargo build of the FMU binary {package} failed ({status})").into(),
+            );
         }
-        Ok(self.target.join("release/libraildrive.so"))
+        Ok(self.target.join(format!("release/lib{lib}.so")))
     }
 }
 

@@ -1,56 +1,41 @@
-//! The default experiment (the paper case) run through the packaged FMU with the `fmi-rs`
-//! importer, as a user's tool would run it.
+//! An FMU's default experiment run through the packaged FMU with the `fmi-rs` importer, as a
+//! user's tool would run it. What is recorded is the FMU's [`Plan`]; what is made of it (the
+//! summary, the figure) is the FMU's own (`crate::fmus`).
 
 use crate::Result;
 use fmi_rs::fmi2::log::Logger;
 use fmi_rs::fmi2::types::{fmi2Status, fmi2True};
 use fmi_rs::fmi2::{CS, FMU2};
 use fmi_rs::model_description::fmi2::ModelDescription;
-use std::fmt::Write;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// The outputs recorded at every communication point.
-const RECORDED: [&str; 2] = ["M12", "M13"];
-/// Where the motor's work goes: the stores and losses of the energy balance.
-const ENERGY_SINKS: [&str; 6] = [
-    "E_kinetic",
-    "E_elastic",
-    "E_damping",
-    "E_rolling",
-    "W_slip_2",
-    "W_slip_3",
-];
+/// What a run records, by variable name.
+pub struct Plan {
+    /// The instance name the FMU is instantiated with.
+    pub instance: &'static str,
+    /// Real outputs read at every communication point.
+    pub recorded: &'static [&'static str],
+    /// Integer outputs read at every communication point (counters).
+    pub counters: &'static [&'static str],
+    /// Real outputs read once, at the end.
+    pub finals: &'static [&'static str],
+}
 
-/// The outputs read once, at the end (the energy sinks among them).
-const FINAL: [&str; 12] = [
-    "M12_peak",
-    "M13_peak",
-    "E_motor",
-    ENERGY_SINKS[0],
-    ENERGY_SINKS[1],
-    ENERGY_SINKS[2],
-    ENERGY_SINKS[3],
-    ENERGY_SINKS[4],
-    ENERGY_SINKS[5],
-    "x",
-    "v",
-    "w1",
-];
-
-/// What the run gives: the branch moments over time and the figures of the summary.
+/// What the run gives.
 pub struct Results {
+    pub plan: &'static Plan,
     pub stop_time: f64,
     pub step_size: f64,
+    /// The communication points, from the start time on.
     pub time: Vec<f64>,
-    pub m12: Vec<f64>,
-    pub m13: Vec<f64>,
+    /// Per [`Plan::recorded`] name, its value at every communication point.
+    pub series: Vec<Vec<f64>>,
+    /// Per [`Plan::counters`] name, its value at every communication point.
+    pub counters: Vec<Vec<i32>>,
     /// The FMU's `logEvents` messages.
     pub events: Vec<String>,
-    /// The first communication step in which a slip counter rose: (end time, wheel).
-    pub first_slip: Option<(f64, u32)>,
-    pub slips: [i32; 2],
-    /// `FINAL`'s values, in order.
+    /// [`Plan::finals`]' values, in order.
     pub last: Vec<f64>,
     pub elapsed: Duration,
 }
@@ -87,7 +72,13 @@ fn attribute(value: &Option<String>, name: &str) -> Result<f64> {
     Ok(text.parse()?)
 }
 
-pub fn run_default(fmu: &std::path::Path) -> Result<Results> {
+/// Runs the default experiment of the FMI 2.0 FMU at `fmu`, whose model identifier is
+/// `identifier`, in co-simulation at the experiment's step size, recording `plan`.
+pub fn run_default(
+    fmu: &std::path::Path,
+    identifier: &str,
+    plan: &'static Plan,
+) -> Result<Results> {
     let dir = tempfile::tempdir()?;
     fmi_rs::zip::extract_zip_archive(fmu, dir.path())?;
     let md = ModelDescription::from_path(&dir.path().join("modelDescription.xml"))?;
@@ -109,15 +100,15 @@ pub fn run_default(fmu: &std::path::Path) -> Result<Results> {
             .map(|n| Ok(md.variable_by_name(n)?.valueReference))
             .collect()
     };
-    let (recorded, last_vrs, slip_vrs) =
-        (vrs(&RECORDED)?, vrs(&FINAL)?, vrs(&["slips_2", "slips_3"])?);
+    let (recorded, counter_vrs, last_vrs) =
+        (vrs(plan.recorded)?, vrs(plan.counters)?, vrs(plan.finals)?);
 
     let collector = Arc::new(Collector::default());
     let logger: Arc<dyn Logger> = collector.clone();
     let fmu = FMU2::<CS>::new(
         dir.path(),
-        "RailDrive",
-        "paper_case",
+        identifier,
+        plan.instance,
         &md.guid,
         false,
         true,
@@ -149,18 +140,18 @@ pub fn run_default(fmu: &std::path::Path) -> Result<Results> {
     call("fmi2ExitInitializationMode", fmu.exitInitializationMode())?;
     let steps = ((stop - start) / h).round() as usize;
     let mut r = Results {
+        plan,
         stop_time: stop,
         step_size: h,
         time: Vec::with_capacity(steps + 1),
-        m12: Vec::with_capacity(steps + 1),
-        m13: Vec::with_capacity(steps + 1),
+        series: vec![Vec::with_capacity(steps + 1); plan.recorded.len()],
+        counters: vec![Vec::with_capacity(steps + 1); plan.counters.len()],
         events: Vec::new(),
-        first_slip: None,
-        slips: [0; 2],
-        last: vec![0.0; FINAL.len()],
+        last: vec![0.0; plan.finals.len()],
         elapsed: Duration::ZERO,
     };
-    let mut values = [0.0; RECORDED.len()];
+    let mut values = vec![0.0; plan.recorded.len()];
+    let mut counts = vec![0; plan.counters.len()];
     let mut t = start;
     for n in 0..=steps {
         if n > 0 {
@@ -170,14 +161,15 @@ pub fn run_default(fmu: &std::path::Path) -> Result<Results> {
         }
         call("fmi2GetReal", fmu.getReal(&recorded, &mut values))?;
         r.time.push(t);
-        r.m12.push(values[0]);
-        r.m13.push(values[1]);
-        let mut slips = [0; 2];
-        call("fmi2GetInteger", fmu.getInteger(&slip_vrs, &mut slips))?;
-        if r.first_slip.is_none() {
-            r.first_slip = slips.iter().position(|&s| s > 0).map(|i| (t, i as u32 + 2));
+        for (s, v) in r.series.iter_mut().zip(&values) {
+            s.push(*v);
         }
-        r.slips = slips;
+        if !counter_vrs.is_empty() {
+            call("fmi2GetInteger", fmu.getInteger(&counter_vrs, &mut counts))?;
+        }
+        for (s, c) in r.counters.iter_mut().zip(&counts) {
+            s.push(*c);
+        }
     }
     call("fmi2GetReal", fmu.getReal(&last_vrs, &mut r.last))?;
     call("fmi2Terminate", fmu.terminate())?;
@@ -186,74 +178,45 @@ pub fn run_default(fmu: &std::path::Path) -> Result<Results> {
     Ok(r)
 }
 
+fn position(names: &[&str], name: &str) -> usize {
+    names
+        .iter()
+        .position(|n| *n == name)
+        .unwrap_or_else(|| panic!("{name} is not in the experiment's plan"))
+}
+
 impl Results {
+    /// The final value of [`Plan::finals`]' `name`.
     pub fn last(&self, name: &str) -> f64 {
-        self.last[FINAL.iter().position(|n| *n == name).expect("one of FINAL")]
+        self.last[position(self.plan.finals, name)]
     }
 
-    /// The first `logEvents` message of a wheel leaving stick, if any.
-    pub fn first_slip_event(&self) -> Option<&str> {
+    /// The values of [`Plan::recorded`]' `name` at every communication point.
+    pub fn series(&self, name: &str) -> &[f64] {
+        &self.series[position(self.plan.recorded, name)]
+    }
+
+    /// The values of [`Plan::counters`]' `name` at every communication point.
+    pub fn counter(&self, name: &str) -> &[i32] {
+        &self.counters[position(self.plan.counters, name)]
+    }
+
+    /// The final value of [`Plan::counters`]' `name`.
+    pub fn final_count(&self, name: &str) -> i32 {
+        self.counter(name).last().copied().unwrap_or(0)
+    }
+
+    /// The first communication point at which counter `name` is above zero.
+    pub fn first_rise(&self, name: &str) -> Option<f64> {
+        let i = self.counter(name).iter().position(|&c| c > 0)?;
+        Some(self.time[i])
+    }
+
+    /// The first `logEvents` message holding `text`, if any.
+    pub fn first_event(&self, text: &str) -> Option<&str> {
         self.events
             .iter()
             .map(String::as_str)
-            .find(|e| e.contains("contact stick ->"))
-    }
-
-    /// E_motor minus every energy it went into: zero to solver tolerance.
-    pub fn energy_residual(&self) -> f64 {
-        self.last("E_motor") - ENERGY_SINKS.iter().map(|n| self.last(n)).sum::<f64>()
-    }
-
-    pub fn summary(&self) -> String {
-        let mut s = String::new();
-        let _ = writeln!(
-            s,
-            "paper case (default experiment, {} s in steps of {} s, run in {:.2} s):",
-            self.stop_time,
-            self.step_size,
-            self.elapsed.as_secs_f64()
-        );
-        match (self.first_slip, self.first_slip_event()) {
-            (_, Some(event)) => {
-                let _ = writeln!(s, "  first slip:          {event}");
-            }
-            (Some((t, wheel)), None) => {
-                let _ = writeln!(
-                    s,
-                    "  first slip:          wheel {wheel}, in the step ending at t = {t} s"
-                );
-            }
-            (None, _) => s.push_str("  first slip:          none\n"),
-        }
-        let _ = writeln!(
-            s,
-            "  slips:               {} (wheel 2: {}, wheel 3: {}); {} mode events logged",
-            self.slips[0] + self.slips[1],
-            self.slips[0],
-            self.slips[1],
-            self.events.len()
-        );
-        let _ = writeln!(
-            s,
-            "  peak branch moments: M12 {:.2} kN.m, M13 {:.2} kN.m",
-            self.last("M12_peak") / 1e3,
-            self.last("M13_peak") / 1e3
-        );
-        let e_motor = self.last("E_motor");
-        let _ = writeln!(
-            s,
-            "  motor energy:        {:.1} kJ (energy balance residual {:.1e} relative)",
-            e_motor / 1e3,
-            self.energy_residual() / e_motor
-        );
-        let _ = writeln!(
-            s,
-            "  at t = {} s:          x = {:.2} m, v = {:.4} m/s, w1 = {:.4} rad/s",
-            self.stop_time,
-            self.last("x"),
-            self.last("v"),
-            self.last("w1")
-        );
-        s
+            .find(|e| e.contains(text))
     }
 }

@@ -21,7 +21,7 @@ pub fn fmu() -> &'static Path {
         let status = Command::new(cargo)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .args(["run", "--release", "--quiet", "-p", "fmu-build", "--"])
-            .args(["--no-experiment", "--output"])
+            .args(["--fmu", "RailDrive", "--no-experiment", "--output"])
             .arg(&path)
             .arg("--output3")
             .arg(fmu3_path())
