@@ -147,6 +147,43 @@ pub trait Model:
     }
 }
 
+/// The experiment's times under their rules: a finite start, and a finite stop time, when
+/// given, not before it.
+pub fn check_times(t0: f64, stop_time: Option<f64>) -> Result<(), ValueError> {
+    Rule::FINITE.check("startTime", t0)?;
+    if let Some(ts) = stop_time {
+        Rule::FINITE.check("stopTime", ts)?;
+        if ts < t0 {
+            return Err(ValueError {
+                name: "stopTime".into(),
+                value: ts,
+                text: None,
+                rule: "must not be before startTime".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The target `t` of an advance from `now`: finite, not before `now` and not past the stop
+/// time.
+pub fn check_target(t: f64, now: f64, stop_time: Option<f64>) -> Result<(), AdvanceError> {
+    let reason = if t.is_nan() {
+        "the target is not a number"
+    } else if !t.is_finite() || t < now {
+        "the target is before the current time"
+    } else if stop_time.is_some_and(|ts| t > ts) {
+        "the target is past the stop time"
+    } else {
+        return Ok(());
+    };
+    Err(AdvanceError::BadTarget {
+        target: t,
+        now,
+        reason,
+    })
+}
+
 /// What [`Model::update_discrete_states`] did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DiscreteUpdate {
@@ -195,7 +232,8 @@ impl Settings {
             return Err(ValueError {
                 name: "max_steps_per_advance".into(),
                 value: 0.0,
-                rule: "must be at least 1",
+                text: None,
+                rule: "must be at least 1".into(),
             });
         }
         Ok(())

@@ -40,7 +40,8 @@ impl Rule {
         Err(ValueError {
             name: name.into(),
             value,
-            rule,
+            text: None,
+            rule: rule.into(),
         })
     }
 }
@@ -56,18 +57,36 @@ impl fmt::Debug for Rule {
 pub struct ValueError {
     pub name: Cow<'static, str>,
     pub value: f64,
-    pub rule: &'static str,
+    /// The value as a message shows it when it is not a number (a String variable's text,
+    /// quoted); `value` is then NaN.
+    pub text: Option<String>,
+    pub rule: Cow<'static, str>,
+}
+
+impl ValueError {
+    /// The String variable `name` whose value `text` breaks a rule, for the reason `rule`.
+    pub fn of_string(name: impl Into<Cow<'static, str>>, text: &str, rule: String) -> ValueError {
+        ValueError {
+            name: name.into(),
+            value: f64::NAN,
+            text: Some(format!("'{text}'")),
+            rule: rule.into(),
+        }
+    }
 }
 
 impl fmt::Display for ValueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is invalid: {}",
-            self.name,
-            Num(self.value),
-            self.rule
-        )
+        match &self.text {
+            Some(text) => write!(f, "{} = {text} is invalid: {}", self.name, self.rule),
+            None => write!(
+                f,
+                "{} = {} is invalid: {}",
+                self.name,
+                Num(self.value),
+                self.rule
+            ),
+        }
     }
 }
 
@@ -130,5 +149,15 @@ mod tests {
             "P2 = NaN is invalid: must be a finite number"
         );
         assert!(Rule::FINITE.check("x", f64::INFINITY).is_err());
+    }
+
+    #[test]
+    fn a_string_value_is_shown_quoted() {
+        let e = ValueError::of_string("track", "a b.csv", "line 3: not a number".into());
+        assert_eq!(
+            e.to_string(),
+            "track = 'a b.csv' is invalid: line 3: not a number"
+        );
+        assert!(e.value.is_nan());
     }
 }

@@ -20,13 +20,14 @@ pub struct Field<S> {
     pub slot: fn(&mut S) -> &mut f64,
 }
 
-/// `field!(Type, name)`: the [`Field`] of `Type`'s f64 field `name`.
+/// `field!(Type, name)`: the [`Field`] of `Type`'s f64 field `name`; a nested field or an
+/// array element as `field!(Type, outer.inner)` or `field!(Type, outer.array[2])`.
 #[macro_export]
 macro_rules! field {
-    ($S:ty, $f:ident) => {
+    ($S:ty, $($f:ident).+ $([$i:expr])?) => {
         $crate::Field::<$S> {
-            get: |s| s.$f,
-            slot: |s| &mut s.$f,
+            get: |s| s.$($f).+ $([$i])?,
+            slot: |s| &mut s.$($f).+ $([$i])?,
         }
     };
 }

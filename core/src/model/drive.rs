@@ -10,11 +10,13 @@ use super::inputs::InputFunction;
 use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
 use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal};
-use crate::boundary::{AdvanceError, DiscreteUpdate, Model, Reached, Settings};
+use crate::boundary::{
+    AdvanceError, DiscreteUpdate, Model, Reached, Settings, check_target, check_times,
+};
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
 };
-use fmu_interface::{Rule, ValueError};
+use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
 
 /// Two events closer than this (s) are one event: their elements are decided together.
@@ -90,25 +92,7 @@ impl Drive {
         on_event: &mut dyn FnMut(&ModeEvent),
         stop_at_event: bool,
     ) -> Result<Reached, AdvanceError> {
-        if !t.is_finite() || t < self.t {
-            let reason = if t.is_nan() {
-                "the target is not a number"
-            } else {
-                "the target is before the current time"
-            };
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason,
-            });
-        }
-        if self.stop_time.is_some_and(|ts| t > ts) {
-            return Err(AdvanceError::BadTarget {
-                target: t,
-                now: self.t,
-                reason: "the target is past the stop time",
-            });
-        }
+        check_target(t, self.t, self.stop_time)?;
         self.set_inputs(ramp).map_err(AdvanceError::BadInput)?;
         if self.restart_pending {
             self.restart_pending = false;
@@ -413,17 +397,7 @@ impl Model for Drive {
         params.validate()?;
         inputs.validate()?;
         settings.validate()?;
-        Rule::FINITE.check("startTime", t0)?;
-        if let Some(ts) = stop_time {
-            Rule::FINITE.check("stopTime", ts)?;
-            if ts < t0 {
-                return Err(ValueError {
-                    name: "stopTime".into(),
-                    value: ts,
-                    rule: "must not be before startTime",
-                });
-            }
-        }
+        check_times(t0, stop_time)?;
         let tol = tolerance(&params, &inputs, settings.rel_tol);
         let moments = moment_functionals(&params);
         let sys = ModeSystem::new(&params, [Mode::Stuck; 4]);
@@ -464,7 +438,8 @@ impl Model for Drive {
         drive.settle(&mut |_| {}).map_err(|_| ValueError {
             name: "startTime".into(),
             value: t0,
-            rule: "no consistent contact mode at the start",
+            text: None,
+            rule: "no consistent contact mode at the start".into(),
         })?;
         Ok(drive)
     }

@@ -8,7 +8,7 @@ mod inputs;
 mod modes;
 mod outputs;
 mod params;
-mod peaks;
+pub(crate) mod peaks;
 mod restore;
 mod signals;
 mod tangent;

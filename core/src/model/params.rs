@@ -98,8 +98,10 @@ impl Params {
             return Err(ValueError {
                 name: "mechanism_code".into(),
                 value: f64::from(self.mechanism_code),
+                text: None,
                 rule: "contradicts mechanism, set to the other mechanism after it: set one of \
-                       the two (mechanism_code = 0 leaves the choice to mechanism)",
+                       the two (mechanism_code = 0 leaves the choice to mechanism)"
+                    .into(),
             });
         }
         // Each value may be fine and their proportions still leave the stick constraints
@@ -108,8 +110,10 @@ impl Params {
             return Err(ValueError {
                 name: "m".into(),
                 value: self.m,
+                text: None,
                 rule: "out of all proportion to J1, J2, J3, r2 and r3: the contact constraints \
-                       are numerically singular",
+                       are numerically singular"
+                    .into(),
             });
         }
         Ok(())

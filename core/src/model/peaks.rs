@@ -30,6 +30,34 @@ impl Quartic {
         ])
     }
 
+    /// The quartic through the values `m` at θ = 0, 1/4, 1/2, 3/4, 1: a signal that is affine
+    /// in the state and in time on a segment (a wheel load with its rail's ramp and profile)
+    /// is such a quartic, though not a [`crate::solver::Dense::functional`] of the state.
+    /// Newton's divided differences on the equidistant nodes, expanded to monomials.
+    pub fn through(m: [f64; 5]) -> Quartic {
+        let step = 0.25;
+        let mut d = m;
+        for k in 1..5 {
+            for i in (k..5).rev() {
+                d[i] = (d[i] - d[i - 1]) / (k as f64 * step);
+            }
+        }
+        // p(θ) = d0 + (θ - x0)(d1 + (θ - x1)(d2 + (θ - x2)(d3 + (θ - x3) d4))), x_i = i/4:
+        // Horner from the inside, each factor (θ - x_i) multiplying the monomial vector.
+        let mut c = [d[4], 0.0, 0.0, 0.0, 0.0];
+        for i in (0..4).rev() {
+            let x = i as f64 * step;
+            let mut next = [0.0; 5];
+            for k in 0..4 {
+                next[k + 1] += c[k];
+                next[k] -= x * c[k];
+            }
+            next[0] += d[i];
+            c = next;
+        }
+        Quartic(c)
+    }
+
     pub fn at(&self, t: f64) -> f64 {
         let c = &self.0;
         c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])))
@@ -141,10 +169,19 @@ impl Extrema {
 
     /// The largest |M| among the extrema at or before θ.
     pub fn max_until(&self, theta: f64) -> f64 {
+        self.until(theta).fold(0.0, f64::max)
+    }
+
+    /// The smallest |M| among the extrema at or before θ (infinite without one): the
+    /// running minimum of a signal that stays positive, as a load in contact.
+    pub fn min_until(&self, theta: f64) -> f64 {
+        self.until(theta).fold(f64::INFINITY, f64::min)
+    }
+
+    fn until(&self, theta: f64) -> impl Iterator<Item = f64> + '_ {
         (0..self.n)
-            .filter(|&k| self.theta[k] <= theta)
+            .filter(move |&k| self.theta[k] <= theta)
             .map(|k| self.value[k])
-            .fold(0.0, f64::max)
     }
 }
 
@@ -184,6 +221,19 @@ mod tests {
         };
         assert!(!n.is_valid() && !outside.is_valid() && !nan.is_valid());
         assert!(!Quartic([f64::INFINITY, 0.0, 0.0, 0.0, 0.0]).is_finite());
+    }
+
+    #[test]
+    fn the_quartic_through_five_values_is_the_sampled_one() {
+        let q = Quartic([0.3, -1.2, 2.5, 0.7, -3.1]);
+        let fit = Quartic::through(std::array::from_fn(|i| q.at(i as f64 / 4.0)));
+        for (a, b) in fit.0.iter().zip(&q.0) {
+            assert!((a - b).abs() < 1e-12, "{fit:?} against {q:?}");
+        }
+        // 1 - (θ - 0.3)² + 2: its minimum on the extrema is the interior maximum's value.
+        let p = Quartic([3.0 - 0.09, 0.6, -1.0, 0.0, 0.0]).extrema();
+        assert!((p.min_until(1.0) - 3.0).abs() < 1e-12);
+        assert_eq!(p.min_until(0.1), f64::INFINITY);
     }
 
     #[test]

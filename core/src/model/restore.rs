@@ -21,7 +21,8 @@ impl Drive {
         let bad = |name: &'static str, value: f64| ValueError {
             name: name.into(),
             value,
-            rule: "inconsistent saved state",
+            text: None,
+            rule: "inconsistent saved state".into(),
         };
         let numbers = [
             self.t,

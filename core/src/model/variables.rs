@@ -35,83 +35,114 @@ pub static RAILDRIVE: ModelInterface<Drive> = ModelInterface {
     default_inputs: Inputs::default,
 };
 
+/// The units of the drive's variables, each named for the vehicle's list to share.
+pub(crate) const U_ONE: Unit = Unit {
+    name: "1",
+    base: &[],
+    display: &[],
+};
+
+pub(crate) const U_M: Unit = Unit {
+    name: "m",
+    base: &[("m", 1)],
+    display: &[],
+};
+
+pub(crate) const U_KG: Unit = Unit {
+    name: "kg",
+    base: &[("kg", 1)],
+    display: &[],
+};
+
+pub(crate) const U_KG_M2: Unit = Unit {
+    name: "kg.m2",
+    base: &[("kg", 1), ("m", 2)],
+    display: &[],
+};
+
+pub(crate) const U_M_PER_S: Unit = Unit {
+    name: "m/s",
+    base: &[("m", 1), ("s", -1)],
+    display: &[("km/h", 3.6)],
+};
+
+pub(crate) const U_RAD: Unit = Unit {
+    name: "rad",
+    base: &[("rad", 1)],
+    display: &[],
+};
+
+pub(crate) const U_RAD_PER_S: Unit = Unit {
+    name: "rad/s",
+    base: &[("s", -1), ("rad", 1)],
+    display: &[("rpm", 60.0 / (2.0 * std::f64::consts::PI))],
+};
+
+pub(crate) const U_M_PER_S2: Unit = Unit {
+    name: "m/s2",
+    base: &[("m", 1), ("s", -2)],
+    display: &[],
+};
+
+pub(crate) const U_RAD_PER_S2: Unit = Unit {
+    name: "rad/s2",
+    base: &[("s", -2), ("rad", 1)],
+    display: &[],
+};
+
+pub(crate) const U_W: Unit = Unit {
+    name: "W",
+    base: &[("kg", 1), ("m", 2), ("s", -3)],
+    display: &[("kW", 0.001)],
+};
+
+pub(crate) const U_N: Unit = Unit {
+    name: "N",
+    base: &[("kg", 1), ("m", 1), ("s", -2)],
+    display: &[("kN", 0.001)],
+};
+
+pub(crate) const U_N_M: Unit = Unit {
+    name: "N.m",
+    base: &[("kg", 1), ("m", 2), ("s", -2)],
+    display: &[("kN.m", 0.001)],
+};
+
+pub(crate) const U_N_M_PER_RAD: Unit = Unit {
+    name: "N.m/rad",
+    base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)],
+    display: &[],
+};
+
+pub(crate) const U_N_M_S_PER_RAD: Unit = Unit {
+    name: "N.m.s/rad",
+    base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)],
+    display: &[],
+};
+
+pub(crate) const U_J: Unit = Unit {
+    name: "J",
+    base: &[("kg", 1), ("m", 2), ("s", -2)],
+    display: &[("kJ", 0.001)],
+};
+
 /// Every unit a variable uses.
 const UNITS: &[Unit] = &[
-    Unit {
-        name: "1",
-        base: &[],
-        display: &[],
-    },
-    Unit {
-        name: "m",
-        base: &[("m", 1)],
-        display: &[],
-    },
-    Unit {
-        name: "kg",
-        base: &[("kg", 1)],
-        display: &[],
-    },
-    Unit {
-        name: "kg.m2",
-        base: &[("kg", 1), ("m", 2)],
-        display: &[],
-    },
-    Unit {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-        display: &[("km/h", 3.6)],
-    },
-    Unit {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: &[],
-    },
-    Unit {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: &[("rpm", 60.0 / (2.0 * std::f64::consts::PI))],
-    },
-    Unit {
-        name: "m/s2",
-        base: &[("m", 1), ("s", -2)],
-        display: &[],
-    },
-    Unit {
-        name: "rad/s2",
-        base: &[("s", -2), ("rad", 1)],
-        display: &[],
-    },
-    Unit {
-        name: "W",
-        base: &[("kg", 1), ("m", 2), ("s", -3)],
-        display: &[("kW", 0.001)],
-    },
-    Unit {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-        display: &[("kN", 0.001)],
-    },
-    Unit {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: &[("kN.m", 0.001)],
-    },
-    Unit {
-        name: "N.m/rad",
-        base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)],
-        display: &[],
-    },
-    Unit {
-        name: "N.m.s/rad",
-        base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)],
-        display: &[],
-    },
-    Unit {
-        name: "J",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: &[("kJ", 0.001)],
-    },
+    U_ONE,
+    U_M,
+    U_KG,
+    U_KG_M2,
+    U_M_PER_S,
+    U_RAD,
+    U_RAD_PER_S,
+    U_M_PER_S2,
+    U_RAD_PER_S2,
+    U_W,
+    U_N,
+    U_N_M,
+    U_N_M_PER_RAD,
+    U_N_M_S_PER_RAD,
+    U_J,
 ];
 
 /// The `Mechanism` enumeration; its values are [`Mechanism`]'s discriminants.
@@ -133,7 +164,7 @@ pub static MECHANISM: EnumType = EnumType {
 
 /// Log categories; `logAll` switches all of them.
 #[rustfmt::skip]
-const LOG_CATEGORIES: &[LogCategory] = &[
+pub(crate) const LOG_CATEGORIES: &[LogCategory] = &[
     LogCategory { name: "logEvents", description: "every contact-mode and rolling-direction change: time, wheel, old and new mode, force and limit" },
     LogCategory { name: "logStatusWarning", description: "warnings (fmi2Warning)" },
     LogCategory { name: "logStatusDiscard", description: "steps the FMU could not complete (fmi2Discard)" },

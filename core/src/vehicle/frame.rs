@@ -92,14 +92,18 @@ impl FrameParams {
             return Err(ValueError {
                 name: "cx".into(),
                 value: self.cx,
-                rule: "must satisfy |cx| < a (the centre of mass inside the wheel rectangle)",
+                text: None,
+                rule: "must satisfy |cx| < a (the centre of mass inside the wheel rectangle)"
+                    .into(),
             });
         }
         if self.cy.abs() >= self.b {
             return Err(ValueError {
                 name: "cy".into(),
                 value: self.cy,
-                rule: "must satisfy |cy| < b (the centre of mass inside the wheel rectangle)",
+                text: None,
+                rule: "must satisfy |cy| < b (the centre of mass inside the wheel rectangle)"
+                    .into(),
             });
         }
         Ok(())

@@ -3,19 +3,31 @@
 //! contact of a wheel with its rail ([`contact`]) and the rail-height profile read from a
 //! track file ([`track`]).
 //!
-//! Not yet here (issue #12, docs/vehicle.md section 11): the vehicle's event loop on the
-//! model boundary, its variables and its FMU. These modules hold what that loop will
-//! evaluate, each checked on its own against the exact results of docs/vehicle.md.
+//! [`Vehicle`] is the whole model on the model boundary ([`crate::boundary::Model`]): its
+//! event loop (`model`), outputs, variables, FMU-state checks and Model Exchange. The RailVehicle
+//! FMU crate exports the FMI glue for it (docs/vehicle.md section 11).
 
 pub mod contact;
 pub mod decision;
+pub mod events;
+mod exchange;
 pub mod forces;
 pub mod frame;
+mod model;
+mod model_boundary;
+pub mod outputs;
+pub mod params;
+mod peaks;
+mod restore;
 pub mod rhs;
-pub mod simulate;
 pub mod support;
 pub mod switching;
 pub mod track;
+pub mod variables;
+
+pub use model::{Vehicle, VehicleRamp};
+pub use params::VehicleParams;
+pub use rhs::VehicleInputs;
 
 /// The wheels, in the order of every per-wheel array: front pair A (left A2, right A3), rear
 /// pair B (left B2, right B3) (docs/vehicle.md section 1).

@@ -69,6 +69,25 @@ pub struct VehicleInputs {
     pub zr: [f64; 4],
 }
 
+impl VehicleInputs {
+    /// All zero (input slopes of zero: held inputs).
+    pub const ZERO: VehicleInputs = VehicleInputs {
+        tau_ext: [0.0; 2],
+        f0: [0.0; 4],
+        zr: [0.0; 4],
+    };
+}
+
+impl Default for VehicleInputs {
+    /// Section 7's start values: no external torque, f0 = 0.25, no rail offset.
+    fn default() -> Self {
+        VehicleInputs {
+            f0: [0.25; 4],
+            ..VehicleInputs::ZERO
+        }
+    }
+}
+
 /// What is fixed on one integration segment.
 #[derive(Clone, Copy, Debug)]
 pub struct Segment<'a> {
@@ -102,12 +121,13 @@ pub struct Evaluation {
 }
 
 impl Segment<'_> {
-    /// The inputs at time `t`.
+    /// The inputs at time `t`; a friction coefficient a falling ramp would carry below zero
+    /// is held at zero (as the drive's).
     pub fn inputs_at(&self, t: f64) -> VehicleInputs {
         let (u, du, dt) = (&self.inputs.value, &self.inputs.slope, t - self.t0);
         VehicleInputs {
             tau_ext: std::array::from_fn(|g| u.tau_ext[g] + du.tau_ext[g] * dt),
-            f0: std::array::from_fn(|j| u.f0[j] + du.f0[j] * dt),
+            f0: std::array::from_fn(|j| (u.f0[j] + du.f0[j] * dt).max(0.0)),
             zr: std::array::from_fn(|j| u.zr[j] + du.zr[j] * dt),
         }
     }

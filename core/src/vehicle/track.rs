@@ -16,13 +16,15 @@
 
 use crate::model::Wheel;
 use fmu_interface::Num;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The header a track file starts with.
 const HEADER: [&str; 3] = ["s", "z2", "z3"];
 
 /// Rail heights z2(s) (left rail) and z3(s) (right rail); the perfect track has no knots.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// Part of the vehicle's FMU state (the file is read once, at initialization).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Track {
     s: Vec<f64>,
     z2: Vec<f64>,
@@ -124,6 +126,21 @@ impl Track {
             return Err((lines.len() + 1, "no data rows after the header".into()));
         }
         Ok(track)
+    }
+
+    /// What a file read gives: as many heights as knots, every value finite, s strictly
+    /// increasing (a decoded FMU state is checked with it).
+    pub fn is_valid(&self) -> bool {
+        let n = self.s.len();
+        self.z2.len() == n
+            && self.z3.len() == n
+            && self
+                .s
+                .iter()
+                .chain(&self.z2)
+                .chain(&self.z3)
+                .all(|v| v.is_finite())
+            && self.s.windows(2).all(|w| w[0] < w[1])
     }
 
     /// The number of knots (0: the perfect track).

@@ -1,10 +1,10 @@
-//! A plain event-exact run of the vehicle from its static start (docs/vehicle.md sections 4
-//! and 5) with inputs that ramp from t = 0: what the `Model` implementation will build on
-//! (it adds the communication points, the outputs, the peaks and the FMU state). Every
-//! switching function is checked at the end of each step and at four points inside it
-//! (the step is bounded to [`MAX_STEP`]); the first crossing is located on the dense output
-//! and decided ([`decide`]), with every function of the old mode already negative at that
-//! instant decided in turn (simultaneous events), bounded by [`MAX_EVENTS_AT_ONCE`].
+//! The pieces of the vehicle's event-exact integration (docs/vehicle.md sections 4 and 5),
+//! which the event loop of [`super::Vehicle`] and its Model Exchange share: the static start,
+//! the step bound [`MAX_STEP`] and the error weights, the location of the first crossing
+//! (every switching function is checked at the end of each step and at four points inside
+//! it, the crossing located on the dense output), and the decision at an instant
+//! ([`decide`], with every function of the old mode already negative at that instant decided
+//! in turn: simultaneous events, bounded by [`MAX_EVENTS_AT_ONCE`]) with what it books.
 
 use super::decision::{Fired, Unsettled, decide, project};
 use super::forces::{VehicleMode, WheelMode};
@@ -12,9 +12,8 @@ use super::frame::CannotRest;
 use super::rhs::{DIM, Segment, Vector, ix};
 use super::support::RailUnder;
 use super::switching::{AXLES, COUNT, switching};
-use crate::solver::{
-    Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
-};
+use crate::solver::{Dense, Tolerance, bracket_crossing};
+use serde::{Deserialize, Serialize};
 
 /// The largest internal step, s (the reference's bound).
 pub const MAX_STEP: f64 = 2e-3;
@@ -31,40 +30,88 @@ pub struct ModeChange {
     pub new: VehicleMode,
 }
 
-/// Why a run stopped short.
+/// "t = 1.2312 s: B3 contact 0 -> -1, B3 lift-off": each wheel's changes (contact,
+/// lift-off, touch-down, rotation sign), and the vehicle's start or stop (the FMU's
+/// `logEvents` line).
+impl std::fmt::Display for ModeChange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut parts = Vec::new();
+        for (j, (o, n)) in self.old.wheels.iter().zip(&self.new.wheels).enumerate() {
+            let name = super::WHEELS[j];
+            match (o.on, n.on) {
+                (true, false) => parts.push(format!("{name} lift-off")),
+                (false, true) => parts.push(format!("{name} touch-down in mode {}", n.c)),
+                _ => {
+                    if o.c != n.c {
+                        parts.push(format!("{name} contact {} -> {}", o.c, n.c));
+                    }
+                    if o.s != n.s {
+                        parts.push(format!("{name} rotation {} -> {}", o.s, n.s));
+                    }
+                }
+            }
+        }
+        if self.old.veh != self.new.veh {
+            parts.push(format!("vehicle {} -> {}", self.old.veh, self.new.veh));
+        }
+        write!(
+            f,
+            "t = {} s: {}",
+            fmu_interface::Num(self.time),
+            parts.join(", ")
+        )
+    }
+}
+
+/// Why a decision found no lasting mode: the decision itself ([`decide`]), or too many
+/// decisions at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum RunError {
-    CannotRest(CannotRest),
     Unsettled { time: f64, why: Unsettled },
     Chattering { time: f64 },
-    StepSizeUnderflow { time: f64 },
 }
 
-/// The end of a run: its state, mode and every mode change on the way.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Run {
-    /// The state at the start (the static rest) and at the end.
-    pub start: Vector,
-    pub y: Vector,
-    pub mode: VehicleMode,
-    pub changes: Vec<ModeChange>,
-    /// E_released of section 6: the track springs' energy at the lift-offs less the same
-    /// at the touch-downs, J.
+/// What the decisions book besides the mode (section 6): E_released, the track springs'
+/// energy at the lift-offs less the same at the touch-downs (J), and per wheel the
+/// stick -> slip transitions (a touch-down in slip is not one) and the lift-offs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tally {
     pub released: f64,
+    pub slips: [u32; 4],
+    pub lift_offs: [u32; 4],
 }
 
-/// What a run records at its decisions.
-struct Record {
-    changes: Vec<ModeChange>,
-    released: f64,
+impl Tally {
+    /// Books the change `old` -> `new` with the compressions `d` at the stop and the track
+    /// stiffness `kv`.
+    fn book(&mut self, old: &VehicleMode, new: &VehicleMode, d: &[f64; 4], kv: f64) {
+        for (j, (o, n)) in old.wheels.iter().zip(&new.wheels).enumerate() {
+            // The track spring's energy kv d^2 / 2 leaves at a lift-off (section 6) and,
+            // with the opposite sign, appears at a touch-down (d is the frame's: the
+            // projection leaves it).
+            let spring = 0.5 * kv * d[j] * d[j];
+            match (o.on, n.on) {
+                (true, false) => {
+                    self.released += spring;
+                    self.lift_offs[j] = self.lift_offs[j].saturating_add(1);
+                }
+                (false, true) => self.released -= spring,
+                (true, true) if o.c == 0 && n.c != 0 => {
+                    self.slips[j] = self.slips[j].saturating_add(1);
+                }
+                _ => {}
+            }
+        }
+    }
 }
 
-/// Runs `seg` (its mode and axle intervals are replaced by the start's) from its static
-/// start at t = 0 to `t_end` with relative tolerance `rtol`.
-pub fn run(seg: &Segment, t_end: f64, rtol: f64) -> Result<Run, RunError> {
+/// The static start of `seg` at t = 0 (section 5): the frame at rest on the track and its
+/// rail inputs, everything else at rest; the contact mode of the rest (every wheel in
+/// contact held) and the axles' track intervals.
+pub fn static_start(seg: &Segment) -> Result<(Vector, VehicleMode, [isize; 2]), CannotRest> {
     let frame = seg.frame;
-    let u0 = seg.inputs_at(0.0);
-    let axle0 = [
+    let u0 = seg.inputs_at(seg.t0);
+    let axle = [
         seg.track.interval(frame.rows[0][1], 1),
         seg.track.interval(frame.rows[2][1], 1),
     ];
@@ -73,77 +120,30 @@ pub fn run(seg: &Segment, t_end: f64, rtol: f64) -> Result<Run, RunError> {
             frame,
             seg.track,
             j,
-            axle0[j / 2],
+            axle[j / 2],
             (0.0, 0.0),
             (u0.zr[j], 0.0),
         );
         rail.height + frame.params.e[j]
     });
-    let rest = frame.rest(&support).map_err(RunError::CannotRest)?;
+    let rest = frame.rest(&support)?;
     let mut y = [0.0; DIM];
     y[ix::Q..ix::Q + 3].copy_from_slice(&rest.q);
     let held = |on: bool| WheelMode { on, c: 0, s: 0 };
-    let mut seg = Segment {
-        mode: VehicleMode {
-            wheels: rest.contact.map(held),
-            veh: 0,
-        },
-        axle: axle0,
-        ..*seg
+    let mode = VehicleMode {
+        wheels: rest.contact.map(held),
+        veh: 0,
     };
-    let mut record = Record {
-        changes: Vec::new(),
-        released: 0.0,
-    };
-    let mut t = 0.0;
-    let start = y;
-    settle(&mut seg, None, t, &mut y, &mut record)?;
-    let tol = tolerance(rtol);
-    let mut step: Option<Controller> = None;
-    while t < t_end {
-        let mut f = [0.0; DIM];
-        seg.eval(t, &y, &mut f);
-        let h_max = MAX_STEP.min(t_end - t);
-        let mut ctrl =
-            step.unwrap_or_else(|| Controller::new(initial_step(&seg, &tol, t, &y, &f, h_max)));
-        let h0 = switching(&seg, &y, &seg.evaluate(t, &y));
-        let (dense, fired) = loop {
-            if ctrl.h < 1e-14 * t.abs().max(1.0) {
-                return Err(RunError::StepSizeUnderflow { time: t });
-            }
-            let dense = match ctrl.attempt(&seg, &tol, t, &y, &f, h_max.min(t_end - t)) {
-                Attempt::Rejected => continue,
-                Attempt::Accepted { dense, .. } => dense,
-            };
-            break (dense, first_crossing(&seg, &dense, &h0));
-        };
-        match fired {
-            None => {
-                t = dense.t1();
-                y = dense.end();
-                step = Some(ctrl);
-            }
-            Some((theta, slot)) => {
-                t = dense.t0 + theta * dense.h;
-                dense.eval(theta, &mut y);
-                let what = Fired::of_slot(&seg.mode, slot);
-                settle(&mut seg, Some(what), t, &mut y, &mut record)?;
-                step = None;
-            }
-        }
-    }
-    Ok(Run {
-        start,
-        y,
-        mode: seg.mode,
-        changes: record.changes,
-        released: record.released,
-    })
+    Ok((y, mode, axle))
 }
 
 /// The first slot whose function crosses zero on `dense` (non-negative at its start, `h0`,
 /// negative at an inner point or the end), located to 1e-12 s: (theta just past it, slot).
-fn first_crossing(seg: &Segment, dense: &Dense<DIM>, h0: &[f64; COUNT]) -> Option<(f64, usize)> {
+pub(super) fn first_crossing(
+    seg: &Segment,
+    dense: &Dense<DIM>,
+    h0: &[f64; COUNT],
+) -> Option<(f64, usize)> {
     let at = |theta: f64| {
         let mut y = [0.0; DIM];
         dense.eval(theta, &mut y);
@@ -172,13 +172,15 @@ fn first_crossing(seg: &Segment, dense: &Dense<DIM>, h0: &[f64; COUNT]) -> Optio
 }
 
 /// Decides the mode at (t, y) after `fired`, then every function of the old mode still
-/// negative in the new one, in turn; projects and records the changes.
-fn settle(
+/// negative in the new one, in turn; projects, books the changes in `tally` and appends them
+/// to `changes`.
+pub(super) fn settle(
     seg: &mut Segment,
     fired: Option<Fired>,
     t: f64,
     y: &mut Vector,
-    record: &mut Record,
+    tally: &mut Tally,
+    changes: &mut Vec<ModeChange>,
 ) -> Result<(), RunError> {
     let mut next = fired;
     let at_stop = seg.evaluate(t, y);
@@ -195,18 +197,8 @@ fn settle(
         }
         seg.mode = new;
         if new != old {
-            record.changes.push(ModeChange { time: t, old, new });
-        }
-        // The track spring's energy kv d^2 / 2 leaves at a lift-off (section 6) and, with
-        // the opposite sign, appears at a touch-down (d is the frame's: the projection
-        // leaves it).
-        for (j, (o, n)) in old.wheels.iter().zip(&new.wheels).enumerate() {
-            let spring = 0.5 * kv * at_stop.support.d[j] * at_stop.support.d[j];
-            match (o.on, n.on) {
-                (true, false) => record.released += spring,
-                (false, true) => record.released -= spring,
-                _ => {}
-            }
+            changes.push(ModeChange { time: t, old, new });
+            tally.book(&old, &new, &at_stop.support.d, kv);
         }
         let h = switching(seg, y, &seg.evaluate(t, y));
         let pending = (0..COUNT).find(|&k| {
@@ -225,7 +217,7 @@ fn settle(
 /// Error weights: the dynamic states controlled with absolute tolerances rtol times a
 /// scale (twists 0.01 rad, speeds 1, frame 1 mm and 1 cm/s); angles, the position and the
 /// energy integrals are quadratures and left out.
-fn tolerance(rtol: f64) -> Tolerance<DIM> {
+pub(super) fn tolerance(rtol: f64) -> Tolerance<DIM> {
     let mut atol = [0.0; DIM];
     let mut controlled = [false; DIM];
     let mut set = |i: usize, scale: f64| {
@@ -256,6 +248,3 @@ fn tolerance(rtol: f64) -> Tolerance<DIM> {
         controlled,
     }
 }
-
-#[cfg(test)]
-mod tests;

@@ -1,0 +1,267 @@
+//! RailVehicle's interface: one declaration per variable of docs/vehicle.md section 7 (name,
+//! binding, unit, rule, description), in value-reference order, and what the model
+//! description says besides. Units, the `Mechanism` enumeration and the log categories are
+//! the drive's ([`crate::model::variables`]).
+//!
+//! Start values are the model's defaults ([`VehicleParams::default`],
+//! [`VehicleInputs::default`]); the checks of parameters and inputs are the rules declared
+//! here.
+
+use super::Vehicle;
+use super::outputs::signal::{self, group, wheel};
+use super::params::VehicleParams;
+use super::rhs::VehicleInputs;
+use super::switching::COUNT;
+use crate::model::Mechanism;
+use crate::model::variables::{
+    LOG_CATEGORIES, MECHANISM, U_J, U_KG, U_KG_M2, U_M, U_M_PER_S, U_N, U_N_M, U_N_M_PER_RAD,
+    U_N_M_S_PER_RAD, U_ONE, U_RAD_PER_S,
+};
+use fmu_interface::{DefaultExperiment, ModelInterface, Quantities, Rule, Unit, Variable, field};
+
+impl Quantities for Vehicle {
+    type Params = VehicleParams;
+    type Inputs = VehicleInputs;
+    type Model = Vehicle;
+}
+
+/// The interface of the RailVehicle FMU.
+pub static RAILVEHICLE: ModelInterface<Vehicle> = ModelInterface {
+    name: "RailVehicle",
+    description: "Rail vehicle with two redundancies: a rigid frame on four unilateral \
+                  wheel contacts and two drive groups with a redundant frictional constraint \
+                  each; Omarov et al., MJSS 5(23), 2014",
+    version: env!("CARGO_PKG_VERSION"),
+    units: UNITS,
+    enumerations: &[&MECHANISM],
+    log_categories: LOG_CATEGORIES,
+    experiment: DEFAULT_EXPERIMENT,
+    variables: VARIABLES,
+    event_indicators: COUNT,
+    default_params: VehicleParams::default,
+    default_inputs: VehicleInputs::default,
+};
+
+/// Every unit a variable uses: the drive's and the track's stiffness and damping.
+const UNITS: &[Unit] = &[
+    U_ONE,
+    U_M,
+    U_KG,
+    U_KG_M2,
+    U_M_PER_S,
+    U_RAD_PER_S,
+    U_N,
+    U_N_M,
+    U_N_M_PER_RAD,
+    U_N_M_S_PER_RAD,
+    U_J,
+    Unit {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+        display: &[("kN/mm", 1e-6)],
+    },
+    Unit {
+        name: "N.s/m",
+        base: &[("kg", 1), ("s", -1)],
+        display: &[],
+    },
+];
+
+/// The `DefaultExperiment`: the reference's cases (docs/vehicle.md section 9) run 3 to 8 s
+/// at rtol 1e-10 with 1 ms outputs.
+pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 3.0,
+    tolerance: 1e-10,
+    step_size: 0.001,
+};
+
+/// The kinetic / static friction ratio lies in (0, 1].
+const FRACTION: Rule = Rule {
+    ok: |v| v > 0.0 && v <= 1.0,
+    text: "must lie in (0, 1]",
+};
+const POS: Rule = Rule::POSITIVE;
+const NONNEG: Rule = Rule::NON_NEGATIVE;
+const ANY: Rule = Rule::FINITE;
+
+type V = Variable<Vehicle>;
+type P = VehicleParams;
+type I = VehicleInputs;
+
+/// All variables; a value reference is an index into this table.
+#[rustfmt::skip]
+pub static VARIABLES: &[V] = &[
+    V::enumeration("mechanism", &MECHANISM, |p| p.drive.mechanism as i32, |p, x| Mechanism::from_index(x).map(|m| p.drive.mechanism = m).is_some(), "both drive groups: 1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)"),
+    V::parameter("J1", field!(P, drive.j1), "kg.m2", POS, "rotor moment of inertia of each drive group, reduced to the wheel axis"),
+    V::parameter("J2", field!(P, drive.j2), "kg.m2", POS, "moment of inertia of each group's left branch (wheel 2)"),
+    V::parameter("J3", field!(P, drive.j3), "kg.m2", POS, "moment of inertia of each group's right branch (wheel 3)"),
+    V::parameter("c12", field!(P, drive.c12), "N.m/rad", POS, "torsional stiffness of each group's left branch"),
+    V::parameter("c13", field!(P, drive.c13), "N.m/rad", POS, "torsional stiffness of each group's right branch"),
+    V::parameter("b12", field!(P, drive.b12), "N.m.s/rad", NONNEG, "damping of each group's left branch"),
+    V::parameter("b13", field!(P, drive.b13), "N.m.s/rad", NONNEG, "damping of each group's right branch"),
+    V::parameter("motor.a", field!(P, drive.motor_a), "N.m", ANY, "motor characteristic M = a - b*w1 of each group: stall torque a"),
+    V::parameter("motor.b", field!(P, drive.motor_b), "N.m.s/rad", NONNEG, "motor characteristic M = a - b*w1 of each group: slope b"),
+    V::parameter("r_A2", field!(P, r[0]), "m", POS, "radius of wheel A2 (front left)"),
+    V::parameter("r_A3", field!(P, r[1]), "m", POS, "radius of wheel A3 (front right)"),
+    V::parameter("r_B2", field!(P, r[2]), "m", POS, "radius of wheel B2 (rear left)"),
+    V::parameter("r_B3", field!(P, r[3]), "m", POS, "radius of wheel B3 (rear right)"),
+    V::parameter("k", field!(P, drive.k), "m", NONNEG, "coefficient of rolling friction (a length)"),
+    V::parameter("fk_ratio", field!(P, drive.fk_ratio), "1", FRACTION, "kinetic / static friction coefficient, in (0, 1]"),
+    V::parameter("M", field!(P, frame.m), "kg", POS, "mass of the frame with everything it carries (assumption: four loads of 412 kN)"),
+    V::parameter("Iy", field!(P, frame.iy), "kg.m2", POS, "pitch moment of inertia about the centre of mass (assumption)"),
+    V::parameter("Ix", field!(P, frame.ix), "kg.m2", POS, "roll moment of inertia about the centre of mass (assumption)"),
+    V::parameter("a", field!(P, frame.a), "m", POS, "half wheel base: wheel pairs at x = +a (A) and -a (B) (assumption)"),
+    V::parameter("b", field!(P, frame.b), "m", POS, "half track gauge: left wheels at y = +b, right at -b (assumption)"),
+    V::parameter("cx", field!(P, frame.cx), "m", ANY, "centre of mass ahead of the wheel rectangle's centre; |cx| < a"),
+    V::parameter("cy", field!(P, frame.cy), "m", ANY, "centre of mass left of the wheel rectangle's centre; |cy| < b"),
+    V::parameter("h", field!(P, frame.h), "m", NONNEG, "height of the centre of mass above rail level (weight transfer)"),
+    V::parameter("kv", field!(P, frame.kv), "N/m", POS, "vertical stiffness of each wheel's track and suspension (assumption)"),
+    V::parameter("dv", field!(P, frame.dv), "N.s/m", NONNEG, "vertical damping of each wheel's track and suspension (assumption)"),
+    V::parameter("e_A2", field!(P, frame.e[0]), "m", ANY, "mounting error of wheel A2: positive, the wheel sits lower"),
+    V::parameter("e_A3", field!(P, frame.e[1]), "m", ANY, "mounting error of wheel A3: positive, the wheel sits lower"),
+    V::parameter("e_B2", field!(P, frame.e[2]), "m", ANY, "mounting error of wheel B2: positive, the wheel sits lower"),
+    V::parameter("e_B3", field!(P, frame.e[3]), "m", ANY, "mounting error of wheel B3: positive, the wheel sits lower"),
+    V::input("A.tau_ext", field!(I, tau_ext[0]), "N.m", ANY, "external motor torque of drive group A, added to its characteristic").display("kN.m"),
+    V::input("B.tau_ext", field!(I, tau_ext[1]), "N.m", ANY, "external motor torque of drive group B, added to its characteristic").display("kN.m"),
+    V::input("A2.f0", field!(I, f0[0]), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel A2"),
+    V::input("A3.f0", field!(I, f0[1]), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel A3"),
+    V::input("B2.f0", field!(I, f0[2]), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel B2"),
+    V::input("B3.f0", field!(I, f0[3]), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel B3"),
+    V::input("A2.zr", field!(I, zr[0]), "m", ANY, "rail height offset under wheel A2, added to the track profile"),
+    V::input("A3.zr", field!(I, zr[1]), "m", ANY, "rail height offset under wheel A3, added to the track profile"),
+    V::input("B2.zr", field!(I, zr[2]), "m", ANY, "rail height offset under wheel B2, added to the track profile"),
+    V::input("B3.zr", field!(I, zr[3]), "m", ANY, "rail height offset under wheel B3, added to the track profile"),
+    V::output("A.M12", group(0, signal::M12), "N.m", "moment in group A's left branch, elastic plus dissipative").display("kN.m"),
+    V::output("A.M13", group(0, signal::M13), "N.m", "moment in group A's right branch, elastic plus dissipative").display("kN.m"),
+    V::output("A.w1", group(0, signal::W1), "rad/s", "rotor speed of group A, reduced to the wheel axis").display("rpm"),
+    V::output("A.M_motor", group(0, signal::M_MOTOR), "N.m", "motor torque of group A: a - b*w1 + tau_ext").display("kN.m").depends_on(&["A.tau_ext"]).initially_depends_on(&["motor.a", "A.tau_ext"]),
+    V::output("A.M12_peak", group(0, signal::M12_PEAK), "N.m", "running maximum of abs(A.M12) over the internal solution").display("kN.m"),
+    V::output("A.M13_peak", group(0, signal::M13_PEAK), "N.m", "running maximum of abs(A.M13) over the internal solution").display("kN.m"),
+    V::output("B.M12", group(1, signal::M12), "N.m", "moment in group B's left branch, elastic plus dissipative").display("kN.m"),
+    V::output("B.M13", group(1, signal::M13), "N.m", "moment in group B's right branch, elastic plus dissipative").display("kN.m"),
+    V::output("B.w1", group(1, signal::W1), "rad/s", "rotor speed of group B, reduced to the wheel axis").display("rpm"),
+    V::output("B.M_motor", group(1, signal::M_MOTOR), "N.m", "motor torque of group B: a - b*w1 + tau_ext").display("kN.m").depends_on(&["B.tau_ext"]).initially_depends_on(&["motor.a", "B.tau_ext"]),
+    V::output("B.M12_peak", group(1, signal::M12_PEAK), "N.m", "running maximum of abs(B.M12) over the internal solution").display("kN.m"),
+    V::output("B.M13_peak", group(1, signal::M13_PEAK), "N.m", "running maximum of abs(B.M13) over the internal solution").display("kN.m"),
+    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("A2.F", wheel(0, signal::F), "N", "tangential rail force on the vehicle at wheel A2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
+    V::output("A2.v0", wheel(0, signal::V0), "m/s", "slip velocity of wheel A2: v - r_A2*w (> 0 skid, < 0 spin)"),
+    V::output("A2.w", wheel(0, signal::W), "rad/s", "speed of wheel A2").display("rpm"),
+    V::output("A2.P_peak", wheel(0, signal::P_PEAK), "N", "running maximum of A2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
+    V::output("A2.P_min", wheel(0, signal::P_MIN), "N", "running minimum of A2.P over the internal solution").display("kN").initially_depends_on(REST),
+    V::output("A2.W_slip", wheel(0, signal::W_SLIP), "J", "friction work dissipated at wheel A2 (a wear indicator)"),
+    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("A3.F", wheel(1, signal::F), "N", "tangential rail force on the vehicle at wheel A3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
+    V::output("A3.v0", wheel(1, signal::V0), "m/s", "slip velocity of wheel A3: v - r_A3*w (> 0 skid, < 0 spin)"),
+    V::output("A3.w", wheel(1, signal::W), "rad/s", "speed of wheel A3").display("rpm"),
+    V::output("A3.P_peak", wheel(1, signal::P_PEAK), "N", "running maximum of A3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
+    V::output("A3.P_min", wheel(1, signal::P_MIN), "N", "running minimum of A3.P over the internal solution").display("kN").initially_depends_on(REST),
+    V::output("A3.W_slip", wheel(1, signal::W_SLIP), "J", "friction work dissipated at wheel A3 (a wear indicator)"),
+    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("B2.F", wheel(2, signal::F), "N", "tangential rail force on the vehicle at wheel B2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
+    V::output("B2.v0", wheel(2, signal::V0), "m/s", "slip velocity of wheel B2: v - r_B2*w (> 0 skid, < 0 spin)"),
+    V::output("B2.w", wheel(2, signal::W), "rad/s", "speed of wheel B2").display("rpm"),
+    V::output("B2.P_peak", wheel(2, signal::P_PEAK), "N", "running maximum of B2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
+    V::output("B2.P_min", wheel(2, signal::P_MIN), "N", "running minimum of B2.P over the internal solution").display("kN").initially_depends_on(REST),
+    V::output("B2.W_slip", wheel(2, signal::W_SLIP), "J", "friction work dissipated at wheel B2 (a wear indicator)"),
+    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("B3.F", wheel(3, signal::F), "N", "tangential rail force on the vehicle at wheel B3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
+    V::output("B3.v0", wheel(3, signal::V0), "m/s", "slip velocity of wheel B3: v - r_B3*w (> 0 skid, < 0 spin)"),
+    V::output("B3.w", wheel(3, signal::W), "rad/s", "speed of wheel B3").display("rpm"),
+    V::output("B3.P_peak", wheel(3, signal::P_PEAK), "N", "running maximum of B3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
+    V::output("B3.P_min", wheel(3, signal::P_MIN), "N", "running minimum of B3.P over the internal solution").display("kN").initially_depends_on(REST),
+    V::output("B3.W_slip", wheel(3, signal::W_SLIP), "J", "friction work dissipated at wheel B3 (a wear indicator)"),
+    V::integer_output("A2.mode", |m| m.wheel_mode(0), "contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0").initially_depends_on(DECISION),
+    V::integer_output("A3.mode", |m| m.wheel_mode(1), "contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0").initially_depends_on(DECISION),
+    V::integer_output("B2.mode", |m| m.wheel_mode(2), "contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0").initially_depends_on(DECISION),
+    V::integer_output("B3.mode", |m| m.wheel_mode(3), "contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0").initially_depends_on(DECISION),
+    V::boolean_output("A2.contact", |m| m.contact(0), "wheel A2 is in contact with its rail").initially_depends_on(REST),
+    V::boolean_output("A3.contact", |m| m.contact(1), "wheel A3 is in contact with its rail").initially_depends_on(REST),
+    V::boolean_output("B2.contact", |m| m.contact(2), "wheel B2 is in contact with its rail").initially_depends_on(REST),
+    V::boolean_output("B3.contact", |m| m.contact(3), "wheel B3 is in contact with its rail").initially_depends_on(REST),
+    V::integer_output("A2.slips", |m| m.slips(0) as i32, "number of stick -> slip transitions of wheel A2 (a touch-down in slip is not one)").initially_depends_on(DECISION),
+    V::integer_output("A3.slips", |m| m.slips(1) as i32, "number of stick -> slip transitions of wheel A3 (a touch-down in slip is not one)").initially_depends_on(DECISION),
+    V::integer_output("B2.slips", |m| m.slips(2) as i32, "number of stick -> slip transitions of wheel B2 (a touch-down in slip is not one)").initially_depends_on(DECISION),
+    V::integer_output("B3.slips", |m| m.slips(3) as i32, "number of stick -> slip transitions of wheel B3 (a touch-down in slip is not one)").initially_depends_on(DECISION),
+    V::integer_output("A2.lift_offs", |m| m.lift_offs(0) as i32, "number of lift-offs of wheel A2").initially_depends_on(REST),
+    V::integer_output("A3.lift_offs", |m| m.lift_offs(1) as i32, "number of lift-offs of wheel A3").initially_depends_on(REST),
+    V::integer_output("B2.lift_offs", |m| m.lift_offs(2) as i32, "number of lift-offs of wheel B2").initially_depends_on(REST),
+    V::integer_output("B3.lift_offs", |m| m.lift_offs(3) as i32, "number of lift-offs of wheel B3").initially_depends_on(REST),
+    V::output("v", signal::V, "m/s", "vehicle velocity, forward positive"),
+    V::output("x", signal::X, "m", "vehicle position along the track"),
+    V::output("z", signal::Z, "m", "heave of the wheel rectangle's centre, from the unloaded perfect track").initially_depends_on(REST),
+    V::output("sx", signal::SX, "1", "pitch slope of the frame, front up positive").initially_depends_on(REST),
+    V::output("sy", signal::SY, "1", "roll slope of the frame, left up positive").initially_depends_on(REST),
+    V::boolean_output("at_rest", Vehicle::at_rest, "the vehicle is held at rest by rolling resistance").initially_depends_on(DECISION),
+    V::output("E_motor", signal::E_MOTOR, "J", "work done by both motors"),
+    V::output("E_kinetic", signal::E_KINETIC, "J", "kinetic energy: rotating parts, translation, frame heave, pitch and roll"),
+    V::output("E_elastic", signal::E_ELASTIC, "J", "elastic energy: the shafts and the track springs in contact").initially_depends_on(REST),
+    V::output("E_potential", signal::E_POTENTIAL, "J", "change of the frame's gravity potential since the start"),
+    V::output("E_damping", signal::E_DAMPING, "J", "energy dissipated by the shaft and track damping"),
+    V::output("E_rolling", signal::E_ROLLING, "J", "energy dissipated by rolling resistance"),
+    V::output("E_released", signal::E_RELEASED, "J", "track spring energy released at lift-offs, less that taken up at touch-downs"),
+    V::output("W_rail", signal::W_RAIL, "J", "work of the moving rails (rail-height inputs and the profile under a moving wheel)"),
+    V::output("W_transfer", signal::W_TRANSFER, "J", "work of the weight-transfer term h*F_total on the frame's pitch"),
+];
+
+/// The inputs a load depends on within one instant: the rail-height inputs' values move the
+/// rails under the frame (the loads follow the compressions).
+const ZR: &[&str] = &["A2.zr", "A3.zr", "B2.zr", "B3.zr"];
+/// What a rail force depends on within one instant: the friction coefficients (a slipping
+/// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights.
+const FRICTION: &[&str] = &[
+    "A2.f0", "A3.f0", "B2.f0", "B3.f0", "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+];
+
+/// What the static start depends on (docs/vehicle.md section 5): the frame, its contacts
+/// and the rails under them. The loads, the frame's coordinates and the contacts at the
+/// start follow from these.
+const REST: &[&str] = &[
+    "M", "Iy", "Ix", "a", "b", "cx", "cy", "kv", "dv", "e_A2", "e_A3", "e_B2", "e_B3", "A2.zr",
+    "A3.zr", "B2.zr", "B3.zr",
+];
+/// What the start's mode decision depends on besides: the drives, the friction and the
+/// motor torques (a wheel at zero load slips at once, a motor beyond the rolling capacity
+/// moves the vehicle off).
+const DECISION: &[&str] = &[
+    "M",
+    "Iy",
+    "Ix",
+    "a",
+    "b",
+    "cx",
+    "cy",
+    "kv",
+    "dv",
+    "e_A2",
+    "e_A3",
+    "e_B2",
+    "e_B3",
+    "A2.zr",
+    "A3.zr",
+    "B2.zr",
+    "B3.zr",
+    "mechanism",
+    "J1",
+    "J2",
+    "J3",
+    "c12",
+    "c13",
+    "b12",
+    "b13",
+    "motor.a",
+    "motor.b",
+    "r_A2",
+    "r_A3",
+    "r_B2",
+    "r_B3",
+    "k",
+    "fk_ratio",
+    "A2.f0",
+    "A3.f0",
+    "B2.f0",
+    "B3.f0",
+    "A.tau_ext",
+    "B.tau_ext",
+];
