@@ -712,7 +712,7 @@ fn fmi2_rows() -> Vec<Row> {
             if !strings && found == FmiType::Real {
                 continue;
             }
-            let why = if strings { "is not of type String".to_string() } else { "not Real".into() };
+            let why = if strings { "not String".to_string() } else { "not Real".into() };
             let says = [format!("{other} (value reference {r}) is"), why];
             rows.push(row2(phase, function, &says, move |f| call(f, r)));
         }

@@ -85,12 +85,16 @@ pub(crate) fn initial_name<Q: Quantities>(v: &Variable<Q>) -> Option<&'static st
     }
 }
 
-/// A start value as the model description writes it (integers without a fraction).
+/// A start value as the model description writes it (integers without a fraction, a
+/// String's text as it is: the writer escapes it).
 pub fn format_start<Q: Quantities>(
     v: &Variable<Q>,
     params: &Q::Params,
     inputs: &Q::Inputs,
 ) -> Option<String> {
+    if let Some(text) = v.start_text(params) {
+        return Some(text.to_owned());
+    }
     v.start(params, inputs).map(|s| match v.fmi_type() {
         FmiType::Real => format!("{s}"),
         _ => format!("{}", s as i64),
@@ -240,7 +244,7 @@ fn render<Q: Quantities>(
             let _ = write!(w, " displayUnit=\"{}\"", esc(display));
         }
         if let Some(start) = format_start(v, &params, &inputs) {
-            let _ = write!(w, " start=\"{start}\"");
+            let _ = write!(w, " start=\"{}\"", esc(&start));
         }
         if let crate::Access::Derivative { state, .. } = v.access {
             let _ = write!(w, " derivative=\"{}\"", states[state].0 + 1);

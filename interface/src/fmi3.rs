@@ -162,8 +162,20 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) 
         if let Some(display) = v.display_unit {
             let _ = write!(w, " displayUnit=\"{}\"", esc(display));
         }
-        if let Some(start) = format_start(v, &params, &inputs) {
-            let _ = write!(w, " start=\"{start}\"");
+        // A String's start is an element of its own in FMI 3.0.
+        match (v.start_text(&params), format_start(v, &params, &inputs)) {
+            (Some(text), _) => {
+                let _ = write!(
+                    w,
+                    ">\n      <Start value=\"{}\"/>\n    </String>\n",
+                    esc(text)
+                );
+                continue;
+            }
+            (None, Some(start)) => {
+                let _ = write!(w, " start=\"{}\"", esc(&start));
+            }
+            (None, None) => {}
         }
         w.push_str("/>\n");
     }

@@ -33,4 +33,9 @@ pub mod variable;
 
 pub use interface::{DefaultExperiment, EnumType, LogCategory, ModelInterface, Unit};
 pub use value::{Num, Rule, ValueError};
-pub use variable::{Access, Causality, Field, FmiType, Quantities, Variability, Variable};
+pub use variable::{
+    Access, Causality, Field, FmiType, Quantities, TextField, Variability, Variable,
+};
+
+#[cfg(test)]
+mod tests;

@@ -32,6 +32,23 @@ macro_rules! field {
     };
 }
 
+/// A String field of a parameter struct: read it, or get a slot to write it.
+pub struct TextField<S> {
+    pub get: fn(&S) -> &str,
+    pub slot: fn(&mut S) -> &mut String,
+}
+
+/// `text_field!(Type, name)`: the [`TextField`] of `Type`'s String field `name`.
+#[macro_export]
+macro_rules! text_field {
+    ($S:ty, $($f:ident).+) => {
+        $crate::TextField::<$S> {
+            get: |s| s.$($f).+.as_str(),
+            slot: |s| &mut s.$($f).+,
+        }
+    };
+}
+
 /// What a variable reads or writes in the model.
 pub enum Access<Q: Quantities> {
     /// A Real parameter: a field of the parameters.
@@ -50,6 +67,8 @@ pub enum Access<Q: Quantities> {
         get: fn(&Q::Params) -> i32,
         set: fn(&mut Q::Params, i32),
     },
+    /// A String parameter: a field of the parameters (a file's path, say).
+    StringParameter(TextField<Q::Params>),
     /// A Real input: a field of the inputs.
     Input(Field<Q::Inputs>),
     /// A Real output: the model's real signal with this index.
@@ -75,6 +94,7 @@ pub enum FmiType {
     Integer,
     Boolean,
     Enumeration,
+    String,
 }
 
 impl FmiType {
@@ -85,6 +105,7 @@ impl FmiType {
             FmiType::Integer => "Integer",
             FmiType::Boolean => "Boolean",
             FmiType::Enumeration => "Enumeration",
+            FmiType::String => "String",
         }
     }
 
@@ -95,6 +116,7 @@ impl FmiType {
             FmiType::Integer => "Int32",
             FmiType::Boolean => "Boolean",
             FmiType::Enumeration => "Enumeration",
+            FmiType::String => "String",
         }
     }
 }
@@ -223,6 +245,15 @@ impl<Q: Quantities> Variable<Q> {
         )
     }
 
+    /// A String parameter.
+    pub const fn string_parameter(
+        name: &'static str,
+        field: TextField<Q::Params>,
+        description: &'static str,
+    ) -> Self {
+        Self::new(name, Access::StringParameter(field), description)
+    }
+
     /// A Real input.
     pub const fn input(
         name: &'static str,
@@ -340,6 +371,7 @@ impl<Q: Quantities> Variable<Q> {
             | Access::Derivative { .. } => FmiType::Real,
             Access::IntegerParameter { .. } | Access::IntegerOutput(_) => FmiType::Integer,
             Access::BooleanOutput(_) => FmiType::Boolean,
+            Access::StringParameter(_) => FmiType::String,
         }
     }
 
@@ -355,7 +387,8 @@ impl<Q: Quantities> Variable<Q> {
         match self.access {
             Access::Parameter(_)
             | Access::EnumParameter { .. }
-            | Access::IntegerParameter { .. } => Causality::Parameter,
+            | Access::IntegerParameter { .. }
+            | Access::StringParameter(_) => Causality::Parameter,
             Access::Input(_) => Causality::Input,
             Access::Local(_) | Access::State(_) | Access::Derivative { .. } => Causality::Local,
             Access::Output(_) | Access::IntegerOutput(_) | Access::BooleanOutput(_) => {
@@ -379,7 +412,15 @@ impl<Q: Quantities> Variable<Q> {
         matches!(self.causality(), Causality::Output | Causality::Local)
     }
 
-    /// The start value of a parameter or input: its value in the model's defaults.
+    /// The start value of a String parameter: its value in the model's defaults.
+    pub fn start_text<'p>(&self, params: &'p Q::Params) -> Option<&'p str> {
+        match &self.access {
+            Access::StringParameter(f) => Some((f.get)(params)),
+            _ => None,
+        }
+    }
+
+    /// The start value of a numeric parameter or input: its value in the model's defaults.
     pub fn start(&self, params: &Q::Params, inputs: &Q::Inputs) -> Option<f64> {
         match &self.access {
             Access::Parameter(f) => Some((f.get)(params)),

@@ -29,7 +29,7 @@ use super::types::*;
 use super::{Error, Instance, Outcome, Result, guid, snapshot};
 use crate::boundary::Model;
 use std::any::Any;
-use std::ffi::{CStr, c_char, c_void};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
@@ -156,6 +156,45 @@ pub(super) unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str> {
     let s = unsafe { CStr::from_ptr(p) };
     s.to_str()
         .map_err(|_| Error(format!("{what} = {s:?} is not UTF-8")))
+}
+
+/// `fmi2GetString` / `fmi3GetString`: the String values of `vrs` into `out`, kept alive in
+/// `kept` until the next such call on the instance (FMI requires them valid until the next
+/// call).
+pub(super) fn get_strings<M: Model>(
+    state: &FmuState<M>,
+    kept: &mut Vec<CString>,
+    vrs: &[u32],
+    out: &mut [*const c_char],
+) -> Result<()> {
+    *kept = state.get_strings(vrs)?;
+    for (slot, s) in out.iter_mut().zip(kept.iter()) {
+        *slot = s.as_ptr();
+    }
+    Ok(())
+}
+
+/// `fmi2SetString` / `fmi3SetString`: the C strings `values` for the variables `vrs`; a null
+/// or non-UTF-8 one is an error naming its variable.
+///
+/// # Safety
+/// Each non-null entry of `values` is a NUL-terminated string that outlives the call.
+pub(super) unsafe fn set_strings<M: Model>(
+    state: &mut FmuState<M>,
+    vrs: &[u32],
+    values: &[*const c_char],
+) -> Result<()> {
+    let texts = vrs
+        .iter()
+        .zip(values)
+        .enumerate()
+        .map(|(i, (&vr, &p))| {
+            let what = format!("value[{i}] (for {})", FmuState::<M>::name_of(vr));
+            // SAFETY: forwarded.
+            unsafe { string(p, &what) }
+        })
+        .collect::<Result<Vec<&str>>>()?;
+    state.set_strings(vrs, &texts)
 }
 
 /// The FMU state behind a pointer this binary handed out (for FMI 2.0).
@@ -314,6 +353,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         let instance = Box::new(Instance::<M> {
             logger,
             state: FmuState::new(interface),
+            strings: Vec::new(),
         });
         let c = Box::into_raw(instance).cast::<c_void>();
         INSTANCES.insert(c);
@@ -434,11 +474,12 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    /// There are no String variables.
-    fn fmi2GetString(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) in READABLE => |_inst| {
+    /// The String parameters; the pointers stay valid until the next fmi2GetString on this
+    /// instance (or its end).
+    fn fmi2GetString(vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) in READABLE => |inst| {
         // SAFETY: FMI 2.0 arguments.
-        let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
-        FmuState::<M>::check_strings(vr)?;
+        let (vr, value) = unsafe { (array(vr, nvr, "vr[]")?, array_mut(value, nvr, "value[]")?) };
+        get_strings(&inst.state, &mut inst.strings, vr, value)?;
         Ok(Outcome::Ok)
     }
 
@@ -464,11 +505,13 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    /// There are no String variables.
-    fn fmi2SetString(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) in SETTABLE => |_inst| {
-        // SAFETY: FMI 2.0 arguments.
-        let (vr, _) = unsafe { (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?) };
-        FmuState::<M>::check_strings(vr)?;
+    /// The String parameters (the track file's path), copied.
+    fn fmi2SetString(vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) in SETTABLE => |inst| {
+        // SAFETY: FMI 2.0 arguments; each string as fmi2SetString defines it.
+        unsafe {
+            let (vr, value) = (array(vr, nvr, "vr[]")?, array(value, nvr, "value[]")?);
+            set_strings(&mut inst.state, vr, value)?;
+        }
         Ok(Outcome::Ok)
     }
 
@@ -606,7 +649,7 @@ with_instance! {
         communicationStepSize: fmi2Real,
         _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
     ) in STEP_COMPLETE => |inst| {
-        let Instance { logger, state } = inst;
+        let Instance { logger, state, .. } = inst;
         state.do_step(currentCommunicationPoint, communicationStepSize, &mut |e| logger.event(e))
     }
 
@@ -669,7 +712,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 argument.
         let info = unsafe { out(eventInfo, "eventInfo") }?;
-        let Instance { logger, state } = inst;
+        let Instance { logger, state, .. } = inst;
         let (outcome, e) = state.new_discrete_states(&mut |e| logger.event(e))?;
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         *info = fmi2EventInfo {
@@ -879,6 +922,7 @@ mod tests {
         let c = Box::into_raw(Box::new(Instance::<Drive> {
             logger: crate::glue::logger::without_callback(c"panic", true),
             state: FmuState::default(),
+            strings: Vec::new(),
         }))
         .cast();
         INSTANCES.insert(c);

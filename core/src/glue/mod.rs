@@ -77,6 +77,8 @@ enum Outcome {
 struct Instance<M: Model> {
     logger: Logger,
     state: FmuState<M>,
+    /// The values the last fmi2GetString returned, alive until the next one.
+    strings: Vec<std::ffi::CString>,
 }
 
 /// The FMI version an instance or a serialized FMU state belongs to.

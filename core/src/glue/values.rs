@@ -12,6 +12,7 @@ use super::{Error, Result};
 use crate::boundary::{InputRamp, Model};
 use fmu_interface::{Access, Causality, FmiType, Num, Variable};
 use std::cell::OnceCell;
+use std::ffi::CString;
 
 /// Under the test-only feature `panic-probe` (never in the shipped FMU), the value reference
 /// whose look-up panics: no input makes the FMU panic, so the test of its panic boundary
@@ -332,18 +333,41 @@ impl<M: Model> FmuState<M> {
         self.finite(vrs, out, "der(")
     }
 
-    /// `fmi2GetString` / `fmi2SetString`: there are no String variables, so any value
-    /// reference is an error.
-    pub fn check_strings(vrs: &[u32]) -> Result<()> {
-        let Some(&vr) = vrs.first() else {
-            return Ok(());
-        };
-        Err(Error(match M::interface().by_reference(vr) {
-            None => format!("unknown value reference {vr}"),
-            Some(v) => format!("{} (value reference {vr}) is not of type String", v.name),
-        }))
+    /// `fmi2GetString`: the String parameters of `vrs`, as C strings (the caller keeps
+    /// them alive until its next call on the instance, as FMI requires). A value holding a
+    /// NUL cannot be set (C strings end there), so every value converts.
+    pub fn get_strings(&self, vrs: &[u32]) -> Result<Vec<CString>> {
+        vrs.iter()
+            .map(|&vr| match &variable::<M>(vr, FmiType::String)?.access {
+                Access::StringParameter(f) => CString::new((f.get)(&self.params))
+                    .map_err(|_| Error("a String value holds a NUL byte".into())),
+                _ => unreachable!("only String parameters are of type String"),
+            })
+            .collect()
+    }
+
+    /// `fmi2SetString`: sets the String parameters of `vrs` (all or nothing).
+    pub fn set_strings(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        self.set(vrs, values, FmiType::String, |v, x, params, _| {
+            match &v.access {
+                Access::StringParameter(f) => *(f.slot)(params) = x.to_owned(),
+                _ => unreachable!("settable() admits only parameters of type String here"),
+            }
+            Ok(())
+        })
+    }
+
+    /// The name of the variable behind `vr`, for a message about its value ("value
+    /// reference 7" when there is none).
+    pub fn name_of(vr: u32) -> String {
+        M::interface()
+            .by_reference(vr)
+            .map_or_else(|| format!("value reference {vr}"), |v| v.name.to_owned())
     }
 }
+
+#[cfg(test)]
+mod vehicle_strings;
 
 #[cfg(test)]
 mod tests {
@@ -446,8 +470,8 @@ mod tests {
         assert!(e.contains("mechanism = 3"), "{e}");
         s.set_integers(&[vr("mechanism")], &[2]).unwrap();
         assert_eq!(s.params.mechanism, Mechanism::Differential);
-        let Error(e) = FmuState::check_strings(&[vr("J1")]).unwrap_err();
-        assert!(e.contains("String"), "{e}");
+        let Error(e) = s.get_strings(&[vr("J1")]).unwrap_err();
+        assert!(e.contains("J1") && e.contains("not String"), "{e}");
     }
 
     #[test]

@@ -17,7 +17,9 @@ use crate::model::variables::{
     LOG_CATEGORIES, MECHANISM, U_J, U_KG, U_KG_M2, U_M, U_M_PER_S, U_N, U_N_M, U_N_M_PER_RAD,
     U_N_M_S_PER_RAD, U_ONE, U_RAD_PER_S,
 };
-use fmu_interface::{DefaultExperiment, ModelInterface, Quantities, Rule, Unit, Variable, field};
+use fmu_interface::{
+    DefaultExperiment, ModelInterface, Quantities, Rule, Unit, Variable, field, text_field,
+};
 
 impl Quantities for Vehicle {
     type Params = VehicleParams;
@@ -122,6 +124,7 @@ pub static VARIABLES: &[V] = &[
     V::parameter("e_A3", field!(P, frame.e[1]), "m", ANY, "mounting error of wheel A3: positive, the wheel sits lower"),
     V::parameter("e_B2", field!(P, frame.e[2]), "m", ANY, "mounting error of wheel B2: positive, the wheel sits lower"),
     V::parameter("e_B3", field!(P, frame.e[3]), "m", ANY, "mounting error of wheel B3: positive, the wheel sits lower"),
+    V::string_parameter("track", text_field!(P, track), "track file: CSV with the header s,z2,z3 (track position, left and right rail height, m; s increasing; linear between rows, constant beyond), an absolute path or one relative to the working directory; empty: a perfect track. Read at initialization"),
     V::input("A.tau_ext", field!(I, tau_ext[0]), "N.m", ANY, "external motor torque of drive group A, added to its characteristic").display("kN.m"),
     V::input("B.tau_ext", field!(I, tau_ext[1]), "N.m", ANY, "external motor torque of drive group B, added to its characteristic").display("kN.m"),
     V::input("A2.f0", field!(I, f0[0]), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel A2"),

@@ -24,7 +24,8 @@ use super::types::*;
 use super::{Instance3, VERSION, in_fmi3_words, instantiation_token};
 use crate::boundary::{Model, Reached};
 use crate::glue::exports::{
-    array, array_mut, fmu_state_in, out, panic_message, store_state_in, string,
+    array, array_mut, fmu_state_in, get_strings, out, panic_message, set_strings, store_state_in,
+    string,
 };
 use crate::glue::fmu_state::FmuState;
 use crate::glue::logger::{Category, Logger, Sink};
@@ -276,6 +277,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             early_return_allowed: earlyReturnAllowed,
             intermediate_update: intermediateUpdate,
             environment: instanceEnvironment,
+            strings: Vec::new(),
         });
         let c = Box::into_raw(instance).cast::<c_void>();
         INSTANCES3.insert(c);
@@ -412,7 +414,6 @@ no_variables_of! {
     fmi3GetUInt16, fmi3SetUInt16: fmi3UInt16, "UInt16";
     fmi3GetUInt32, fmi3SetUInt32: fmi3UInt32, "UInt32";
     fmi3GetUInt64, fmi3SetUInt64: fmi3UInt64, "UInt64";
-    fmi3GetString, fmi3SetString: fmi3String, "String";
 }
 
 with_instance! {
@@ -623,6 +624,29 @@ with_instance! {
         check_types::<M>(vr, "Boolean")?;
         let flags: Vec<bool> = bytes.iter().map(|b| *b != 0).collect();
         inst.state.set_booleans(vr, &flags)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// The String parameters; the pointers stay valid until the next fmi3GetString on this
+    /// instance (or its end).
+    fn fmi3GetString(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, nValues: usize) in READABLE => |inst| {
+        check_counts(nvr, nValues)?;
+        // SAFETY: FMI 3.0 arguments.
+        let (vr, values) = unsafe { (array(vr, nvr, "valueReferences[]")?, array_mut(values, nvr, "values[]")?) };
+        check_types::<M>(vr, "String")?;
+        get_strings(&inst.state, &mut inst.strings, vr, values)?;
+        Ok(Outcome::Ok)
+    }
+
+    /// The String parameters (the track file's path), copied.
+    fn fmi3SetString(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, nValues: usize) in SETTABLE => |inst| {
+        check_counts(nvr, nValues)?;
+        // SAFETY: FMI 3.0 arguments; each string as fmi3SetString defines it.
+        unsafe {
+            let (vr, values) = (array(vr, nvr, "valueReferences[]")?, array(values, nvr, "values[]")?);
+            check_types::<M>(vr, "String")?;
+            set_strings(&mut inst.state, vr, values)?;
+        }
         Ok(Outcome::Ok)
     }
 

@@ -53,6 +53,8 @@ struct Instance3<M: Model> {
     early_return_allowed: bool,
     intermediate_update: fmi3IntermediateUpdateCallback,
     environment: fmi3InstanceEnvironment,
+    /// The values the last fmi3GetString returned, alive until the next one.
+    strings: Vec<std::ffi::CString>,
 }
 
 const VERSION: Version = Version::Fmi3;
