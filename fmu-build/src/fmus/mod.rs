@@ -4,6 +4,7 @@
 //! checks, the experiment's run) is the same code for all of them.
 
 mod raildrive;
+mod railvehicle;
 
 use crate::Result;
 use crate::docs::Figure;
@@ -22,8 +23,9 @@ pub struct Fmu {
     pub package: &'static str,
     /// ... and its library name (the build writes `lib<lib>.so`).
     pub lib: &'static str,
-    /// The FMI 2.0 model description, from the FMU crate's own generator: the packaged XML
-    /// is the one the binary checks GUIDs against.
+    /// The FMI 2.0 model description, from the glue's generator for the FMU's model, the one
+    /// the FMU crate's `model_description()` calls and whose hash the binary checks GUIDs
+    /// against.
     pub description: fn() -> fmu_interface::fmi2::Generated,
     /// The FMI 3.0 model description of the same declarations.
     pub description3: fn() -> fmu_interface::fmi3::Generated,
@@ -43,7 +45,7 @@ pub struct Fmu {
 }
 
 /// Every FMU, in the order they are built.
-pub const ALL: [&Fmu; 1] = [&raildrive::RAILDRIVE];
+pub const ALL: [&Fmu; 2] = [&raildrive::RAILDRIVE, &railvehicle::RAILVEHICLE];
 
 /// The FMU called `name`.
 pub fn by_name(name: &str) -> Option<&'static Fmu> {

@@ -6,7 +6,9 @@ use crate::docs::{self, Figure};
 use crate::experiment::{Plan, Results};
 use crate::plot::{self, Series};
 use fmu_interface::markdown::variable_table as markdown_table;
-use raildrive::model::variables::RAILDRIVE as INTERFACE;
+use raildrive_core::glue;
+use raildrive_core::model::Drive;
+use raildrive_core::model::variables::RAILDRIVE as INTERFACE;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -14,8 +16,9 @@ pub const RAILDRIVE: Fmu = Fmu {
     name: "RailDrive",
     package: "raildrive",
     lib: "raildrive",
-    description: raildrive::model_description,
-    description3: raildrive::model_description_fmi3,
+    // What the crate's raildrive::model_description{,_fmi3} return.
+    description: glue::fmi2_description::<Drive>,
+    description3: glue::fmi3::fmi3_description::<Drive>,
     page: "docs/model.html",
     variable_table: || docs::variable_table(&INTERFACE),
     figure,
@@ -120,11 +123,8 @@ fn committed(root: &Path) -> Result<Committed> {
         &markdown_table(&INTERFACE),
     )?;
     Ok(vec![
-        (COMMITTED_DESCRIPTION, raildrive::model_description().xml),
-        (
-            COMMITTED_DESCRIPTION_FMI3,
-            raildrive::model_description_fmi3().xml,
-        ),
+        (COMMITTED_DESCRIPTION, (RAILDRIVE.description)().xml),
+        (COMMITTED_DESCRIPTION_FMI3, (RAILDRIVE.description3)().xml),
         (README, readme),
     ])
 }

@@ -1,0 +1,352 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from the model's variable declarations; do not edit. Regenerate it
+     with fmu-build and its option write-model-description (see README.md). -->
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="RailVehicle"
+  instantiationToken="{f8d58630-92b4-1dbe-822d-6929adc3b00f}"
+  description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
+  version="0.1.0"
+  generationTool="RailDrive (fmu-interface)"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="RailVehicle"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="1"
+    providesIntermediateUpdate="true"
+    mightReturnEarlyFromDoStep="true"
+    canReturnEarlyAfterIntermediateUpdate="true"
+    hasEventMode="true"
+    providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/mm" factor="0.000001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="Mechanism">
+      <Item name="rigid_axle" value="1" description="both branches driven from one rotor angle: statically indeterminate (paper eq. 2)"/>
+      <Item name="differential" value="2" description="ideal massless differential: M12 = M13 at every instant (paper eq. 7)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="every contact-mode and rolling-direction change: time, wheel, old and new mode, force and limit"/>
+    <Category name="logStatusWarning" description="warnings (fmi3Warning)"/>
+    <Category name="logStatusDiscard" description="steps the FMU could not complete (fmi3Discard)"/>
+    <Category name="logStatusError" description="errors (fmi3Error): the function, the variable and the offending value"/>
+    <Category name="logAll" description="all of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3" tolerance="0.0000000001" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="112" causality="independent" variability="continuous" unit="s" description="simulation time"/>
+    <Enumeration name="mechanism" valueReference="0" description="both drive groups: 1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="Mechanism" start="1"/>
+    <Float64 name="J1" valueReference="1" description="rotor moment of inertia of each drive group, reduced to the wheel axis" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="850"/>
+    <Float64 name="J2" valueReference="2" description="moment of inertia of each group's left branch (wheel 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="400"/>
+    <Float64 name="J3" valueReference="3" description="moment of inertia of each group's right branch (wheel 3)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="400"/>
+    <Float64 name="c12" valueReference="4" description="torsional stiffness of each group's left branch" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="4000000"/>
+    <Float64 name="c13" valueReference="5" description="torsional stiffness of each group's right branch" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="4000000"/>
+    <Float64 name="b12" valueReference="6" description="damping of each group's left branch" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="10000"/>
+    <Float64 name="b13" valueReference="7" description="damping of each group's right branch" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="10000"/>
+    <Float64 name="motor.a" valueReference="8" description="motor characteristic M = a - b*w1 of each group: stall torque a" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="7200"/>
+    <Float64 name="motor.b" valueReference="9" description="motor characteristic M = a - b*w1 of each group: slope b" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="25400"/>
+    <Float64 name="r_A2" valueReference="10" description="radius of wheel A2 (front left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.4989"/>
+    <Float64 name="r_A3" valueReference="11" description="radius of wheel A3 (front right)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.5011"/>
+    <Float64 name="r_B2" valueReference="12" description="radius of wheel B2 (rear left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.4989"/>
+    <Float64 name="r_B3" valueReference="13" description="radius of wheel B3 (rear right)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.5011"/>
+    <Float64 name="k" valueReference="14" description="coefficient of rolling friction (a length)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0012"/>
+    <Float64 name="fk_ratio" valueReference="15" description="kinetic / static friction coefficient, in (0, 1]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.6"/>
+    <Float64 name="M" valueReference="16" description="mass of the frame with everything it carries (assumption: four loads of 412 kN)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="168000"/>
+    <Float64 name="Iy" valueReference="17" description="pitch moment of inertia about the centre of mass (assumption)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="560000"/>
+    <Float64 name="Ix" valueReference="18" description="roll moment of inertia about the centre of mass (assumption)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="182000"/>
+    <Float64 name="a" valueReference="19" description="half wheel base: wheel pairs at x = +a (A) and -a (B) (assumption)" causality="parameter" variability="fixed" initial="exact" unit="m" start="2"/>
+    <Float64 name="b" valueReference="20" description="half track gauge: left wheels at y = +b, right at -b (assumption)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.75"/>
+    <Float64 name="cx" valueReference="21" description="centre of mass ahead of the wheel rectangle's centre; |cx| &lt; a" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="cy" valueReference="22" description="centre of mass left of the wheel rectangle's centre; |cy| &lt; b" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="h" valueReference="23" description="height of the centre of mass above rail level (weight transfer)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.5"/>
+    <Float64 name="kv" valueReference="24" description="vertical stiffness of each wheel's track and suspension (assumption)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="100000000"/>
+    <Float64 name="dv" valueReference="25" description="vertical damping of each wheel's track and suspension (assumption)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500000"/>
+    <Float64 name="e_A2" valueReference="26" description="mounting error of wheel A2: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="e_A3" valueReference="27" description="mounting error of wheel A3: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="e_B2" valueReference="28" description="mounting error of wheel B2: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="e_B3" valueReference="29" description="mounting error of wheel B3: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <String name="track" valueReference="30" description="track file: CSV with the header s,z2,z3 (track position, left and right rail height, m; s increasing; linear between rows, constant beyond), an absolute path or one relative to the working directory; empty: a perfect track. Read at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="A.tau_ext" valueReference="31" description="external motor torque of drive group A, added to its characteristic" causality="input" variability="continuous" unit="N.m" displayUnit="kN.m" start="0"/>
+    <Float64 name="B.tau_ext" valueReference="32" description="external motor torque of drive group B, added to its characteristic" causality="input" variability="continuous" unit="N.m" displayUnit="kN.m" start="0"/>
+    <Float64 name="A2.f0" valueReference="33" description="static friction (adhesion) coefficient of the rail under wheel A2" causality="input" variability="continuous" unit="1" start="0.25"/>
+    <Float64 name="A3.f0" valueReference="34" description="static friction (adhesion) coefficient of the rail under wheel A3" causality="input" variability="continuous" unit="1" start="0.25"/>
+    <Float64 name="B2.f0" valueReference="35" description="static friction (adhesion) coefficient of the rail under wheel B2" causality="input" variability="continuous" unit="1" start="0.25"/>
+    <Float64 name="B3.f0" valueReference="36" description="static friction (adhesion) coefficient of the rail under wheel B3" causality="input" variability="continuous" unit="1" start="0.25"/>
+    <Float64 name="A2.zr" valueReference="37" description="rail height offset under wheel A2, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="A3.zr" valueReference="38" description="rail height offset under wheel A3, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="B2.zr" valueReference="39" description="rail height offset under wheel B2, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="B3.zr" valueReference="40" description="rail height offset under wheel B3, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="A.M12" valueReference="41" description="moment in group A's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M13" valueReference="42" description="moment in group A's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A.M_motor" valueReference="44" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M12_peak" valueReference="45" description="running maximum of abs(A.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M13_peak" valueReference="46" description="running maximum of abs(A.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M12" valueReference="47" description="moment in group B's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M13" valueReference="48" description="moment in group B's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B.M_motor" valueReference="50" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M12_peak" valueReference="51" description="running maximum of abs(B.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M13_peak" valueReference="52" description="running maximum of abs(B.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A2.P" valueReference="53" description="vertical load on wheel A2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.F" valueReference="54" description="tangential rail force on the vehicle at wheel A2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.v0" valueReference="55" description="slip velocity of wheel A2: v - r_A2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A2.P_peak" valueReference="57" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.P_min" valueReference="58" description="running minimum of A2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="A3.P" valueReference="60" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.F" valueReference="61" description="tangential rail force on the vehicle at wheel A3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.v0" valueReference="62" description="slip velocity of wheel A3: v - r_A3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A3.P_peak" valueReference="64" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.P_min" valueReference="65" description="running minimum of A3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="B2.P" valueReference="67" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.F" valueReference="68" description="tangential rail force on the vehicle at wheel B2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.v0" valueReference="69" description="slip velocity of wheel B2: v - r_B2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B2.P_peak" valueReference="71" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.P_min" valueReference="72" description="running minimum of B2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="B3.P" valueReference="74" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.F" valueReference="75" description="tangential rail force on the vehicle at wheel B3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.v0" valueReference="76" description="slip velocity of wheel B3: v - r_B3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B3.P_peak" valueReference="78" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.P_min" valueReference="79" description="running minimum of B3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Int32 name="A2.mode" valueReference="81" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.mode" valueReference="82" description="contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.mode" valueReference="83" description="contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.mode" valueReference="84" description="contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="A2.contact" valueReference="85" description="wheel A2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="A3.contact" valueReference="86" description="wheel A3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="B2.contact" valueReference="87" description="wheel B2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="B3.contact" valueReference="88" description="wheel B3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A2.slips" valueReference="89" description="number of stick -&gt; slip transitions of wheel A2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.slips" valueReference="90" description="number of stick -&gt; slip transitions of wheel A3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.slips" valueReference="91" description="number of stick -&gt; slip transitions of wheel B2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.slips" valueReference="92" description="number of stick -&gt; slip transitions of wheel B3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A2.lift_offs" valueReference="93" description="number of lift-offs of wheel A2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.lift_offs" valueReference="94" description="number of lift-offs of wheel A3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.lift_offs" valueReference="95" description="number of lift-offs of wheel B2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.lift_offs" valueReference="96" description="number of lift-offs of wheel B3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Float64 name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m"/>
+    <Float64 name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m"/>
+    <Float64 name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1"/>
+    <Float64 name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1"/>
+    <Boolean name="at_rest" valueReference="102" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Float64 name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_kinetic" valueReference="104" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_elastic" valueReference="105" description="elastic energy: the shafts and the track springs in contact" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_potential" valueReference="106" description="change of the frame's gravity potential since the start" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_damping" valueReference="107" description="energy dissipated by the shaft and track damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies="31"/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies="32"/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies="37 38 39 40"/>
+    <Output valueReference="54" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="55" dependencies=""/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies="37 38 39 40"/>
+    <Output valueReference="61" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="63" dependencies=""/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies="37 38 39 40"/>
+    <Output valueReference="68" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="71" dependencies=""/>
+    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="73" dependencies=""/>
+    <Output valueReference="74" dependencies="37 38 39 40"/>
+    <Output valueReference="75" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="76" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <Output valueReference="78" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="82" dependencies=""/>
+    <Output valueReference="83" dependencies=""/>
+    <Output valueReference="84" dependencies=""/>
+    <Output valueReference="85" dependencies=""/>
+    <Output valueReference="86" dependencies=""/>
+    <Output valueReference="87" dependencies=""/>
+    <Output valueReference="88" dependencies=""/>
+    <Output valueReference="89" dependencies=""/>
+    <Output valueReference="90" dependencies=""/>
+    <Output valueReference="91" dependencies=""/>
+    <Output valueReference="92" dependencies=""/>
+    <Output valueReference="93" dependencies=""/>
+    <Output valueReference="94" dependencies=""/>
+    <Output valueReference="95" dependencies=""/>
+    <Output valueReference="96" dependencies=""/>
+    <Output valueReference="97" dependencies=""/>
+    <Output valueReference="98" dependencies=""/>
+    <Output valueReference="99" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
+    <Output valueReference="102" dependencies=""/>
+    <Output valueReference="103" dependencies=""/>
+    <Output valueReference="104" dependencies=""/>
+    <Output valueReference="105" dependencies=""/>
+    <Output valueReference="106" dependencies=""/>
+    <Output valueReference="107" dependencies=""/>
+    <Output valueReference="108" dependencies=""/>
+    <Output valueReference="109" dependencies=""/>
+    <Output valueReference="110" dependencies=""/>
+    <Output valueReference="111" dependencies=""/>
+    <InitialUnknown valueReference="41" dependencies=""/>
+    <InitialUnknown valueReference="42" dependencies=""/>
+    <InitialUnknown valueReference="43" dependencies=""/>
+    <InitialUnknown valueReference="44" dependencies="8 31"/>
+    <InitialUnknown valueReference="45" dependencies=""/>
+    <InitialUnknown valueReference="46" dependencies=""/>
+    <InitialUnknown valueReference="47" dependencies=""/>
+    <InitialUnknown valueReference="48" dependencies=""/>
+    <InitialUnknown valueReference="49" dependencies=""/>
+    <InitialUnknown valueReference="50" dependencies="8 32"/>
+    <InitialUnknown valueReference="51" dependencies=""/>
+    <InitialUnknown valueReference="52" dependencies=""/>
+    <InitialUnknown valueReference="53" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="55" dependencies=""/>
+    <InitialUnknown valueReference="56" dependencies=""/>
+    <InitialUnknown valueReference="57" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="58" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="59" dependencies=""/>
+    <InitialUnknown valueReference="60" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="62" dependencies=""/>
+    <InitialUnknown valueReference="63" dependencies=""/>
+    <InitialUnknown valueReference="64" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="65" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="66" dependencies=""/>
+    <InitialUnknown valueReference="67" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="69" dependencies=""/>
+    <InitialUnknown valueReference="70" dependencies=""/>
+    <InitialUnknown valueReference="71" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="72" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="73" dependencies=""/>
+    <InitialUnknown valueReference="74" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="75" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="76" dependencies=""/>
+    <InitialUnknown valueReference="77" dependencies=""/>
+    <InitialUnknown valueReference="78" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="79" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="80" dependencies=""/>
+    <InitialUnknown valueReference="81" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="82" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="83" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="84" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="85" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="86" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="87" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="88" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="89" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="90" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="91" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="92" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="93" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="94" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="95" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="96" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="97" dependencies=""/>
+    <InitialUnknown valueReference="98" dependencies=""/>
+    <InitialUnknown valueReference="99" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="100" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="101" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="102" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="103" dependencies=""/>
+    <InitialUnknown valueReference="104" dependencies=""/>
+    <InitialUnknown valueReference="105" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="106" dependencies=""/>
+    <InitialUnknown valueReference="107" dependencies=""/>
+    <InitialUnknown valueReference="108" dependencies=""/>
+    <InitialUnknown valueReference="109" dependencies=""/>
+    <InitialUnknown valueReference="110" dependencies=""/>
+    <InitialUnknown valueReference="111" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>

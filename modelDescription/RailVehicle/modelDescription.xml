@@ -1,0 +1,695 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from the model's variable declarations; do not edit. Regenerate it
+     with fmu-build and its option write-model-description (see README.md). -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="RailVehicle"
+  guid="{4f8d6183-6e24-eb69-62d9-ae9c8319b96c}"
+  description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
+  version="0.1.0"
+  generationTool="RailDrive (fmu-interface)"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="26">
+  <ModelExchange
+    modelIdentifier="RailVehicle"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
+  <CoSimulation
+    modelIdentifier="RailVehicle"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/mm" factor="0.000001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Mechanism">
+      <Enumeration>
+        <Item name="rigid_axle" value="1" description="both branches driven from one rotor angle: statically indeterminate (paper eq. 2)"/>
+        <Item name="differential" value="2" description="ideal massless differential: M12 = M13 at every instant (paper eq. 7)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="every contact-mode and rolling-direction change: time, wheel, old and new mode, force and limit"/>
+    <Category name="logStatusWarning" description="warnings (fmi2Warning)"/>
+    <Category name="logStatusDiscard" description="steps the FMU could not complete (fmi2Discard)"/>
+    <Category name="logStatusError" description="errors (fmi2Error): the function, the variable and the offending value"/>
+    <Category name="logAll" description="all of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3" tolerance="0.0000000001" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="mechanism" valueReference="0" description="both drive groups: 1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Mechanism" start="1"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="J1" valueReference="1" description="rotor moment of inertia of each drive group, reduced to the wheel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="850"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="J2" valueReference="2" description="moment of inertia of each group's left branch (wheel 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="400"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="J3" valueReference="3" description="moment of inertia of each group's right branch (wheel 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="400"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="c12" valueReference="4" description="torsional stiffness of each group's left branch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="4000000"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="c13" valueReference="5" description="torsional stiffness of each group's right branch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="4000000"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="b12" valueReference="6" description="damping of each group's left branch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="10000"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="b13" valueReference="7" description="damping of each group's right branch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="10000"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="motor.a" valueReference="8" description="motor characteristic M = a - b*w1 of each group: stall torque a" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="7200"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="motor.b" valueReference="9" description="motor characteristic M = a - b*w1 of each group: slope b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="25400"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="r_A2" valueReference="10" description="radius of wheel A2 (front left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.4989"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="r_A3" valueReference="11" description="radius of wheel A3 (front right)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5011"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="r_B2" valueReference="12" description="radius of wheel B2 (rear left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.4989"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="r_B3" valueReference="13" description="radius of wheel B3 (rear right)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5011"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="k" valueReference="14" description="coefficient of rolling friction (a length)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0012"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="fk_ratio" valueReference="15" description="kinetic / static friction coefficient, in (0, 1]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="M" valueReference="16" description="mass of the frame with everything it carries (assumption: four loads of 412 kN)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="168000"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="Iy" valueReference="17" description="pitch moment of inertia about the centre of mass (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="560000"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="Ix" valueReference="18" description="roll moment of inertia about the centre of mass (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="182000"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="a" valueReference="19" description="half wheel base: wheel pairs at x = +a (A) and -a (B) (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="b" valueReference="20" description="half track gauge: left wheels at y = +b, right at -b (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.75"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="cx" valueReference="21" description="centre of mass ahead of the wheel rectangle's centre; |cx| &lt; a" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="cy" valueReference="22" description="centre of mass left of the wheel rectangle's centre; |cy| &lt; b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="h" valueReference="23" description="height of the centre of mass above rail level (weight transfer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="kv" valueReference="24" description="vertical stiffness of each wheel's track and suspension (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="100000000"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="dv" valueReference="25" description="vertical damping of each wheel's track and suspension (assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="500000"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="e_A2" valueReference="26" description="mounting error of wheel A2: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="e_A3" valueReference="27" description="mounting error of wheel A3: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="e_B2" valueReference="28" description="mounting error of wheel B2: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="e_B3" valueReference="29" description="mounting error of wheel B3: positive, the wheel sits lower" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="track" valueReference="30" description="track file: CSV with the header s,z2,z3 (track position, left and right rail height, m; s increasing; linear between rows, constant beyond), an absolute path or one relative to the working directory; empty: a perfect track. Read at initialization" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="A.tau_ext" valueReference="31" description="external motor torque of drive group A, added to its characteristic" causality="input" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="B.tau_ext" valueReference="32" description="external motor torque of drive group B, added to its characteristic" causality="input" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="A2.f0" valueReference="33" description="static friction (adhesion) coefficient of the rail under wheel A2" causality="input" variability="continuous">
+      <Real unit="1" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="A3.f0" valueReference="34" description="static friction (adhesion) coefficient of the rail under wheel A3" causality="input" variability="continuous">
+      <Real unit="1" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="B2.f0" valueReference="35" description="static friction (adhesion) coefficient of the rail under wheel B2" causality="input" variability="continuous">
+      <Real unit="1" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="B3.f0" valueReference="36" description="static friction (adhesion) coefficient of the rail under wheel B3" causality="input" variability="continuous">
+      <Real unit="1" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="A2.zr" valueReference="37" description="rail height offset under wheel A2, added to the track profile" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="A3.zr" valueReference="38" description="rail height offset under wheel A3, added to the track profile" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="B2.zr" valueReference="39" description="rail height offset under wheel B2, added to the track profile" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="B3.zr" valueReference="40" description="rail height offset under wheel B3, added to the track profile" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="A.M12" valueReference="41" description="moment in group A's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="A.M13" valueReference="42" description="moment in group A's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="A.M_motor" valueReference="44" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="A.M12_peak" valueReference="45" description="running maximum of abs(A.M12) over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="A.M13_peak" valueReference="46" description="running maximum of abs(A.M13) over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="B.M12" valueReference="47" description="moment in group B's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="B.M13" valueReference="48" description="moment in group B's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="B.M_motor" valueReference="50" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="B.M12_peak" valueReference="51" description="running maximum of abs(B.M12) over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="B.M13_peak" valueReference="52" description="running maximum of abs(B.M13) over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="A2.P" valueReference="53" description="vertical load on wheel A2; 0 while lifted" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="A2.F" valueReference="54" description="tangential rail force on the vehicle at wheel A2, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="A2.v0" valueReference="55" description="slip velocity of wheel A2: v - r_A2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="A2.P_peak" valueReference="57" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="A2.P_min" valueReference="58" description="running minimum of A2.P over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="A3.P" valueReference="60" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="A3.F" valueReference="61" description="tangential rail force on the vehicle at wheel A3, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="A3.v0" valueReference="62" description="slip velocity of wheel A3: v - r_A3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="A3.P_peak" valueReference="64" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="A3.P_min" valueReference="65" description="running minimum of A3.P over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="B2.P" valueReference="67" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="B2.F" valueReference="68" description="tangential rail force on the vehicle at wheel B2, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="B2.v0" valueReference="69" description="slip velocity of wheel B2: v - r_B2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="B2.P_peak" valueReference="71" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="B2.P_min" valueReference="72" description="running minimum of B2.P over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="B3.P" valueReference="74" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="B3.F" valueReference="75" description="tangential rail force on the vehicle at wheel B3, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="B3.v0" valueReference="76" description="slip velocity of wheel B3: v - r_B3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="B3.P_peak" valueReference="78" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="B3.P_min" valueReference="79" description="running minimum of B3.P over the internal solution" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="A2.mode" valueReference="81" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="A3.mode" valueReference="82" description="contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="B2.mode" valueReference="83" description="contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="B3.mode" valueReference="84" description="contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="A2.contact" valueReference="85" description="wheel A2 is in contact with its rail" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="A3.contact" valueReference="86" description="wheel A3 is in contact with its rail" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="B2.contact" valueReference="87" description="wheel B2 is in contact with its rail" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="B3.contact" valueReference="88" description="wheel B3 is in contact with its rail" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="A2.slips" valueReference="89" description="number of stick -&gt; slip transitions of wheel A2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="A3.slips" valueReference="90" description="number of stick -&gt; slip transitions of wheel A3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="B2.slips" valueReference="91" description="number of stick -&gt; slip transitions of wheel B2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="B3.slips" valueReference="92" description="number of stick -&gt; slip transitions of wheel B3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="A2.lift_offs" valueReference="93" description="number of lift-offs of wheel A2" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="A3.lift_offs" valueReference="94" description="number of lift-offs of wheel A3" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="B2.lift_offs" valueReference="95" description="number of lift-offs of wheel B2" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="B3.lift_offs" valueReference="96" description="number of lift-offs of wheel B3" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="at_rest" valueReference="102" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="E_kinetic" valueReference="104" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="E_elastic" valueReference="105" description="elastic energy: the shafts and the track springs in contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="E_potential" valueReference="106" description="change of the frame's gravity potential since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="E_damping" valueReference="107" description="energy dissipated by the shaft and track damping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies="32"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies="33"/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies="38 39 40 41"/>
+      <Unknown index="55" dependencies="34 35 36 37 38 39 40 41"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="38 39 40 41"/>
+      <Unknown index="62" dependencies="34 35 36 37 38 39 40 41"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies="38 39 40 41"/>
+      <Unknown index="69" dependencies="34 35 36 37 38 39 40 41"/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies="38 39 40 41"/>
+      <Unknown index="76" dependencies="34 35 36 37 38 39 40 41"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies="9 32"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies="9 33"/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="59" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="66" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="73" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="80" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="86" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="87" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="88" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="89" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="94" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="95" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="96" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="97" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="101" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="102" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies="17 18 19 20 21 22 23 25 26 27 28 29 30 38 39 40 41"/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
