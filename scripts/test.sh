@@ -32,6 +32,8 @@ target=$(cargo metadata --format-version 1 --no-deps |
     .venv/bin/python -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
 export RAILDRIVE_FMU="$target/fmu/RailDrive.fmu"
 export RAILDRIVE_FMU3="$target/fmu/fmi3/RailDrive.fmu"
+export RAILVEHICLE_FMU="$target/fmu/RailVehicle.fmu"
+export RAILVEHICLE_FMU3="$target/fmu/fmi3/RailVehicle.fmu"
 
 step "cargo run --release -p fmu-build"
 cargo run --release -p fmu-build
@@ -94,44 +96,51 @@ rm -rf "$fuzzwork"
 # The package checker lives outside the repository (../shared/tools, beside the checkout); a
 # clone without it skips this step with a visible notice, everything else still runs.
 checker=../shared/tools/check_fmu_package.py
-if [ -f "$checker" ]; then
-    step "check_fmu_package.py"
-    .venv/bin/python "$checker" "$RAILDRIVE_FMU"
-else
-    step "check_fmu_package.py: SKIPPED ($checker not present: ../shared/tools must sit beside the repository to run it)"
-fi
 
-# The FMI 3.0 archive with the same checker. Two of its FMI 3.0 checks read fmpy's attributes
+# The FMI 3.0 archives with the same checker. Two of its FMI 3.0 checks read fmpy's attributes
 # under FMI 3.0's spelling (canGetAndSetFMUState, canSerializeFMUState: fmpy stores them as
 # canGetAndSetFMUstate / canSerializeFMUstate), so they report every FMI 3.0 FMU; and it wants
 # no fmi3 symbols beyond the common and co-simulation ones, while fmpy 0.3.32 loads every
-# fmi3* function (the FMU exports all of them, the others refusing). Those findings are
+# fmi3* function (the FMUs export all of them, the others refusing). Those findings are
 # listed and checked here with fmpy instead; any other finding fails.
-if [ -f "$checker" ]; then
-    step "check_fmu_package.py (FMI 3.0 archive)"
-    out=$(.venv/bin/python "$checker" "$RAILDRIVE_FMU3" || true)
+check_fmi3_package() {
+    local out unexplained
+    out=$(.venv/bin/python "$checker" "$1" || true)
     printf '%s\n' "$out"
     unexplained=$(printf '%s\n' "$out" | grep -v -e '^CoSimulation canGetAndSetFMUState is not true$' \
         -e '^CoSimulation canSerializeFMUState is not true$' \
         -e '^the binary exports 11 other symbols: ' -e ' problems$' \
         -e '^the FMU package follows its specification$' || true)
     if [ -n "$unexplained" ]; then
-        echo "check_fmu_package.py found problems in the FMI 3.0 archive:"; echo "$unexplained"; exit 1
+        echo "check_fmu_package.py found problems in $1:"; echo "$unexplained"; exit 1
     fi
-    .venv/bin/python - "$RAILDRIVE_FMU3" <<'PY'
+    .venv/bin/python - "$1" <<'PY'
 import sys
 from fmpy import read_model_description
 cs = read_model_description(sys.argv[1]).coSimulation
 assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate, "FMU state flags"
 print("checked with fmpy: canGetAndSetFMUState and canSerializeFMUState are true")
 PY
+}
+
+if [ -f "$checker" ]; then
+    for fmu in "$RAILDRIVE_FMU" "$RAILVEHICLE_FMU"; do
+        step "check_fmu_package.py $fmu"
+        .venv/bin/python "$checker" "$fmu"
+    done
+    for fmu in "$RAILDRIVE_FMU3" "$RAILVEHICLE_FMU3"; do
+        step "check_fmu_package.py (FMI 3.0 archive) $fmu"
+        check_fmi3_package "$fmu"
+    done
 else
-    step "check_fmu_package.py (FMI 3.0): SKIPPED ($checker not present)"
+    step "check_fmu_package.py: SKIPPED ($checker not present: ../shared/tools must sit beside the repository to run it)"
 fi
 
 step "fmpy validate"
 .venv/bin/fmpy validate "$RAILDRIVE_FMU"
 .venv/bin/fmpy validate "$RAILDRIVE_FMU3"
+.venv/bin/fmpy validate "$RAILVEHICLE_FMU"
+.venv/bin/fmpy validate "$RAILVEHICLE_FMU3"
 
 step "fmpy simulate (the default experiment)"
 csv=$(mktemp --suffix=.csv)
