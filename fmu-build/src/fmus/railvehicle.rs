@@ -139,8 +139,9 @@ fn figure(_root: &Path, results: Option<&Results>) -> Result<Figure> {
         html: format!(
             "<figure>{loads}<figcaption>Wheel loads in the default experiment (perfect track, \
              centred load): M g / 4 each at rest; as the vehicle starts, the traction's weight \
-             transfer h F_total loads the rear axle (B) and relieves the front one (A), and \
-             the frame's pitch oscillation decays.</figcaption></figure>\n\
+             transfer h F_total loads the rear axle (B) and relieves the front one (A), with a \
+             pitch oscillation of the frame that dies out; the transfer shrinks as the \
+             traction falls with speed.</figcaption></figure>\n\
              <figure>{moments}<figcaption>Branch moments of the two drive groups in the same \
              run: the rigid axles wind up as the unequal radii roll.</figcaption></figure>\n\
              <pre>{summary}</pre>"
