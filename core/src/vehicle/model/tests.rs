@@ -233,8 +233,8 @@ fn start_signals(e_a2: f64) -> [f64; signal::COUNT] {
 }
 
 /// dip_left through its track file (8 s, fast motor): the reference's events, each within
-/// 2 ms; its counters per wheel (A2, A3, B2, B3); its load peaks (the touch-down shocks, to
-/// 1e-4: they follow the touch-down's timing) and moment peaks; every load's minimum zero
+/// 2 ms; its counters per wheel (A2, A3, B2, B3); its load peaks (the touch-down shocks)
+/// and moment peaks to 1e-7 (measured: 1.6e-9); every load's minimum zero
 /// (each wheel lifted once at least); and the energy balance closes to 1e-9 of the motor
 /// work only with E_released booked.
 #[test]
@@ -276,7 +276,7 @@ fn dip_left_as_the_reference() {
     for j in 0..4 {
         let got = s[wheel(j, signal::P_PEAK)];
         assert!(
-            (got - peaks[j]).abs() <= 1e-4 * peaks[j],
+            (got - peaks[j]).abs() <= 1e-7 * peaks[j],
             "wheel {j}: {got}"
         );
         assert_eq!(s[wheel(j, signal::P_MIN)], 0.0, "wheel {j}");
@@ -291,7 +291,7 @@ fn dip_left_as_the_reference() {
             .zip(moments[g])
         {
             let got = s[group(g, k)];
-            assert!((got - want).abs() <= 1e-4 * want, "group {g}: {got}");
+            assert!((got - want).abs() <= 1e-7 * want, "group {g}: {got}");
         }
     }
     let residual = energy_residual(&s0, &s);
@@ -305,8 +305,9 @@ fn dip_left_as_the_reference() {
 
 /// warp_beyond (e_A2 = 30 mm, 3 s): A3 at zero load spins at once and lifts as traction
 /// rocks the frame, B2 touches down skidding, sticks, slips and lifts, at the reference's
-/// times (within 2 ms); its counters, and the touch-down shock on B2 to 1e-3 of the
-/// reference's peak (it follows the touch-down's timing).
+/// times (within 2 ms); its counters, and the touch-down shock on B2 to 1e-4 of the
+/// reference's peak (measured 5e-6: the neutral rocking makes this case's times differ by
+/// 0.2 ms).
 #[test]
 fn warp_beyond_as_the_reference() {
     let mut p = VehicleParams::default();
@@ -328,7 +329,7 @@ fn warp_beyond_as_the_reference() {
     assert_eq!(std::array::from_fn(|j| v.lift_offs(j)), [0, 1, 1, 0]);
     let shock = v.reals()[wheel(2, signal::P_PEAK)];
     assert!(
-        (shock - 83987.43481496644).abs() <= 1e-3 * 83987.4,
+        (shock - 83987.43481496644).abs() <= 1e-4 * 83987.4,
         "{shock}"
     );
 }
