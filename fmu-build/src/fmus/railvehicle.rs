@@ -134,7 +134,8 @@ fn figure(_root: &Path, results: Option<&Results>) -> Result<Figure> {
     };
     let loads = plot_of(&LOADS, "wheel load / kN");
     let moments = plot_of(&MOMENTS, "moment / kN.m");
-    let summary = docs::html_escape(&summary(r));
+    // Without the run time, so that the same sources give the same archive.
+    let summary = docs::html_escape(&summary_of(r, false));
     Ok(Figure {
         html: format!(
             "<figure>{loads}<figcaption>Wheel loads in the default experiment (perfect track, \
@@ -191,13 +192,21 @@ fn per_wheel(f: impl Fn(&str) -> String) -> String {
 }
 
 fn summary(r: &Results) -> String {
+    summary_of(r, true)
+}
+
+/// The summary, with the run's wall-clock time or without.
+fn summary_of(r: &Results, with_time: bool) -> String {
     let mut s = String::new();
+    let time = if with_time {
+        format!(", run in {:.2} s", r.elapsed.as_secs_f64())
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         s,
-        "RailVehicle default experiment ({} s in steps of {} s, run in {:.2} s):",
-        r.stop_time,
-        r.step_size,
-        r.elapsed.as_secs_f64()
+        "RailVehicle default experiment ({} s in steps of {} s{time}):",
+        r.stop_time, r.step_size
     );
     let _ = writeln!(
         s,
