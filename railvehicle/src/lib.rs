@@ -29,7 +29,7 @@ pub mod fmi3 {
 }
 
 /// The FMI 2.0 model description of the RailVehicle FMU, generated from its variable
-/// declarations (core/src/vehicle/variables.rs); `railvehicle/tests/model_description.rs`
+/// declarations (core/src/vehicle/variables.rs); `railvehicle/tests/fmu/model_description.rs`
 /// compares it with the committed copy.
 pub fn model_description() -> fmu_interface::fmi2::Generated {
     glue::fmi2_description::<Vehicle>()

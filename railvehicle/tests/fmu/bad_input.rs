@@ -7,9 +7,7 @@
 //! with RailDrive, through the same glue, are the table of the root crate's
 //! tests/fmi_bad_input.rs.)
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use fmu_interface::Num;
 
 /// A Real parameter value the contract refuses.
@@ -59,6 +57,23 @@ fn bad_parameters_are_refused_naming_the_variable_and_value() {
             "{name} = {value}: the message {message:?} does not start with {function} and name \
              {named:?}"
         );
+    }
+}
+
+#[test]
+fn an_unknown_mechanism_is_refused() {
+    for (k, value) in [0, 3, -1].into_iter().enumerate() {
+        let f = Fmu::initializing(&format!("mechanism {k}"), 1.0);
+        let status = f.set_integer("mechanism", value);
+        let message = f.last();
+        assert!(
+            status == ERROR
+                && message.starts_with("fmi2SetInteger")
+                && message.contains("mechanism"),
+            "mechanism = {value}: status {status}, message {message:?}"
+        );
+        // Nothing changed: the instance initializes with the start value.
+        assert_eq!(f.exit_initialization(), OK, "{}", f.last());
     }
 }
 

@@ -3,7 +3,6 @@
 //! --fmu RailVehicle --no-experiment`, cheap when nothing changed), unpacks it and loads its
 //! shared library; an instance with its log messages (through fmi-sys's logger and the `log`
 //! facade) and its FMU state as bytes.
-#![allow(dead_code)] // each test binary uses a different part of this module
 
 use fmi_sys::fmi2 as sys;
 use log::Level;
@@ -16,7 +15,6 @@ use std::sync::{Mutex, Once, OnceLock};
 pub use sys::{fmi2Component, fmi2FMUstate, fmi2Status};
 
 pub const OK: fmi2Status = sys::fmi2Status_fmi2OK;
-pub const DISCARD: fmi2Status = sys::fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = sys::fmi2Status_fmi2Error;
 
 /// The workspace root (this crate's parent).
@@ -47,7 +45,7 @@ pub fn fmu() -> &'static Path {
     })
 }
 
-/// The FMU unpacked into `unpacked-<test binary>` (one directory per test binary).
+/// The FMU unpacked into `unpacked-<test binary>`.
 pub fn unpacked() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {

@@ -9,7 +9,7 @@ const REGENERATE: &str = "regenerate with `cargo run -p fmu-build -- --write-mod
 
 #[test]
 fn committed_model_description_is_the_generated_one() {
-    let committed = include_str!("../../modelDescription/RailVehicle/modelDescription.xml");
+    let committed = include_str!("../../../modelDescription/RailVehicle/modelDescription.xml");
     assert!(
         committed == railvehicle::model_description().xml,
         "modelDescription/RailVehicle/modelDescription.xml differs from what \
@@ -19,7 +19,7 @@ fn committed_model_description_is_the_generated_one() {
 
 #[test]
 fn committed_fmi3_model_description_is_the_generated_one() {
-    let committed = include_str!("../../modelDescription/RailVehicle/fmi3/modelDescription.xml");
+    let committed = include_str!("../../../modelDescription/RailVehicle/fmi3/modelDescription.xml");
     assert!(
         committed == railvehicle::model_description_fmi3().xml,
         "modelDescription/RailVehicle/fmi3/modelDescription.xml differs from what \
@@ -29,7 +29,7 @@ fn committed_fmi3_model_description_is_the_generated_one() {
 
 #[test]
 fn the_variable_table_of_docs_vehicle_md_is_the_generated_one() {
-    let doc = include_str!("../../docs/vehicle.md");
+    let doc = include_str!("../../../docs/vehicle.md");
     assert!(
         doc.contains(&fmu_interface::markdown::variable_table(&RAILVEHICLE)),
         "docs/vehicle.md's variable table differs from core/src/vehicle/variables.rs; \

@@ -3,9 +3,7 @@
 //! six threads, give results bit for bit equal to the same runs one after the other: every
 //! output at every communication point, and the serialized FMU state every 0.1 s.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use fmu_interface::{Causality, FmiType};
 use raildrive_core::vehicle::variables::RAILVEHICLE;
 

@@ -1,0 +1,9 @@
+//! The RailVehicle FMU's integration tests, in one test binary (one link of the release
+//! profile's fat LTO instead of one per file): the committed descriptions against the
+//! generated ones, and the packaged binary through its C API (`common`): RailVehicle's rows of
+//! the bad-input rules and parallel instances.
+
+mod bad_input;
+mod common;
+mod model_description;
+mod threads;
