@@ -91,13 +91,35 @@ fn the_vehicle_description_is_well_formed_and_lists_every_variable() {
             .unwrap_or_else(|_| panic!("{name} is not listed"));
         assert_eq!((&v.causality, type_of(&v.elem)), (&causality, ty), "{name}");
     }
-    // Nothing but the spec's variables (and the model-exchange derivatives, if any).
+    // Nothing but the spec's variables, the model-exchange derivatives and the continuous
+    // states no output shows.
+    let states = [
+        "A.phi1",
+        "A.q2",
+        "A.q3",
+        "A.delta",
+        "B.phi1",
+        "B.q2",
+        "B.q3",
+        "B.delta",
+        "z_rate",
+        "sx_rate",
+        "sy_rate",
+        "E_damping_shafts",
+        "E_damping_track",
+    ];
     let extra: Vec<_> = listed
         .iter()
         .filter(|v| !expected().iter().any(|e| e.0 == v.name) && !v.name.starts_with("der("))
         .map(|v| v.name.as_str())
         .collect();
-    assert!(extra.is_empty(), "not in VEHICLE.md: {extra:?}");
+    assert_eq!(extra, states, "not in VEHICLE.md");
+    assert_eq!(
+        md.num_states(),
+        32,
+        "every component of the state vector is a state"
+    );
+    assert_eq!(md.num_event_indicators(), 26, "the switching functions");
     assert!(
         generated.xml.contains("<String start=\"\"/>"),
         "the track's start is the perfect track"

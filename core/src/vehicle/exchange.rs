@@ -136,3 +136,130 @@ impl Vehicle {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::{Model as _, Settings};
+    use crate::vehicle::VehicleParams;
+    use crate::vehicle::rhs::ix;
+
+    /// The vehicle of `p` advanced to `t` with the default inputs.
+    fn at(p: VehicleParams, t: f64) -> Vehicle {
+        let u = VehicleInputs::default();
+        let mut v = Vehicle::new(p, u, Settings::default(), 0.0, None).unwrap();
+        let ramp = InputRamp {
+            value: u,
+            slope: VehicleInputs::ZERO,
+        };
+        v.advance_to(t, &ramp, &mut |_| {}).unwrap();
+        v
+    }
+
+    /// The largest component of |a - b| relative to the largest of |b| (1 at least).
+    fn distance(a: &Vector, b: &Vector) -> f64 {
+        let scale = b.iter().fold(1.0, |m: f64, x| m.max(x.abs()));
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+            / scale
+    }
+
+    /// The directional derivative against central differences with a step a thousand times
+    /// larger (no first- or second-order error: they agree to 1e-6), in the modes of a
+    /// rolling vehicle, a lifted and a slipping wheel, and a vehicle at rest; along a pure
+    /// speed direction der(x) = v gives exactly 1. (Not at a wheel in contact at zero load,
+    /// warp_beyond's A3 at the start: a step across the load's clamp, docs/vehicle.md §11.)
+    #[test]
+    fn the_directional_derivative_agrees_with_central_differences() {
+        let mut warped = VehicleParams::default();
+        warped.frame.e[0] = 0.03;
+        let mut dip = VehicleParams::default();
+        dip.drive.motor_a = 40e3;
+        dip.track = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../validation/tracks/dip_left.csv"
+        )
+        .into();
+        let cases = [
+            at(VehicleParams::default(), 1.0),
+            at(warped, 0.5),
+            at(VehicleParams::default(), 0.0),
+            at(dip, 1.27),
+        ];
+        assert!(!cases[1].mode.wheels[1].on, "A3 lifted");
+        assert!(
+            cases[3].mode.wheels.iter().any(|w| w.on && w.c != 0),
+            "a wheel slips"
+        );
+        assert_eq!(cases[2].mode.veh, 0, "at rest");
+        for v in &cases {
+            let n = v.exchange_nominals();
+            let dx: Vector = std::array::from_fn(|i| n[i] * ((i * 7 % 11) as f64 - 5.0) / 5.0);
+            let du = VehicleInputs {
+                tau_ext: [300.0, -200.0],
+                f0: [0.01, -0.02, 0.015, 0.005],
+                zr: [1e-5, -2e-5, 0.0, 3e-5],
+            };
+            let exact = v.exchange_tangent(&dx, &du);
+            let h = 1e-3;
+            let side = |s: f64| {
+                let y: Vector = std::array::from_fn(|i| v.y[i] + s * h * dx[i]);
+                let u = &v.ramp.value;
+                let value = VehicleInputs {
+                    tau_ext: std::array::from_fn(|g| u.tau_ext[g] + s * h * du.tau_ext[g]),
+                    f0: std::array::from_fn(|j| u.f0[j] + s * h * du.f0[j]),
+                    zr: std::array::from_fn(|j| u.zr[j] + s * h * du.zr[j]),
+                };
+                v.rates(&y, InputRamp { value, ..v.ramp })
+            };
+            let (plus, minus) = (side(1.0), side(-1.0));
+            let coarse: Vector = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
+            let d = distance(&exact, &coarse);
+            assert!(d <= 1e-6, "t = {}: {d:e}", v.t);
+            let mut speed = [0.0; DIM];
+            speed[ix::V] = 1.0;
+            let along = v.exchange_tangent(&speed, &VehicleInputs::ZERO);
+            assert!((along[ix::X] - 1.0).abs() <= 1e-9, "{}", along[ix::X]);
+        }
+    }
+
+    /// Shafts twisted by the importer far beyond the rolling capacity at rest: an event
+    /// indicator is negative, one update decides the move-off, and every indicator is then
+    /// non-negative; a second update changes nothing.
+    #[test]
+    fn an_inconsistent_state_set_by_the_importer_is_decided_at_once() {
+        let mut v = at(VehicleParams::default(), 0.0);
+        v.hand_over_integration();
+        let mut x = v.y;
+        for g in 0..2 {
+            x[ix::GROUP * g + ix::Q2] = 0.01;
+            x[ix::GROUP * g + ix::Q3] = 0.01;
+        }
+        v.set_continuous_states(&x);
+        let mut z = [0.0; COUNT];
+        v.event_indicators(&mut z);
+        assert!(z.iter().any(|&h| h < 0.0), "{z:?}");
+        let mut events = 0;
+        let update = v.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert!(
+            events > 0 && !update.again,
+            "{update:?} after {events} changes"
+        );
+        assert_eq!(v.mode.veh, 1, "it moves off");
+        v.event_indicators(&mut z);
+        assert!(z.iter().all(|&h| h >= 0.0), "{z:?}");
+        let again = v.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert_eq!(
+            again,
+            DiscreteUpdate {
+                states_changed: false,
+                again: false
+            }
+        );
+        let mut dx = [0.0; DIM];
+        v.derivatives(&mut dx);
+        assert!(dx[ix::V] > 0.0, "the vehicle accelerates: {}", dx[ix::V]);
+    }
+}
