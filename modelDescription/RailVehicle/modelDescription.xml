@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailVehicle"
-  guid="{4f8d6183-6e24-eb69-62d9-ae9c8319b96c}"
+  guid="{b5e9474e-58f4-20e8-8936-d4df3ce22385}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -69,6 +69,25 @@
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -543,6 +562,186 @@
     <ScalarVariable name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="113"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="der(A.w1)" valueReference="126" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="44"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="der(A.q2)" valueReference="127" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="114"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="der(A2.w)" valueReference="128" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="57"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="der(A.q3)" valueReference="129" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="115"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="der(A3.w)" valueReference="130" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="64"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="der(A.delta)" valueReference="131" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="116"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="der(B.phi1)" valueReference="132" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="117"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="der(B.w1)" valueReference="133" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="50"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="der(B.q2)" valueReference="134" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="118"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="der(B2.w)" valueReference="135" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="71"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="der(B.q3)" valueReference="136" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="119"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="der(B3.w)" valueReference="137" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="78"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="der(B.delta)" valueReference="138" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="120"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="der(x)" valueReference="139" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="99"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="der(v)" valueReference="140" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="98"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="der(z)" valueReference="141" description="heave rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="100"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="der(sx)" valueReference="142" description="pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="101"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="der(sy)" valueReference="143" description="roll rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="102"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="der(z_rate)" valueReference="144" description="heave acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="121"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="der(sx_rate)" valueReference="145" description="pitch acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s2" derivative="122"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="der(sy_rate)" valueReference="146" description="roll acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s2" derivative="123"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="der(E_motor)" valueReference="147" description="power of both motors" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="104"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="der(E_damping_shafts)" valueReference="148" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="124"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="der(E_rolling)" valueReference="149" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="109"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="der(A2.W_slip)" valueReference="150" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="60"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="der(A3.W_slip)" valueReference="151" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="67"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="der(B2.W_slip)" valueReference="152" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="74"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="der(B3.W_slip)" valueReference="153" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="81"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="der(E_damping_track)" valueReference="154" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="125"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="der(W_rail)" valueReference="155" description="power of the moving rails" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="111"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="der(W_transfer)" valueReference="156" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="112"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -618,6 +817,40 @@
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="126" dependencies="44"/>
+      <Unknown index="127" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="128" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="129" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="130" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="131" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="132" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="133" dependencies="50"/>
+      <Unknown index="134" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="135" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="136" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="137" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="138" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="139" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="140" dependencies="98"/>
+      <Unknown index="141" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="142" dependencies="121"/>
+      <Unknown index="143" dependencies="122"/>
+      <Unknown index="144" dependencies="123"/>
+      <Unknown index="145" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="146" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="147" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="148" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="149" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="150" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="151" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="152" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="153" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="154" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="155" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="156" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="157" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
@@ -690,6 +923,51 @@
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

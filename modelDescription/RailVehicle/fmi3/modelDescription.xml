@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailVehicle"
-  instantiationToken="{f8d58630-92b4-1dbe-822d-6929adc3b00f}"
+  instantiationToken="{f5b84f6c-07e3-c5ff-fa0e-8b55f854442c}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -63,6 +63,25 @@
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="kJ" factor="0.001"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
       <DisplayUnit name="kN/mm" factor="0.000001"/>
@@ -89,7 +108,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3" tolerance="0.0000000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="112" causality="independent" variability="continuous" unit="s" description="simulation time"/>
+    <Float64 name="time" valueReference="157" causality="independent" variability="continuous" unit="s" description="simulation time"/>
     <Enumeration name="mechanism" valueReference="0" description="both drive groups: 1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="Mechanism" start="1"/>
     <Float64 name="J1" valueReference="1" description="rotor moment of inertia of each drive group, reduced to the wheel axis" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="850"/>
     <Float64 name="J2" valueReference="2" description="moment of inertia of each group's left branch (wheel 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="400"/>
@@ -204,6 +223,51 @@
     <Float64 name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
+    <Float64 name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
+    <Float64 name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(A.w1)" valueReference="126" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(A.q2)" valueReference="127" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(A2.w)" valueReference="128" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(A.q3)" valueReference="129" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(A3.w)" valueReference="130" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(A.delta)" valueReference="131" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(B.phi1)" valueReference="132" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(B.w1)" valueReference="133" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(B.q2)" valueReference="134" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(B2.w)" valueReference="135" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(B.q3)" valueReference="136" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(B3.w)" valueReference="137" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="der(B.delta)" valueReference="138" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="der(x)" valueReference="139" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(v)" valueReference="140" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="der(z)" valueReference="141" description="heave rate" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(sx)" valueReference="142" description="pitch rate" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
+    <Float64 name="der(sy)" valueReference="143" description="roll rate" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
+    <Float64 name="der(z_rate)" valueReference="144" description="heave acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="der(sx_rate)" valueReference="145" description="pitch acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2"/>
+    <Float64 name="der(sy_rate)" valueReference="146" description="roll acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2"/>
+    <Float64 name="der(E_motor)" valueReference="147" description="power of both motors" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(E_damping_shafts)" valueReference="148" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(E_rolling)" valueReference="149" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(A2.W_slip)" valueReference="150" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(A3.W_slip)" valueReference="151" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(B2.W_slip)" valueReference="152" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(B3.W_slip)" valueReference="153" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(E_damping_track)" valueReference="154" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(W_rail)" valueReference="155" description="power of the moving rails" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="der(W_transfer)" valueReference="156" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated" unit="W"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="41" dependencies=""/>
