@@ -23,6 +23,10 @@ communication point), every output read after every step. Per case:
 - the energy balance of docs/vehicle.md section 6 closes within 1e-6 of the energy put in;
 - no FMI call fails and the FMU logs nothing above OK.
 
+Model exchange (the FMI 2.0 archive's, fmpy's CVode at rtol 1e-8) on the cases without
+inputs over their first 1.5 s: moments and loads within 0.5 % of their peak away from events,
+the counters.
+
 Besides: fmpy.validation.validate_fmu, FMU state get/set and serialization (bitwise), a track
 path with spaces (bitwise the same run), and the track-file errors at initialization
 (missing, empty, unsorted, non-numeric, non-finite), each naming file, line and reason.
@@ -403,20 +407,23 @@ def test_contact_sequence(name):
 
 
 # warp_beyond: at the start A3 sits at zero load with the drive's moment on it and spins at
-# once. The FMU lets it turn freely (no load, so no rolling resistance to hold it); the
-# reference keeps a slipping wheel of a vehicle at rest held at w = 0 whatever its branch
-# moment (its rotation functions exist only while the vehicle moves: reference/vehicle.py
-# _descriptors), until the vehicle moves off at 6.19 ms. The contact events agree (within
-# 7 microseconds), but A.M13 differs by 8 % of its peak 14 ms in, and the difference carries
-# over into A.M12 (1.5 %) and B2's touch-down load (0.8 %). A difference between the model
-# and its reference for the two to settle, not a tolerance to widen.
+# once. In co-simulation the FMU lets it turn freely at once (its logEvents: "A3 contact 0 ->
+# -1, A3 rotation 0 -> 1" at t = 5e-13 s); the reference keeps a slipping wheel of a vehicle
+# at rest held at w = 0 whatever its branch moment (its rotation functions exist only while
+# the vehicle moves: reference/vehicle.py _descriptors) until the vehicle moves off at
+# 6.19 ms, and so does the FMU's own model exchange (test_model_exchange_against_reference:
+# warp_beyond within 1e-5 of the reference). The contact events agree (within 7
+# microseconds), but A.M13 differs by 8 % of its peak 14 ms in, and the difference carries
+# over into A.M12 (1.5 %) and B2's touch-down load (0.8 %). A difference between the FMU's
+# co-simulation start decision, its model exchange and the reference, to be settled in the
+# model (core/src/vehicle), not a tolerance to widen.
 MOMENTS_KNOWN_DIFFERENT = {"warp_beyond"}
 
 
 @pytest.mark.parametrize("name", [
     pytest.param(n, marks=pytest.mark.xfail(
-        strict=True, reason="the reference holds a slipping wheel of a vehicle at rest "
-        "(MOMENTS_KNOWN_DIFFERENT)")) if n in MOMENTS_KNOWN_DIFFERENT else n for n in CASES])
+        strict=True, reason="co-simulation turns the unloaded A3 at the start, the reference "
+        "and model exchange hold it (MOMENTS_KNOWN_DIFFERENT)")) if n in MOMENTS_KNOWN_DIFFERENT else n for n in CASES])
 def test_moments_loads_and_counters(name):
     ref, res = reference(name), run(name)
     assert len(ref.t) == len(res.t) and np.allclose(ref.t, res.t, atol=1e-9)
@@ -464,6 +471,35 @@ def test_nothing_logged_above_ok(name):
     bad = [x for x in run(name).log if x[0] != 0] + [x for x in run(name, COARSE).log
                                                       if x[0] != 0]
     assert not bad, "%s: %d log messages above OK; first: %s" % (name, len(bad), bad[:3])
+
+
+# the cases without inputs (fmpy's input table is not needed), over their first 1.5 s
+ME_CASES = [n for n in CASES if not VEHICLE_CASES[n]["inputs"].breakpoints()]
+ME_STOP = 1.5
+
+
+@pytest.mark.parametrize("name", ME_CASES)
+def test_model_exchange_against_reference(name):
+    """The FMI 2.0 archive's model exchange, integrated by fmpy (CVode, rtol 1e-8): moments
+    and loads within 0.5 % of their peak away from events, the final counters equal."""
+    from fmpy import simulate_fmu
+    c = VEHICLE_CASES[name]
+    start = {k: v for k, v in c["params"].to_fmu().items() if not (k == "track" and v == "")}
+    r = simulate_fmu(fmu(), fmi_type="ModelExchange", solver="CVode", stop_time=ME_STOP,
+                     output_interval=FINE, relative_tolerance=1e-8, record_events=False,
+                     start_values=start, output=list(MOMENTS + LOADS + COUNTERS))
+    ref = reference(name)
+    n = len(r["time"])
+    assert n == int(round(ME_STOP / FINE)) + 1 and np.allclose(r["time"], ref.t[:n], atol=1e-9)
+    out = {k: np.asarray(r[k], float) for k in MOMENTS + LOADS + COUNTERS}
+    ref_out = {k: ref.out[k][:n] for k in MOMENTS + LOADS + COUNTERS}
+    problems = compare_signals(name, "model exchange against reference", r["time"], out,
+                               ref_out, MOMENTS + LOADS, SIGNAL_TOL, reference_event_times(ref))
+    for k in COUNTERS:
+        if out[k][-1] != ref_out[k][-1]:
+            problems.append("%s: model exchange: %s at t = %g s is %d, the reference's %d" % (
+                name, k, ME_STOP, out[k][-1], ref_out[k][-1]))
+    report(problems)
 
 
 # --------------------------------------------------------------------------------------------
