@@ -1,0 +1,265 @@
+//! Model Exchange for [`Vehicle`]: the importer's solver integrates the 32-component state
+//! vector, the vehicle evaluates it in its current modes, and at an event decides the new
+//! modes with the co-simulation loop's own decision and projection
+//! ([`Vehicle::decide_now`], `events::settle`). The event indicators are the switching
+//! functions (docs/vehicle.md section 4), the ones co-simulation locates.
+
+use super::decision::Fired;
+use super::events::ModeChange;
+use super::model::{Vehicle, tracked};
+use super::rhs::{DIM, Vector, VehicleInputs};
+use super::switching::{COUNT, switching};
+use crate::boundary::{AdvanceError, DiscreteUpdate, InputRamp};
+use crate::solver::Rhs as _;
+
+/// Look-ahead along the derivative for a function at zero at an event (s), as the drive's.
+const SIMULTANEOUS: f64 = 1e-9;
+/// The directional derivative's step: this fraction of the nominal scales.
+const TANGENT_STEP: f64 = 1e-6;
+/// The inputs' nominal scales for that step: motor torques, friction coefficients, rail
+/// heights.
+const INPUT_SCALE: VehicleInputs = VehicleInputs {
+    tau_ext: [1e4; 2],
+    f0: [0.25; 4],
+    zr: [1e-3; 4],
+};
+
+impl Vehicle {
+    /// f(t, y) in the current modes with the inputs `ramp` (the present's by default).
+    fn rates(&self, y: &Vector, ramp: InputRamp<VehicleInputs>) -> Vector {
+        let seg = super::model::segment(&self.fixed, self.mode, self.axle, self.t_in, ramp);
+        let mut f = [0.0; DIM];
+        seg.eval(self.t, y, &mut f);
+        f
+    }
+
+    pub(super) fn exchange_derivatives(&self) -> Vector {
+        self.rates(&self.y, self.ramp)
+    }
+
+    pub(super) fn exchange_indicators(&self) -> [f64; COUNT] {
+        let seg = self.segment();
+        switching(&seg, &self.y, &seg.evaluate(self.t, &self.y))
+    }
+
+    /// The error scales of the internal solver where it controls a component; 1 for the
+    /// angles, position and energy integrals it leaves out.
+    pub(super) fn exchange_nominals(&self) -> Vector {
+        std::array::from_fn(|i| {
+            if self.tol.controlled[i] {
+                self.tol.atol[i] / self.tol.rtol
+            } else {
+                1.0
+            }
+        })
+    }
+
+    /// The directional derivative of f along (dx, du) by a central difference with a step
+    /// of [`TANGENT_STEP`] of the nominal scales. In one mode f is a polynomial of degree at
+    /// most three in (y, u): the loads, forces and accelerations are linear, the power
+    /// integrands bilinear, the slip power f0 P v0 cubic; so the central difference has no
+    /// error of first or second order, its truncation error is of order TANGENT_STEP² of the
+    /// slip power's third derivative, and its rounding about 1e-10 relative. A step across
+    /// a load's clamp at zero (a wheel in contact within TANGENT_STEP of zero load) would
+    /// not be the current mode's derivative; the decision lifts such a wheel off.
+    pub(super) fn exchange_tangent(&self, dx: &[f64], du: &VehicleInputs) -> Vector {
+        let n = self.exchange_nominals();
+        let du_parts = du.tau_ext.iter().chain(&du.f0).chain(&du.zr);
+        let scales = INPUT_SCALE;
+        let u_scales = scales.tau_ext.iter().chain(&scales.f0).chain(&scales.zr);
+        let size = dx
+            .iter()
+            .zip(&n)
+            .map(|(d, s)| (d / s).abs())
+            .chain(du_parts.zip(u_scales).map(|(d, s)| (d / s).abs()))
+            .fold(0.0, f64::max);
+        if size == 0.0 {
+            return [0.0; DIM];
+        }
+        let h = TANGENT_STEP / size;
+        let side = |s: f64| {
+            let y: Vector = std::array::from_fn(|i| self.y[i] + s * h * dx[i]);
+            let v = &self.ramp.value;
+            let value = VehicleInputs {
+                tau_ext: std::array::from_fn(|g| v.tau_ext[g] + s * h * du.tau_ext[g]),
+                f0: std::array::from_fn(|j| v.f0[j] + s * h * du.f0[j]),
+                zr: std::array::from_fn(|j| v.zr[j] + s * h * du.zr[j]),
+            };
+            self.rates(&y, InputRamp { value, ..self.ramp })
+        };
+        let (plus, minus) = (side(1.0), side(-1.0));
+        std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h))
+    }
+
+    /// Folds the present's signals into the running peaks (an accepted step).
+    pub(super) fn exchange_fold_peaks(&mut self) {
+        self.peaks.restart(tracked(&self.now()));
+    }
+
+    /// The first switching slot negative at the present or [`SIMULTANEOUS`] after it along
+    /// the current derivative (an importer's root finder stops a rounding error before or
+    /// after a crossing).
+    fn firing(&self) -> Option<usize> {
+        let now = self.exchange_indicators();
+        if let Some(k) = now.iter().position(|&h| h < 0.0) {
+            return Some(k);
+        }
+        let f = self.exchange_derivatives();
+        let y: Vector = std::array::from_fn(|i| self.y[i] + SIMULTANEOUS * f[i]);
+        let t = self.t + SIMULTANEOUS;
+        let seg = self.segment();
+        switching(&seg, &y, &seg.evaluate(t, &y))
+            .iter()
+            .position(|&h| h < 0.0)
+    }
+
+    /// Decides the modes at an event with co-simulation's decision: the fired slot, then
+    /// every function still negative at the instant in turn (so no further update is asked
+    /// for at the same instant).
+    pub(super) fn exchange_update(
+        &mut self,
+        on_event: &mut dyn FnMut(&ModeChange),
+    ) -> Result<DiscreteUpdate, AdvanceError> {
+        let Some(slot) = self.firing() else {
+            return Ok(DiscreteUpdate {
+                states_changed: false,
+                again: false,
+            });
+        };
+        let before = self.y;
+        self.exchange_fold_peaks();
+        let fired = Fired::of_slot(&self.mode, slot);
+        self.decide_now(Some(fired), on_event)?;
+        Ok(DiscreteUpdate {
+            states_changed: self.y != before,
+            again: false,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::{Model as _, Settings};
+    use crate::vehicle::VehicleParams;
+    use crate::vehicle::rhs::ix;
+
+    /// The vehicle of `p` advanced to `t` with the default inputs.
+    fn at(p: VehicleParams, t: f64) -> Vehicle {
+        let u = VehicleInputs::default();
+        let mut v = Vehicle::new(p, u, Settings::default(), 0.0, None).unwrap();
+        let ramp = InputRamp {
+            value: u,
+            slope: VehicleInputs::ZERO,
+        };
+        v.advance_to(t, &ramp, &mut |_| {}).unwrap();
+        v
+    }
+
+    /// The largest component of |a - b| relative to the largest of |b| (1 at least).
+    fn distance(a: &Vector, b: &Vector) -> f64 {
+        let scale = b.iter().fold(1.0, |m: f64, x| m.max(x.abs()));
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+            / scale
+    }
+
+    /// The directional derivative against central differences with a step a thousand times
+    /// larger (no first- or second-order error: they agree to 1e-6), in the modes of a
+    /// rolling vehicle, a lifted and a slipping wheel, and a vehicle at rest; along a pure
+    /// speed direction der(x) = v gives exactly 1. (Not at a wheel in contact at zero load,
+    /// warp_beyond's A3 at the start: a step across the load's clamp, docs/vehicle.md §11.)
+    #[test]
+    fn the_directional_derivative_agrees_with_central_differences() {
+        let mut warped = VehicleParams::default();
+        warped.frame.e[0] = 0.03;
+        let mut dip = VehicleParams::default();
+        dip.drive.motor_a = 40e3;
+        dip.track = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../validation/tracks/dip_left.csv"
+        )
+        .into();
+        let cases = [
+            at(VehicleParams::default(), 1.0),
+            at(warped, 0.5),
+            at(VehicleParams::default(), 0.0),
+            at(dip, 1.27),
+        ];
+        assert!(!cases[1].mode.wheels[1].on, "A3 lifted");
+        assert!(
+            cases[3].mode.wheels.iter().any(|w| w.on && w.c != 0),
+            "a wheel slips"
+        );
+        assert_eq!(cases[2].mode.veh, 0, "at rest");
+        for v in &cases {
+            let n = v.exchange_nominals();
+            let dx: Vector = std::array::from_fn(|i| n[i] * ((i * 7 % 11) as f64 - 5.0) / 5.0);
+            let du = VehicleInputs {
+                tau_ext: [300.0, -200.0],
+                f0: [0.01, -0.02, 0.015, 0.005],
+                zr: [1e-5, -2e-5, 0.0, 3e-5],
+            };
+            let exact = v.exchange_tangent(&dx, &du);
+            let h = 1e-3;
+            let side = |s: f64| {
+                let y: Vector = std::array::from_fn(|i| v.y[i] + s * h * dx[i]);
+                let u = &v.ramp.value;
+                let value = VehicleInputs {
+                    tau_ext: std::array::from_fn(|g| u.tau_ext[g] + s * h * du.tau_ext[g]),
+                    f0: std::array::from_fn(|j| u.f0[j] + s * h * du.f0[j]),
+                    zr: std::array::from_fn(|j| u.zr[j] + s * h * du.zr[j]),
+                };
+                v.rates(&y, InputRamp { value, ..v.ramp })
+            };
+            let (plus, minus) = (side(1.0), side(-1.0));
+            let coarse: Vector = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
+            let d = distance(&exact, &coarse);
+            assert!(d <= 1e-6, "t = {}: {d:e}", v.t);
+            let mut speed = [0.0; DIM];
+            speed[ix::V] = 1.0;
+            let along = v.exchange_tangent(&speed, &VehicleInputs::ZERO);
+            assert!((along[ix::X] - 1.0).abs() <= 1e-9, "{}", along[ix::X]);
+        }
+    }
+
+    /// Shafts twisted by the importer far beyond the rolling capacity at rest: an event
+    /// indicator is negative, one update decides the move-off, and every indicator is then
+    /// non-negative; a second update changes nothing.
+    #[test]
+    fn an_inconsistent_state_set_by_the_importer_is_decided_at_once() {
+        let mut v = at(VehicleParams::default(), 0.0);
+        v.hand_over_integration();
+        let mut x = v.y;
+        for g in 0..2 {
+            x[ix::GROUP * g + ix::Q2] = 0.01;
+            x[ix::GROUP * g + ix::Q3] = 0.01;
+        }
+        v.set_continuous_states(&x);
+        let mut z = [0.0; COUNT];
+        v.event_indicators(&mut z);
+        assert!(z.iter().any(|&h| h < 0.0), "{z:?}");
+        let mut events = 0;
+        let update = v.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert!(
+            events > 0 && !update.again,
+            "{update:?} after {events} changes"
+        );
+        assert_eq!(v.mode.veh, 1, "it moves off");
+        v.event_indicators(&mut z);
+        assert!(z.iter().all(|&h| h >= 0.0), "{z:?}");
+        let again = v.update_discrete_states(&mut |_| events += 1).unwrap();
+        assert_eq!(
+            again,
+            DiscreteUpdate {
+                states_changed: false,
+                again: false
+            }
+        );
+        let mut dx = [0.0; DIM];
+        v.derivatives(&mut dx);
+        assert!(dx[ix::V] > 0.0, "the vehicle accelerates: {}", dx[ix::V]);
+    }
+}
