@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{49ca063b-1408-4ad6-5556-67272ee6f2e5}"
+  guid="{0365deef-b89d-5c8e-8da7-0505efa46db2}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -199,23 +199,23 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="w1" valueReference="24" description="rotor speed, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="w2" valueReference="25" description="speed of wheel 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="w3" valueReference="26" description="speed of wheel 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="v" valueReference="27" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.5696789566079294"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="x" valueReference="28" description="vehicle position" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="1"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="F2" valueReference="29" description="tangential rail force on the vehicle at wheel 2, forward positive" causality="output" variability="continuous" initial="calculated">
@@ -259,15 +259,15 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="W_slip_2" valueReference="39" description="friction work dissipated at contact 2 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="W_slip_3" valueReference="40" description="friction work dissipated at contact 3 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="E_motor" valueReference="41" description="work done by the motor" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="E_kinetic" valueReference="42" description="kinetic energy of rotor, wheels and vehicle" causality="output" variability="continuous" initial="calculated">
@@ -279,15 +279,15 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="E_damping" valueReference="44" description="energy dissipated by the branch damping" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="E_rolling" valueReference="45" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="phi1" valueReference="46" description="rotor angle, reduced to the wheel axis" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="phi2" valueReference="47" description="angle of wheel 2" causality="local" variability="continuous" initial="calculated">
@@ -299,7 +299,7 @@
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="delta" valueReference="49" description="differential: half the angle between its output shafts (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="mechanism_code" valueReference="50" description="mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential" causality="parameter" variability="fixed" initial="exact">
@@ -307,11 +307,11 @@
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="e2" valueReference="51" description="twist of branch 2: phi1 + delta - phi2 (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.012903324999999998"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="e3" valueReference="52" description="twist of branch 3: phi1 - delta - phi3 (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.012903324999999998"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="der(phi1)" valueReference="53" description="rotor speed, as the derivative of phi1" causality="local" variability="continuous" initial="calculated">

@@ -104,16 +104,17 @@ fi
 # The FMI 3.0 archive with the same checker. Two of its FMI 3.0 checks read fmpy's attributes
 # under FMI 3.0's spelling (canGetAndSetFMUState, canSerializeFMUState: fmpy stores them as
 # canGetAndSetFMUstate / canSerializeFMUstate), so they report every FMI 3.0 FMU; and it wants
-# no fmi3 symbols beyond the common and co-simulation ones, while fmpy 0.3.32 loads every
-# fmi3* function (the FMU exports all of them, the others refusing). Those findings are
-# listed and checked here with fmpy instead; any other finding fails.
+# no fmi3 symbols beyond those of the interfaces the description declares (co-simulation and
+# model exchange), while fmpy 0.3.32 loads every fmi3* function, fmi3ActivateModelPartition of
+# Scheduled Execution too (the FMU exports it, refusing). Those findings are listed and checked
+# here with fmpy instead; any other finding fails.
 if [ -f "$checker" ]; then
     step "check_fmu_package.py (FMI 3.0 archive)"
     out=$(.venv/bin/python "$checker" "$RAILDRIVE_FMU3" || true)
     printf '%s\n' "$out"
     unexplained=$(printf '%s\n' "$out" | grep -v -e '^CoSimulation canGetAndSetFMUState is not true$' \
         -e '^CoSimulation canSerializeFMUState is not true$' \
-        -e '^the binary exports 11 other symbols: ' -e ' problems$' \
+        -e '^the binary exports 1 other symbols: fmi3ActivateModelPartition$' -e ' problems$' \
         -e '^the FMU package follows its specification$' || true)
     if [ -n "$unexplained" ]; then
         echo "check_fmu_package.py found problems in the FMI 3.0 archive:"; echo "$unexplained"; exit 1
@@ -121,9 +122,10 @@ if [ -f "$checker" ]; then
     .venv/bin/python - "$RAILDRIVE_FMU3" <<'PY'
 import sys
 from fmpy import read_model_description
-cs = read_model_description(sys.argv[1]).coSimulation
-assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate, "FMU state flags"
-print("checked with fmpy: canGetAndSetFMUState and canSerializeFMUState are true")
+md = read_model_description(sys.argv[1])
+for i in (md.coSimulation, md.modelExchange):
+    assert i.canGetAndSetFMUstate and i.canSerializeFMUstate, "FMU state flags"
+print("checked with fmpy: canGetAndSetFMUState and canSerializeFMUState are true (CS and ME)")
 PY
 else
     step "check_fmu_package.py (FMI 3.0): SKIPPED ($checker not present)"

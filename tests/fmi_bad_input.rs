@@ -71,11 +71,12 @@ impl Version {
         }
     }
 
-    /// The first value reference past the last variable (FMI 3.0 has `time` there).
+    /// The first value reference past the last variable (FMI 3.0 has `time` and the eight
+    /// event indicators there).
     fn past_the_last(self) -> u32 {
         match self {
             Fmi2 => VARIABLES.len() as u32,
-            Fmi3 => time_vr() + 1,
+            Fmi3 => time_vr() + 1 + raildrive::model::variables::RAILDRIVE.event_indicators as u32,
         }
     }
 

@@ -70,7 +70,7 @@ const FMI2_FUNCTIONS: [&str; 44] = [
 ];
 
 /// Every function of the FMI 3.0 API (fmi3Functions.h): the common ones, the co-simulation
-/// ones and, refusing, those of Model Exchange and Scheduled Execution. The binary exports
+/// and model-exchange ones and, refusing, those of Scheduled Execution. The binary exports
 /// these too.
 const FMI3_CO_SIMULATION: [&str; 75] = [
     "fmi3GetVersion",

@@ -35,15 +35,26 @@ pub struct Generated {
 }
 
 /// The model description of `m` with the co-simulation capabilities `cs` and, when given,
-/// the model-exchange ones `me`.
+/// the model-exchange ones `me`, without nominals of the continuous states.
 pub fn model_description<Q: Quantities>(
     m: &ModelInterface<Q>,
     cs: &CoSimulation,
     me: Option<&ModelExchange>,
 ) -> Generated {
-    let guid = format_guid(fnv1a_128(render(m, cs, me, "").as_bytes()));
+    model_description_with_nominals(m, cs, me, &[])
+}
+
+/// [`model_description`] with the continuous states' `nominal` attributes (`nominals` in
+/// state-vector order: the values at the start with the default parameters).
+pub fn model_description_with_nominals<Q: Quantities>(
+    m: &ModelInterface<Q>,
+    cs: &CoSimulation,
+    me: Option<&ModelExchange>,
+    nominals: &[f64],
+) -> Generated {
+    let guid = format_guid(fnv1a_128(render(m, cs, me, nominals, "").as_bytes()));
     Generated {
-        xml: render(m, cs, me, &guid),
+        xml: render(m, cs, me, nominals, &guid),
         guid,
     }
 }
@@ -136,6 +147,7 @@ fn render<Q: Quantities>(
     m: &ModelInterface<Q>,
     cs: &CoSimulation,
     me: Option<&ModelExchange>,
+    nominals: &[f64],
     guid: &str,
 ) -> String {
     let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
@@ -241,6 +253,12 @@ fn render<Q: Quantities>(
         }
         if let Some(start) = format_start(v, &params, &inputs) {
             let _ = write!(w, " start=\"{start}\"");
+        }
+        if me.is_some()
+            && let Some(k) = states.iter().position(|&(s, _)| s == vr as u32)
+            && let Some(n) = nominals.get(k)
+        {
+            let _ = write!(w, " nominal=\"{n}\"");
         }
         if let crate::Access::Derivative { state, .. } = v.access {
             let _ = write!(w, " derivative=\"{}\"", states[state].0 + 1);

@@ -9,6 +9,14 @@
 //! `intermediateUpdate="true"`: a master may read them inside its intermediate-update
 //! callback.
 //!
+//! With model exchange (`ModelExchange` given), the description also declares the continuous
+//! states (their `der(...)` variables with `derivative=`, the states with `nominal=`), the
+//! `ModelStructure` elements `ContinuousStateDerivative`, the states and derivatives as
+//! `InitialUnknown`, and the event indicators: FMI 3.0 lists them by the value reference of a
+//! variable, so the description adds one `Float64` local per switching function,
+//! `event_indicator_1` ... (value references [`event_indicator_reference`], after `time`),
+//! that exists in the FMI 3.0 description only.
+//!
 //! The token is the 128-bit FNV-1a hash of the description rendered with an empty token, as
 //! the FMI 2.0 GUID is; the two descriptions differ, so do the two.
 
@@ -33,6 +41,14 @@ pub struct CoSimulation {
     pub can_return_early_after_intermediate_update: bool,
 }
 
+/// The model-exchange capabilities the FMI 3.0 glue implements (the `ModelExchange` element).
+pub struct ModelExchange {
+    pub needs_completed_integrator_step: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivatives: bool,
+}
+
 /// A generated model description.
 pub struct Generated {
     pub xml: String,
@@ -45,11 +61,48 @@ pub fn time_value_reference<Q: Quantities>(m: &ModelInterface<Q>) -> u32 {
     m.variables.len() as u32
 }
 
-/// The FMI 3.0 model description of `m` with the capabilities `cs`.
-pub fn model_description<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation) -> Generated {
-    let token = format_guid(fnv1a_128(render(m, cs, "").as_bytes()));
+/// The value reference of event indicator `k` (0-based, FMI 3.0 model exchange): after
+/// `time`.
+pub fn event_indicator_reference<Q: Quantities>(m: &ModelInterface<Q>, k: usize) -> u32 {
+    time_value_reference(m) + 1 + k as u32
+}
+
+/// The variables only the FMI 3.0 description has, after the model's own.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi3Only {
+    /// The independent variable `time`.
+    Time,
+    /// Event indicator `k` (0-based), `event_indicator_{k+1}`.
+    EventIndicator(usize),
+}
+
+/// Which of the FMI 3.0 description's own variables `vr` is, if any.
+pub fn fmi3_only<Q: Quantities>(m: &ModelInterface<Q>, vr: u32) -> Option<Fmi3Only> {
+    let time = time_value_reference(m);
+    match vr.checked_sub(time)? {
+        0 => Some(Fmi3Only::Time),
+        k if (k as usize) <= m.event_indicators => Some(Fmi3Only::EventIndicator(k as usize - 1)),
+        _ => None,
+    }
+}
+
+/// The name of event indicator `k` (0-based).
+pub fn event_indicator_name(k: usize) -> String {
+    format!("event_indicator_{}", k + 1)
+}
+
+/// The FMI 3.0 model description of `m` with the co-simulation capabilities `cs` and, when
+/// given, the model-exchange ones `me` with the nominals of the continuous states at the
+/// start (`nominals`, in state-vector order; empty: none written).
+pub fn model_description<Q: Quantities>(
+    m: &ModelInterface<Q>,
+    cs: &CoSimulation,
+    me: Option<&ModelExchange>,
+    nominals: &[f64],
+) -> Generated {
+    let token = format_guid(fnv1a_128(render(m, cs, me, nominals, "").as_bytes()));
     Generated {
-        xml: render(m, cs, &token),
+        xml: render(m, cs, me, nominals, &token),
         instantiation_token: token,
     }
 }
@@ -59,8 +112,19 @@ fn references<Q: Quantities>(m: &ModelInterface<Q>, names: &[&str]) -> String {
     joined(crate::fmi2::references(m, names).into_iter())
 }
 
-fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) -> String {
+fn render<Q: Quantities>(
+    m: &ModelInterface<Q>,
+    cs: &CoSimulation,
+    me: Option<&ModelExchange>,
+    nominals: &[f64],
+    token: &str,
+) -> String {
     let (params, inputs) = ((m.default_params)(), (m.default_inputs)());
+    let states = if me.is_some() {
+        m.continuous_states()
+    } else {
+        Vec::new()
+    };
     let mut x = String::new();
     let w = &mut x;
     write_header(w);
@@ -74,6 +138,20 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) 
         esc(m.version),
     );
     let b = |x: bool| if x { "true" } else { "false" };
+    if let Some(me) = me {
+        let _ = writeln!(
+            w,
+            "  <ModelExchange\n    modelIdentifier=\"{name}\"\n    needsExecutionTool=\"false\"\n    \
+             canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canGetAndSetFMUState=\"{}\"\n    \
+             canSerializeFMUState=\"{}\"\n    providesDirectionalDerivatives=\"{}\"\n    \
+             providesAdjointDerivatives=\"false\"\n    needsCompletedIntegratorStep=\"{}\"\n    \
+             providesEvaluateDiscreteStates=\"false\"/>",
+            b(me.can_get_and_set_fmu_state),
+            b(me.can_serialize_fmu_state),
+            b(me.provides_directional_derivatives),
+            b(me.needs_completed_integrator_step),
+        );
+    }
     let _ = writeln!(
         w,
         "  <CoSimulation\n    modelIdentifier=\"{name}\"\n    needsExecutionTool=\"false\"\n    \
@@ -165,12 +243,37 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) 
         if let Some(start) = format_start(v, &params, &inputs) {
             let _ = write!(w, " start=\"{start}\"");
         }
+        if let Some(k) = states.iter().position(|&(s, _)| s == vr as u32)
+            && let Some(n) = nominals.get(k)
+        {
+            let _ = write!(w, " nominal=\"{n}\"");
+        }
+        if let Access::Derivative { state, .. } = v.access
+            && let Some(&(of, _)) = states.get(state)
+        {
+            let _ = write!(w, " derivative=\"{of}\"");
+        }
         w.push_str("/>\n");
+    }
+    if me.is_some() {
+        for k in 0..m.event_indicators {
+            let _ = writeln!(
+                w,
+                "    <Float64 name=\"{}\" valueReference=\"{}\" description=\"switching function \
+                 {} of the contact modes (model exchange's event indicator; positive while the \
+                 modes are consistent)\" causality=\"local\" variability=\"continuous\" \
+                 initial=\"calculated\"/>",
+                event_indicator_name(k),
+                event_indicator_reference(m, k),
+                k + 1,
+            );
+        }
     }
     w.push_str("  </ModelVariables>\n");
 
-    // Outputs are the only initial unknowns, as in FMI 2.0: no exposed states, no calculated
-    // parameters.
+    // The initial unknowns are the outputs and, with model exchange, the continuous states and
+    // their derivatives (on all knowns: no `dependencies`), in value-reference order, as in
+    // FMI 2.0; no calculated parameters.
     w.push_str("  <ModelStructure>\n");
     let outputs: Vec<(u32, &Variable<Q>)> = m.of(Causality::Output).collect();
     for (vr, v) in &outputs {
@@ -180,12 +283,33 @@ fn render<Q: Quantities>(m: &ModelInterface<Q>, cs: &CoSimulation, token: &str) 
             references(m, v.depends_on)
         );
     }
-    for (vr, v) in &outputs {
+    for &(_, der) in &states {
         let _ = writeln!(
             w,
-            "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\"/>",
-            references(m, v.initially_depends_on)
+            "    <ContinuousStateDerivative valueReference=\"{der}\" dependencies=\"{}\"/>",
+            references(m, m.variables[der as usize].depends_on)
         );
+    }
+    for (vr, v) in m.variables.iter().enumerate() {
+        let vr = vr as u32;
+        if v.causality() == Causality::Output {
+            let _ = writeln!(
+                w,
+                "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\"/>",
+                references(m, v.initially_depends_on)
+            );
+        } else if states.iter().any(|&(s, d)| s == vr || d == vr) {
+            let _ = writeln!(w, "    <InitialUnknown valueReference=\"{vr}\"/>");
+        }
+    }
+    if me.is_some() {
+        for k in 0..m.event_indicators {
+            let _ = writeln!(
+                w,
+                "    <EventIndicator valueReference=\"{}\"/>",
+                event_indicator_reference(m, k)
+            );
+        }
     }
     w.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
     x

@@ -4,11 +4,21 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailDrive"
-  instantiationToken="{84f47055-e88b-70a1-b878-0246219a415e}"
+  instantiationToken="{0c1710a9-bb71-9d99-5eb3-6f0450dbbc5b}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="RailDrive"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="false"
+    needsCompletedIntegratorStep="true"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="RailDrive"
     needsExecutionTool="false"
@@ -120,11 +130,11 @@
     <Float64 name="M13" valueReference="21" description="moment in the right branch, elastic plus dissipative (paper M13R)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="v20" valueReference="22" description="slip velocity of contact 2: v - r2*w2 (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
     <Float64 name="v30" valueReference="23" description="slip velocity of contact 3: v - r3*w3 (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="w1" valueReference="24" description="rotor speed, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="w2" valueReference="25" description="speed of wheel 2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="w3" valueReference="26" description="speed of wheel 3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="v" valueReference="27" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="x" valueReference="28" description="vehicle position" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m"/>
+    <Float64 name="w1" valueReference="24" description="rotor speed, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
+    <Float64 name="w2" valueReference="25" description="speed of wheel 2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
+    <Float64 name="w3" valueReference="26" description="speed of wheel 3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1.1368568281938325"/>
+    <Float64 name="v" valueReference="27" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s" nominal="0.5696789566079294"/>
+    <Float64 name="x" valueReference="28" description="vehicle position" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="1"/>
     <Float64 name="F2" valueReference="29" description="tangential rail force on the vehicle at wheel 2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N"/>
     <Float64 name="F3" valueReference="30" description="tangential rail force on the vehicle at wheel 3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N"/>
     <Float64 name="M_motor" valueReference="31" description="total motor torque a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
@@ -135,34 +145,42 @@
     <Float64 name="M13_peak" valueReference="36" description="running maximum of abs(M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Int32 name="slips_2" valueReference="37" description="number of stick -&gt; slip transitions of wheel 2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
     <Int32 name="slips_3" valueReference="38" description="number of stick -&gt; slip transitions of wheel 3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Float64 name="W_slip_2" valueReference="39" description="friction work dissipated at contact 2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="W_slip_3" valueReference="40" description="friction work dissipated at contact 3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_motor" valueReference="41" description="work done by the motor" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="W_slip_2" valueReference="39" description="friction work dissipated at contact 2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="W_slip_3" valueReference="40" description="friction work dissipated at contact 3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="E_motor" valueReference="41" description="work done by the motor" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="E_kinetic" valueReference="42" description="kinetic energy of rotor, wheels and vehicle" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="E_elastic" valueReference="43" description="elastic energy stored in the two branches" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_damping" valueReference="44" description="energy dissipated by the branch damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_rolling" valueReference="45" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="phi1" valueReference="46" description="rotor angle, reduced to the wheel axis" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="E_damping" valueReference="44" description="energy dissipated by the branch damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="E_rolling" valueReference="45" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="phi1" valueReference="46" description="rotor angle, reduced to the wheel axis" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
     <Float64 name="phi2" valueReference="47" description="angle of wheel 2" causality="local" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="phi3" valueReference="48" description="angle of wheel 3" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="delta" valueReference="49" description="differential: half the angle between its output shafts (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="delta" valueReference="49" description="differential: half the angle between its output shafts (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
     <Int32 name="mechanism_code" valueReference="50" description="mechanism as a plain Integer, for importers without Enumeration support (libcosim): 0 = as mechanism (default), 1 rigid_axle, 2 differential" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
-    <Float64 name="e2" valueReference="51" description="twist of branch 2: phi1 + delta - phi2 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="e3" valueReference="52" description="twist of branch 3: phi1 - delta - phi3 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="der(phi1)" valueReference="53" description="rotor speed, as the derivative of phi1" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(w1)" valueReference="54" description="rotor acceleration" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(e2)" valueReference="55" description="twist rate of branch 2" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(w2)" valueReference="56" description="acceleration of wheel 2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(e3)" valueReference="57" description="twist rate of branch 3" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(w3)" valueReference="58" description="acceleration of wheel 3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(delta)" valueReference="59" description="rate of the differential's half angle (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(x)" valueReference="60" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(v)" valueReference="61" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(E_motor)" valueReference="62" description="motor power" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(W_slip_2)" valueReference="63" description="friction power at contact 2" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(W_slip_3)" valueReference="64" description="friction power at contact 3" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(E_damping)" valueReference="65" description="power dissipated by the branch damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(E_rolling)" valueReference="66" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="e2" valueReference="51" description="twist of branch 2: phi1 + delta - phi2 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.012903324999999998"/>
+    <Float64 name="e3" valueReference="52" description="twist of branch 3: phi1 - delta - phi3 (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.012903324999999998"/>
+    <Float64 name="der(phi1)" valueReference="53" description="rotor speed, as the derivative of phi1" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="46"/>
+    <Float64 name="der(w1)" valueReference="54" description="rotor acceleration" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="24"/>
+    <Float64 name="der(e2)" valueReference="55" description="twist rate of branch 2" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="51"/>
+    <Float64 name="der(w2)" valueReference="56" description="acceleration of wheel 2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="25"/>
+    <Float64 name="der(e3)" valueReference="57" description="twist rate of branch 3" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="52"/>
+    <Float64 name="der(w3)" valueReference="58" description="acceleration of wheel 3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="26"/>
+    <Float64 name="der(delta)" valueReference="59" description="rate of the differential's half angle (0 for the rigid axle)" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="49"/>
+    <Float64 name="der(x)" valueReference="60" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="28"/>
+    <Float64 name="der(v)" valueReference="61" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="27"/>
+    <Float64 name="der(E_motor)" valueReference="62" description="motor power" causality="local" variability="continuous" initial="calculated" unit="W" derivative="41"/>
+    <Float64 name="der(W_slip_2)" valueReference="63" description="friction power at contact 2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="39"/>
+    <Float64 name="der(W_slip_3)" valueReference="64" description="friction power at contact 3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="40"/>
+    <Float64 name="der(E_damping)" valueReference="65" description="power dissipated by the branch damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="44"/>
+    <Float64 name="der(E_rolling)" valueReference="66" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W" derivative="45"/>
+    <Float64 name="event_indicator_1" valueReference="68" description="switching function 1 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_2" valueReference="69" description="switching function 2 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_3" valueReference="70" description="switching function 3 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_4" valueReference="71" description="switching function 4 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_5" valueReference="72" description="switching function 5 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_6" valueReference="73" description="switching function 6 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_7" valueReference="74" description="switching function 7 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_8" valueReference="75" description="switching function 8 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>
@@ -191,6 +209,20 @@
     <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies=""/>
     <Output valueReference="45" dependencies=""/>
+    <ContinuousStateDerivative valueReference="53" dependencies="24"/>
+    <ContinuousStateDerivative valueReference="54" dependencies="15 24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="55" dependencies="24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="56" dependencies="16 17 18 19 24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="57" dependencies="24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="58" dependencies="16 17 18 19 24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="59" dependencies="24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="60" dependencies="27"/>
+    <ContinuousStateDerivative valueReference="61" dependencies="16 17 18 19 24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="15 24"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="16 18 25 27"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="17 19 26 27"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="24 25 26 51 52"/>
+    <ContinuousStateDerivative valueReference="66" dependencies="18 19 25 26"/>
     <InitialUnknown valueReference="20" dependencies=""/>
     <InitialUnknown valueReference="21" dependencies=""/>
     <InitialUnknown valueReference="22" dependencies=""/>
@@ -217,5 +249,31 @@
     <InitialUnknown valueReference="43" dependencies=""/>
     <InitialUnknown valueReference="44" dependencies=""/>
     <InitialUnknown valueReference="45" dependencies=""/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <EventIndicator valueReference="68"/>
+    <EventIndicator valueReference="69"/>
+    <EventIndicator valueReference="70"/>
+    <EventIndicator valueReference="71"/>
+    <EventIndicator valueReference="72"/>
+    <EventIndicator valueReference="73"/>
+    <EventIndicator valueReference="74"/>
+    <EventIndicator valueReference="75"/>
   </ModelStructure>
 </fmiModelDescription>

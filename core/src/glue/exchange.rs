@@ -1,7 +1,8 @@
-//! The FMI 2.0 model-exchange operations of an [`FmuState`], as safe Rust: the phases of the
-//! event iteration, time and continuous states set by the importer, derivatives, event
-//! indicators, nominals and directional derivatives, with the checks of their arguments.
-//! Every call checks before it changes anything, so a refused call changes nothing.
+//! The model-exchange operations of an [`FmuState`], as safe Rust, shared by the FMI 2.0 and
+//! FMI 3.0 glue: the phases of the event iteration, time and continuous states set by the
+//! importer, derivatives, event indicators, nominals and directional derivatives, with the
+//! checks of their arguments (named in each version's words, [`ArgNames`]). Every call checks
+//! before it changes anything, so a refused call changes nothing.
 
 use super::fmu_state::FmuState;
 use super::phase::{EVALUABLE, Phase};
@@ -16,6 +17,34 @@ pub struct EventInfo {
     pub terminate_simulation: bool,
     pub values_of_continuous_states_changed: bool,
 }
+
+/// The names of the model-exchange arguments in one FMI version's words, for messages.
+pub struct ArgNames {
+    pub n_states: &'static str,
+    pub n_indicators: &'static str,
+    pub states: &'static str,
+    pub unknowns: &'static str,
+    pub knowns: &'static str,
+    pub seed: &'static str,
+}
+
+pub const FMI2_ARGS: ArgNames = ArgNames {
+    n_states: "nx",
+    n_indicators: "ni",
+    states: "x",
+    unknowns: "vUnknown_ref",
+    knowns: "vKnown_ref",
+    seed: "dvKnown",
+};
+
+pub const FMI3_ARGS: ArgNames = ArgNames {
+    n_states: "nContinuousStates",
+    n_indicators: "nEventIndicators",
+    states: "continuousStates",
+    unknowns: "unknowns",
+    knowns: "knowns",
+    seed: "seed",
+};
 
 /// Checks that an array argument has the length the model declares.
 fn check_len(what: &str, n: usize, expected: usize, of: &str) -> Result<()> {
@@ -85,11 +114,12 @@ impl<M: Model> FmuState<M> {
         Ok(())
     }
 
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
-        check_len("nx", x.len(), M::STATES, "continuous states")?;
+    pub fn set_continuous_states(&mut self, x: &[f64], a: &ArgNames) -> Result<()> {
+        check_len(a.n_states, x.len(), M::STATES, "continuous states")?;
         if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(Error(format!(
-                "x[{k}] = {v} ({}) is invalid: must be a finite number",
+                "{}[{k}] = {v} ({}) is invalid: must be a finite number",
+                a.states,
                 state_name::<M>(k)
             )));
         }
@@ -97,8 +127,8 @@ impl<M: Model> FmuState<M> {
         Ok(())
     }
 
-    pub fn get_continuous_states(&self, out: &mut [f64]) -> Result<()> {
-        check_len("nx", out.len(), M::STATES, "continuous states")?;
+    pub fn get_continuous_states(&self, out: &mut [f64], a: &ArgNames) -> Result<()> {
+        check_len(a.n_states, out.len(), M::STATES, "continuous states")?;
         self.with_model(|m| {
             out.copy_from_slice(m.continuous_states());
             Ok(())
@@ -107,8 +137,8 @@ impl<M: Model> FmuState<M> {
 
     /// `fmi2GetDerivatives`; a derivative that is not finite (the state overflowed) is an
     /// error, never a value.
-    pub fn get_derivatives(&self, out: &mut [f64]) -> Result<()> {
-        check_len("nx", out.len(), M::STATES, "continuous states")?;
+    pub fn get_derivatives(&self, out: &mut [f64], a: &ArgNames) -> Result<()> {
+        check_len(a.n_states, out.len(), M::STATES, "continuous states")?;
         self.with_model(|m| {
             m.derivatives(out);
             Ok(())
@@ -124,9 +154,9 @@ impl<M: Model> FmuState<M> {
         }
     }
 
-    pub fn get_event_indicators(&self, out: &mut [f64]) -> Result<()> {
+    pub fn get_event_indicators(&self, out: &mut [f64], a: &ArgNames) -> Result<()> {
         check_len(
-            "ni",
+            a.n_indicators,
             out.len(),
             M::interface().event_indicators,
             "event indicators",
@@ -137,8 +167,8 @@ impl<M: Model> FmuState<M> {
         })
     }
 
-    pub fn get_nominals(&self, out: &mut [f64]) -> Result<()> {
-        check_len("nx", out.len(), M::STATES, "continuous states")?;
+    pub fn get_nominals(&self, out: &mut [f64], a: &ArgNames) -> Result<()> {
+        check_len(a.n_states, out.len(), M::STATES, "continuous states")?;
         self.with_model(|m| {
             m.nominals(out);
             Ok(())
@@ -154,6 +184,7 @@ impl<M: Model> FmuState<M> {
         knowns: &[u32],
         seed: &[f64],
         out: &mut [f64],
+        a: &ArgNames,
     ) -> Result<()> {
         if !EVALUABLE.contains(&self.phase) {
             return Err(Error(format!(
@@ -168,7 +199,8 @@ impl<M: Model> FmuState<M> {
         for (&vr, &s) in knowns.iter().zip(seed) {
             if !s.is_finite() {
                 return Err(Error(format!(
-                    "dvKnown = {s} (value reference {vr}) is invalid: must be a finite number"
+                    "{} = {s} (value reference {vr}) is invalid: must be a finite number",
+                    a.seed
                 )));
             }
             if let Some(k) = states.iter().position(|&(state, _)| state == vr) {
@@ -179,7 +211,8 @@ impl<M: Model> FmuState<M> {
                 Some(Access::Input(f)) => *(f.slot)(&mut du) += s,
                 _ => {
                     return Err(Error(format!(
-                        "vKnown_ref {vr} is not a continuous state or an input{}",
+                        "{} {vr} is not a continuous state or an input{}",
+                        a.knowns,
                         named::<M>(vr)
                     )));
                 }
@@ -191,8 +224,9 @@ impl<M: Model> FmuState<M> {
                 Some(Access::Derivative { state, .. }) => picks.push(*state),
                 _ => {
                     return Err(Error(format!(
-                        "vUnknown_ref {vr} is not a state derivative (der(...)): the FMU \
+                        "{} {vr} is not a state derivative (der(...)): the FMU \
                          provides the directional derivatives of the state derivatives{}",
+                        a.unknowns,
                         named::<M>(vr)
                     )));
                 }

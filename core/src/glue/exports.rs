@@ -17,6 +17,7 @@
 
 #![allow(non_snake_case, non_upper_case_globals)] // the C API's own names
 
+use super::exchange::FMI2_ARGS;
 use super::fmu_state::{FmuState, Interface};
 use super::logger::{Category, Logger};
 use super::phase::{
@@ -483,13 +484,7 @@ with_instance! {
     fn fmi2SetFMUstate(FMUstate: fmi2FMUstate) in ANY => |inst| {
         // SAFETY: checked against the registry.
         let state = unsafe { fmu_state::<M>(FMUstate, "FMUstate") }?;
-        if state.interface != inst.state.interface {
-            return Err(Error(format!(
-                "FMUstate was saved by an instance for {}; this instance is for {}",
-                state.interface.name(),
-                inst.state.interface.name()
-            )));
-        }
+        inst.state.check_same_interface(state, "FMUstate")?;
         inst.state.clone_from(state);
         Ok(Outcome::Ok)
     }
@@ -564,7 +559,7 @@ with_instance! {
                 array_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
             )
         };
-        inst.state.get_directional_derivative(unknowns, knowns, seed, out)?;
+        inst.state.get_directional_derivative(unknowns, knowns, seed, out, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 
@@ -716,7 +711,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 arguments.
         let x = unsafe { array(x, nx, "x[]") }?;
-        inst.state.set_continuous_states(x)?;
+        inst.state.set_continuous_states(x, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 
@@ -724,7 +719,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 arguments.
         let dx = unsafe { array_mut(derivatives, nx, "derivatives[]") }?;
-        inst.state.get_derivatives(dx)?;
+        inst.state.get_derivatives(dx, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 
@@ -732,7 +727,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 arguments.
         let z = unsafe { array_mut(eventIndicators, ni, "eventIndicators[]") }?;
-        inst.state.get_event_indicators(z)?;
+        inst.state.get_event_indicators(z, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 
@@ -740,7 +735,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 arguments.
         let x = unsafe { array_mut(x, nx, "x[]") }?;
-        inst.state.get_continuous_states(x)?;
+        inst.state.get_continuous_states(x, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 
@@ -748,7 +743,7 @@ with_instance! {
         inst.state.require(Interface::ModelExchange)?;
         // SAFETY: FMI 2.0 arguments.
         let n = unsafe { array_mut(x_nominal, nx, "x_nominal[]") }?;
-        inst.state.get_nominals(n)?;
+        inst.state.get_nominals(n, &FMI2_ARGS)?;
         Ok(Outcome::Ok)
     }
 }

@@ -134,6 +134,18 @@ impl<M: Model> FmuState<M> {
         )))
     }
 
+    /// Refuses a saved state `other` (the argument `what`) of the other interface.
+    pub fn check_same_interface(&self, other: &Self, what: &str) -> Result<()> {
+        if other.interface == self.interface {
+            return Ok(());
+        }
+        Err(Error(format!(
+            "{what} was saved by an instance for {}; this instance is for {}",
+            other.interface.name(),
+            self.interface.name()
+        )))
+    }
+
     /// The solver settings of this experiment.
     pub fn settings(&self) -> Settings {
         Settings {

@@ -30,7 +30,9 @@ mod values;
 pub use values::PANIC_PROBE;
 
 use crate::boundary::Model;
-use fmu_interface::fmi2::{CoSimulation, Generated, ModelExchange, model_description};
+use fmu_interface::fmi2::{
+    CoSimulation, Generated, ModelExchange, model_description_with_nominals,
+};
 use fmu_state::FmuState;
 use logger::Logger;
 
@@ -55,7 +57,38 @@ pub const MODEL_EXCHANGE: ModelExchange = ModelExchange {
 /// The FMI 2.0 model description of model `M`, as the glue implements it: one archive with
 /// both interfaces.
 pub fn fmi2_description<M: Model>() -> Generated {
-    model_description(M::interface(), &CAPABILITIES, Some(&MODEL_EXCHANGE))
+    model_description_with_nominals(
+        M::interface(),
+        &CAPABILITIES,
+        Some(&MODEL_EXCHANGE),
+        &start_nominals::<M>(),
+    )
+}
+
+/// The nominals of the continuous states (`Model::nominals`) of model `M` at the start of
+/// the default experiment with the default parameters and inputs, as both model descriptions
+/// state them; empty if the model cannot start there.
+pub fn start_nominals<M: Model>() -> Vec<f64> {
+    let m = M::interface();
+    let settings = crate::boundary::Settings {
+        rel_tol: m.experiment.tolerance,
+        ..Default::default()
+    };
+    let start = m.experiment.start_time;
+    match M::new(
+        (m.default_params)(),
+        (m.default_inputs)(),
+        settings,
+        start,
+        None,
+    ) {
+        Ok(model) => {
+            let mut n = vec![0.0; M::STATES];
+            model.nominals(&mut n);
+            n
+        }
+        Err(_) => Vec::new(),
+    }
 }
 
 /// Why a call failed (`fmi2Error`); logged under `logStatusError`, prefixed with the

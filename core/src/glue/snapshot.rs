@@ -151,8 +151,7 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
     }
     M::validate_ramp(&s.ramp).map_err(|e| format!("input {e}"))?;
     // Each interface's own phases: stepping for co-simulation (FMI 3.0's Event Mode too),
-    // Event and Continuous-Time Mode for FMI 2.0 model exchange; FMI 3.0 has no model
-    // exchange here.
+    // Event and Continuous-Time Mode for model exchange (the same in FMI 2.0 and 3.0).
     let initialized = match (version, s.interface) {
         (_, Interface::CoSimulation) => {
             matches!(
@@ -160,13 +159,10 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
                 Phase::StepComplete | Phase::StepFailed | Phase::Terminated
             ) || (version == Version::Fmi3 && s.phase == Phase::EventMode)
         }
-        (Version::Fmi2, Interface::ModelExchange) => matches!(
+        (_, Interface::ModelExchange) => matches!(
             s.phase,
             Phase::EventMode | Phase::ContinuousTimeMode | Phase::Terminated
         ),
-        (Version::Fmi3, Interface::ModelExchange) => {
-            return Err("a model-exchange state in FMI 3.0".into());
-        }
     };
     match &s.model {
         Some(model) if initialized => {

@@ -1,13 +1,15 @@
-//! The `fmi3*` functions of an FMI 3.0 co-simulation FMU, as Rust functions generic over the
-//! model; [`export_fmi3!`](crate::export_fmi3) exports them under their C names: every
-//! function of `fmi3Functions.h`, the Model Exchange and Scheduled Execution ones included
-//! (fmpy 0.3.32 loads all of them, whatever the interface type).
+//! The `fmi3*` functions of an FMI 3.0 co-simulation and model-exchange FMU, as Rust functions
+//! generic over the model; [`export_fmi3!`](crate::export_fmi3) exports them under their C
+//! names: every function of `fmi3Functions.h`, the Scheduled Execution ones included (fmpy
+//! 0.3.32 loads all of them, whatever the interface type). An instance is one of co-simulation
+//! or model exchange (the instantiation function); the functions of the other interface refuse
+//! it. The model-exchange operations are the FMI 2.0 glue's (`crate::glue::exchange`).
 //!
 //! Every function that takes an instance goes through [`guarded`], as in FMI 2.0: the pointer
 //! must be a live FMI 3.0 instance of this binary, the phase one the function is allowed in,
 //! panics are caught and put the instance in the error phase, errors are logged with the
 //! function's name. The functions of interface types and features the FMU does not have
-//! (Model Exchange, Scheduled Execution, clocks, configuration mode, derivatives, per-element
+//! (Scheduled Execution, clocks, configuration mode, adjoint derivatives, per-element
 //! dependencies, `fmi3EvaluateDiscreteStates`) are exported and refuse with a logged message.
 //!
 //! `fmi3DoStep` calls the importer's intermediate-update callback at every event inside the
@@ -17,22 +19,24 @@
 #![allow(non_snake_case, non_upper_case_globals)] // the C API's own names
 
 use super::phase::{
-    ANY, ANY_BUT_ERROR, EVENT_MODE, INITIALIZATION, INSTANTIATED, READABLE, SETTABLE, SIMULATED,
-    STEP_MODE, TERMINATE,
+    ANY, ANY_BUT_ERROR, CONTINUOUS_TIME, COUNTS, EVALUABLE, EVENT_MODE, EVENT_OR_CONTINUOUS,
+    INITIALIZATION, INSTANTIATED, NOMINALS, READABLE, SETTABLE, SIMULATED, STEP_MODE,
+    STEP_OR_CONTINUOUS, TERMINATE,
 };
 use super::types::*;
 use super::{Instance3, VERSION, in_fmi3_words, instantiation_token};
 use crate::boundary::{Model, Reached};
+use crate::glue::exchange::FMI3_ARGS;
 use crate::glue::exports::{
     array, array_mut, fmu_state_in, out, panic_message, store_state_in, string,
 };
-use crate::glue::fmu_state::FmuState;
+use crate::glue::fmu_state::{FmuState, Interface};
 use crate::glue::logger::{Category, Logger, Sink};
 use crate::glue::phase::Phase;
 use crate::glue::registry::{INSTANCES3, STATES3};
 use crate::glue::{Error, Outcome, Result, snapshot};
 use fmu_interface::Num;
-use fmu_interface::fmi3::time_value_reference;
+use fmu_interface::fmi3::{Fmi3Only, event_indicator_name, fmi3_only, time_value_reference};
 use std::ffi::{CStr, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
@@ -109,7 +113,6 @@ fn phase_words(phase: Phase) -> &'static str {
             "intermediate update mode (inside the intermediate-update callback only fmi3GetXXX \
              is allowed)"
         }
-        // (FMI 2.0 model exchange's only: an FMI 3.0 instance never enters it.)
         Phase::ContinuousTimeMode => "continuous-time mode",
     }
 }
@@ -125,14 +128,26 @@ fn with<M: Model>(
     guarded::<M>(c, function, allowed, |p| body(unsafe { &mut *p }))
 }
 
-/// The FMI 3.0 type name of the variable `vr` (the independent variable `time` included).
+/// The FMI 3.0 type name of the variable `vr` (the FMI 3.0 description's own variables,
+/// `time` and the event indicators, included).
 fn type_name<M: Model>(vr: u32) -> Option<&'static str> {
-    if vr == time_value_reference(M::interface()) {
+    if fmi3_only(M::interface(), vr).is_some() {
         return Some("Float64");
     }
     M::interface()
         .by_reference(vr)
         .map(|v| v.fmi_type().fmi3_name())
+}
+
+/// The name of the variable `vr`, for messages.
+fn variable_name<M: Model>(vr: u32) -> String {
+    match fmi3_only(M::interface(), vr) {
+        Some(Fmi3Only::Time) => "time".into(),
+        Some(Fmi3Only::EventIndicator(k)) => event_indicator_name(k),
+        None => M::interface()
+            .by_reference(vr)
+            .map_or_else(|| "?".into(), |v| v.name.into()),
+    }
 }
 
 /// Checks that every `vrs` names a variable of FMI 3.0 type `ty` ("unknown value reference",
@@ -144,7 +159,7 @@ fn check_types<M: Model>(vrs: &[u32], ty: &'static str) -> Result<()> {
             Some(t) if t == ty => {}
             None => return Err(Error(format!("unknown value reference {vr}"))),
             Some(t) => {
-                let name = M::interface().by_reference(vr).map_or("time", |v| v.name);
+                let name = variable_name::<M>(vr);
                 let hint = if t == "Enumeration" {
                     " (FMI 3.0 reads and writes Enumerations with fmi3GetInt64 / fmi3SetInt64)"
                 } else {
@@ -229,21 +244,9 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                 &why,
             )
         };
-        if name.is_none_or(CStr::is_empty) {
-            return refuse("instanceName must be a non-empty string".into());
-        }
-        // SAFETY: a non-null token is a NUL-terminated string.
-        match unsafe { string(instantiationToken, "instantiationToken") } {
-            Err(Error(why)) => return refuse(why),
-            Ok(given) if given != instantiation_token::<M>() => {
-                return refuse(format!(
-                    "instantiationToken {given} does not match the token {} of this binary's \
-                     FMI 3.0 model description: modelDescription.xml and binary come from \
-                     different builds",
-                    instantiation_token::<M>()
-                ));
-            }
-            Ok(_) => {}
+        // SAFETY: FMI 3.0 arguments.
+        if let Err(why) = unsafe { check_instantiation::<M>(name, instantiationToken) } {
+            return refuse(why);
         }
         // SAFETY: FMI 3.0 arguments.
         let required = match unsafe {
@@ -269,44 +272,92 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             loggingOn,
             M::interface().log_categories,
         );
-        let instance = Box::new(Instance3::<M> {
+        register(Instance3::<M> {
             logger,
-            state: FmuState::default(),
+            state: FmuState::new(Interface::CoSimulation),
             event_mode_used: eventModeUsed,
             early_return_allowed: earlyReturnAllowed,
             intermediate_update: intermediateUpdate,
             environment: instanceEnvironment,
-        });
-        let c = Box::into_raw(instance).cast::<c_void>();
-        INSTANCES3.insert(c);
-        c
+        })
     };
     catch_unwind(instantiate).unwrap_or(ptr::null_mut())
 }
 
+/// Hands out a new instance and registers its pointer.
+fn register<M: Model>(instance: Instance3<M>) -> fmi3Instance {
+    let c = Box::into_raw(Box::new(instance)).cast::<c_void>();
+    INSTANCES3.insert(c);
+    c
+}
+
+/// The checks both instantiation functions make: a non-empty name, the token of this
+/// binary's description; the reason of a refusal otherwise.
+///
 /// # Safety
 /// The arguments as FMI 3.0 defines them.
-pub unsafe fn fmi3InstantiateModelExchange(
+unsafe fn check_instantiation<M: Model>(
+    name: Option<&CStr>,
+    instantiationToken: fmi3String,
+) -> std::result::Result<(), String> {
+    if name.is_none_or(CStr::is_empty) {
+        return Err("instanceName must be a non-empty string".into());
+    }
+    // SAFETY: a non-null token is a NUL-terminated string.
+    match unsafe { string(instantiationToken, "instantiationToken") } {
+        Err(Error(why)) => Err(why),
+        Ok(given) if given != instantiation_token::<M>() => Err(format!(
+            "instantiationToken {given} does not match the token {} of this binary's FMI 3.0 \
+             model description: modelDescription.xml and binary come from different builds",
+            instantiation_token::<M>()
+        )),
+        Ok(_) => Ok(()),
+    }
+}
+
+/// An instance for model exchange: the importer's solver integrates the model.
+///
+/// # Safety
+/// The arguments as FMI 3.0 defines them.
+pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     instanceName: fmi3String,
-    _instantiationToken: fmi3String,
+    instantiationToken: fmi3String,
     _resourcePath: fmi3String,
     _visible: fmi3Boolean,
-    _loggingOn: fmi3Boolean,
+    loggingOn: fmi3Boolean,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    // SAFETY: a non-null instanceName is a NUL-terminated string.
-    let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
-    let refuse = || {
-        refuse_instantiation(
-            logMessage,
+    let instantiate = || -> fmi3Instance {
+        // SAFETY: a non-null instanceName is a NUL-terminated string.
+        let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        // SAFETY: FMI 3.0 arguments.
+        if let Err(why) = unsafe { check_instantiation::<M>(name, instantiationToken) } {
+            return refuse_instantiation(
+                logMessage,
+                instanceEnvironment,
+                name.unwrap_or_default(),
+                "fmi3InstantiateModelExchange",
+                &why,
+            );
+        }
+        let logger = Logger::with_sink(
+            Sink::Fmi3(logMessage),
             instanceEnvironment,
-            name.unwrap_or_default(),
-            "fmi3InstantiateModelExchange",
-            "this FMU is a co-simulation FMU only (no ModelExchange element)",
-        )
+            name.unwrap_or_default().to_owned(),
+            loggingOn,
+            M::interface().log_categories,
+        );
+        register(Instance3::<M> {
+            logger,
+            state: FmuState::new(Interface::ModelExchange),
+            event_mode_used: false,
+            early_return_allowed: false,
+            intermediate_update: None,
+            environment: instanceEnvironment,
+        })
     };
-    catch_unwind(refuse).unwrap_or(ptr::null_mut())
+    catch_unwind(instantiate).unwrap_or(ptr::null_mut())
 }
 
 /// # Safety
@@ -332,7 +383,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution(
             instanceEnvironment,
             name.unwrap_or_default(),
             "fmi3InstantiateScheduledExecution",
-            "this FMU is a co-simulation FMU only (no ScheduledExecution element)",
+            "this FMU has no Scheduled Execution (no ScheduledExecution element)",
         )
     };
     catch_unwind(refuse).unwrap_or(ptr::null_mut())
@@ -446,7 +497,7 @@ with_instance! {
     }
 
     /// Validates the parameters and starts the model; then Event Mode if the importer uses
-    /// it, else Step Mode.
+    /// it or the instance is for model exchange, else Step Mode.
     fn fmi3ExitInitializationMode() in INITIALIZATION => |inst| {
         inst.state.exit_initialization_mode()?;
         if inst.event_mode_used {
@@ -455,8 +506,13 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    /// From Step Mode, when the importer said eventModeUsed.
-    fn fmi3EnterEventMode() in STEP_MODE => |inst| {
+    /// From Step Mode, when the importer said eventModeUsed (co-simulation); from
+    /// Continuous-Time Mode (model exchange).
+    fn fmi3EnterEventMode() in STEP_OR_CONTINUOUS => |inst| {
+        if inst.state.interface == Interface::ModelExchange {
+            inst.state.enter_event_mode();
+            return Ok(Outcome::Ok);
+        }
         if !inst.event_mode_used {
             return Err(Error("the instance was instantiated with eventModeUsed = false".into()));
         }
@@ -464,10 +520,13 @@ with_instance! {
         Ok(Outcome::Ok)
     }
 
-    /// Decides the contact modes for the inputs set in Event Mode, at the event time (the
-    /// same decision an FMI 2.0 step makes at its start). The FMU needs one pass: it never
-    /// asks for another (discreteStatesNeedUpdate false), never for termination, and has no
-    /// time events.
+    /// Co-simulation: decides the contact modes for the inputs set in Event Mode, at the event
+    /// time (the same decision an FMI 2.0 step makes at its start). The FMU needs one pass: it
+    /// never asks for another (discreteStatesNeedUpdate false), never for termination, and
+    /// has no time events.
+    ///
+    /// Model exchange: FMI 2.0's fmi2NewDiscreteStates, the same operation
+    /// (`discreteStatesNeedUpdate` is `newDiscreteStatesNeeded`); no time events.
     fn fmi3UpdateDiscreteStates(
         discreteStatesNeedUpdate: *mut fmi3Boolean,
         terminateSimulation: *mut fmi3Boolean,
@@ -488,6 +547,16 @@ with_instance! {
             )
         };
         let Instance3 { logger, state, .. } = inst;
+        if state.interface == Interface::ModelExchange {
+            let (outcome, e) = state.new_discrete_states(&mut |e| logger.event(e))?;
+            *outs.0 = e.new_discrete_states_needed;
+            *outs.1 = e.terminate_simulation;
+            *outs.2 = false;
+            *outs.3 = e.values_of_continuous_states_changed;
+            *outs.4 = false;
+            *outs.5 = 0.0;
+            return Ok(outcome);
+        }
         let mut events = 0usize;
         let now = state.time();
         let (outcome, _) = state.advance(now, false, &mut |e| {
@@ -504,6 +573,7 @@ with_instance! {
     }
 
     fn fmi3EnterStepMode() in EVENT_MODE => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         inst.state.phase = Phase::StepComplete;
         Ok(Outcome::Ok)
     }
@@ -516,7 +586,7 @@ with_instance! {
     /// Back to the state after instantiation; the log settings and the instantiation's
     /// choices stay.
     fn fmi3Reset() in ANY => |inst| {
-        inst.state = FmuState::default();
+        inst.state = FmuState::new(inst.state.interface);
         Ok(Outcome::Ok)
     }
 
@@ -525,18 +595,18 @@ with_instance! {
         check_counts(nvr, nValues)?;
         // SAFETY: FMI 3.0 arguments.
         let (vr, values) = unsafe { (array(vr, nvr, "valueReferences[]")?, array_mut(values, nvr, "values[]")?) };
-        let time = time_value_reference(M::interface());
-        if !vr.contains(&time) {
+        let m = M::interface();
+        if !vr.iter().any(|&r| fmi3_only(m, r).is_some()) {
             // A refusal of the shared code names FMI 2.0's types; a type error gets FMI 3.0's.
             inst.state.get_reals(vr, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
             return Ok(Outcome::Ok);
         }
         check_types::<M>(vr, "Float64")?;
         for (r, x) in vr.iter().zip(values.iter_mut()) {
-            if *r == time {
-                *x = inst.state.time();
-            } else {
-                inst.state.get_reals(std::slice::from_ref(r), std::slice::from_mut(x))?;
+            match fmi3_only(m, *r) {
+                Some(Fmi3Only::Time) => *x = inst.state.time(),
+                Some(Fmi3Only::EventIndicator(k)) => *x = event_indicator(&inst.state, k)?,
+                None => inst.state.get_reals(std::slice::from_ref(r), std::slice::from_mut(x))?,
             }
         }
         Ok(Outcome::Ok)
@@ -548,6 +618,12 @@ with_instance! {
         let (vr, values) = unsafe { (array(vr, nvr, "valueReferences[]")?, array(values, nvr, "values[]")?) };
         if vr.contains(&time_value_reference(M::interface())) {
             return Err(Error("time is the independent variable: it cannot be set".into()));
+        }
+        if let Some(&r) = vr.iter().find(|&&r| fmi3_only(M::interface(), r).is_some()) {
+            return Err(Error(format!(
+                "{} (value reference {r}) is a calculated local (an event indicator): it cannot be set",
+                variable_name::<M>(r)
+            )));
         }
         inst.state.set_reals(vr, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
         Ok(Outcome::Ok)
@@ -680,7 +756,8 @@ with_instance! {
     fn fmi3SetFMUState(FMUState: fmi3FMUState) in ANY => |inst| {
         // SAFETY: checked against the registry.
         let state = unsafe { fmu_state_in::<M>(&STATES3, FMUState, "FMUState") }?;
-        if state.phase == Phase::EventMode && !inst.event_mode_used {
+        inst.state.check_same_interface(state, "FMUState")?;
+        if state.interface == Interface::CoSimulation && state.phase == Phase::EventMode && !inst.event_mode_used {
             return Err(Error("the FMU state is in event mode, but this instance was instantiated with eventModeUsed = false".into()));
         }
         inst.state = state.clone();
@@ -740,8 +817,27 @@ with_instance! {
         knowns: *const fmi3ValueReference, nKnowns: usize,
         seed: *const fmi3Float64, nSeed: usize,
         sensitivity: *mut fmi3Float64, nSensitivity: usize,
-    ) in ANY => |_inst| {
-        unsupported("fmi3GetDirectionalDerivative (providesDirectionalDerivatives = false)")
+    ) in ANY => |inst| {
+        if inst.state.interface == Interface::CoSimulation {
+            return Err(Error("directional derivatives are not supported in co-simulation (providesDirectionalDerivatives = false there; an instance for model exchange provides them)".into()));
+        }
+        if nSeed != nKnowns {
+            return Err(Error(format!("nSeed = {nSeed} differs from nKnowns = {nKnowns}: every variable of this FMU is a scalar")));
+        }
+        if nSensitivity != nUnknowns {
+            return Err(Error(format!("nSensitivity = {nSensitivity} differs from nUnknowns = {nUnknowns}: every variable of this FMU is a scalar")));
+        }
+        // SAFETY: FMI 3.0 arguments.
+        let (unknowns, knowns, seed, out) = unsafe {
+            (
+                array(unknowns, nUnknowns, "unknowns[]")?,
+                array(knowns, nKnowns, "knowns[]")?,
+                array(seed, nSeed, "seed[]")?,
+                array_mut(sensitivity, nSensitivity, "sensitivity[]")?,
+            )
+        };
+        inst.state.get_directional_derivative(unknowns, knowns, seed, out, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
     fn fmi3GetAdjointDerivative(
@@ -797,44 +893,85 @@ with_instance! {
         unsupported("fmi3EvaluateDiscreteStates (providesEvaluateDiscreteStates = false)")
     }
 
-    fn fmi3EnterContinuousTimeMode() in ANY => |_inst| {
-        unsupported("fmi3EnterContinuousTimeMode (Model Exchange)")
+    // Model exchange (FMI 3.0, 3.2), on the FMI 2.0 glue's operations.
+
+    fn fmi3EnterContinuousTimeMode() in EVENT_MODE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        inst.state.enter_continuous_time_mode();
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) in ANY => |_inst| {
-        unsupported("fmi3CompletedIntegratorStep (Model Exchange)")
+    /// Folds the accepted state into the running maxima; never asks for an event (the event
+    /// indicators locate every one) nor for termination.
+    fn fmi3CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) in CONTINUOUS_TIME => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let (enter, terminate) = unsafe {
+            (out(enterEventMode, "enterEventMode")?, out(terminateSimulation, "terminateSimulation")?)
+        };
+        inst.state.completed_integrator_step()?;
+        (*enter, *terminate) = (false, false);
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3SetTime(time: fmi3Float64) in ANY => |_inst| {
-        unsupported("fmi3SetTime (Model Exchange)")
+    fn fmi3SetTime(time: fmi3Float64) in EVENT_OR_CONTINUOUS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        inst.state.set_time(time)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3SetContinuousStates(continuousStates: *const fmi3Float64, nContinuousStates: usize) in ANY => |_inst| {
-        unsupported("fmi3SetContinuousStates (Model Exchange)")
+    fn fmi3SetContinuousStates(continuousStates: *const fmi3Float64, nContinuousStates: usize) in CONTINUOUS_TIME => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let x = unsafe { array(continuousStates, nContinuousStates, "continuousStates[]") }?;
+        inst.state.set_continuous_states(x, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, nContinuousStates: usize) in ANY => |_inst| {
-        unsupported("fmi3GetContinuousStateDerivatives (Model Exchange)")
+    fn fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, nContinuousStates: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let dx = unsafe { array_mut(derivatives, nContinuousStates, "derivatives[]") }?;
+        inst.state.get_derivatives(dx, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetEventIndicators(eventIndicators: *mut fmi3Float64, nEventIndicators: usize) in ANY => |_inst| {
-        unsupported("fmi3GetEventIndicators (Model Exchange)")
+    fn fmi3GetEventIndicators(eventIndicators: *mut fmi3Float64, nEventIndicators: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let z = unsafe { array_mut(eventIndicators, nEventIndicators, "eventIndicators[]") }?;
+        inst.state.get_event_indicators(z, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetContinuousStates(continuousStates: *mut fmi3Float64, nContinuousStates: usize) in ANY => |_inst| {
-        unsupported("fmi3GetContinuousStates (Model Exchange)")
+    fn fmi3GetContinuousStates(continuousStates: *mut fmi3Float64, nContinuousStates: usize) in EVALUABLE => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let x = unsafe { array_mut(continuousStates, nContinuousStates, "continuousStates[]") }?;
+        inst.state.get_continuous_states(x, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, nContinuousStates: usize) in ANY => |_inst| {
-        unsupported("fmi3GetNominalsOfContinuousStates (Model Exchange)")
+    fn fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, nContinuousStates: usize) in NOMINALS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 arguments.
+        let n = unsafe { array_mut(nominals, nContinuousStates, "nominals[]") }?;
+        inst.state.get_nominals(n, &FMI3_ARGS)?;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetNumberOfEventIndicators(nEventIndicators: *mut usize) in ANY => |_inst| {
-        unsupported("fmi3GetNumberOfEventIndicators (Model Exchange)")
+    fn fmi3GetNumberOfEventIndicators(nEventIndicators: *mut usize) in COUNTS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 argument.
+        *unsafe { out(nEventIndicators, "nEventIndicators") }? = M::interface().event_indicators;
+        Ok(Outcome::Ok)
     }
 
-    fn fmi3GetNumberOfContinuousStates(nContinuousStates: *mut usize) in ANY => |_inst| {
-        unsupported("fmi3GetNumberOfContinuousStates (Model Exchange)")
+    fn fmi3GetNumberOfContinuousStates(nContinuousStates: *mut usize) in COUNTS => |inst| {
+        inst.state.require(Interface::ModelExchange)?;
+        // SAFETY: FMI 3.0 argument.
+        *unsafe { out(nContinuousStates, "nContinuousStates") }? = M::STATES;
+        Ok(Outcome::Ok)
     }
 
     fn fmi3ActivateModelPartition(clockReference: fmi3ValueReference, activationTime: fmi3Float64) in ANY => |_inst| {
@@ -848,6 +985,7 @@ with_instance! {
         values: *mut fmi3Float64,
         nValues: usize,
     ) in SIMULATED => |inst| {
+        inst.state.require(Interface::CoSimulation)?;
         check_counts(nvr, nValues)?;
         // SAFETY: FMI 3.0 arguments.
         let (vr, orders, values) = unsafe {
@@ -856,6 +994,22 @@ with_instance! {
         inst.state.get_output_derivatives(vr, orders, values).or_else(|e| check_types::<M>(vr, "Float64").and(Err(e)))?;
         Ok(Outcome::Ok)
     }
+}
+
+/// The value of event indicator `k` (`event_indicator_{k+1}`), in either interface.
+fn event_indicator<M: Model>(state: &FmuState<M>, k: usize) -> Result<f64> {
+    // (No allocation: the model's indicators fit a small array.)
+    let mut z = [0.0; 64];
+    let n = M::interface().event_indicators;
+    if n > z.len() {
+        return Err(Error(format!(
+            "{n} event indicators are more than the glue reads"
+        )));
+    }
+    state.with_model(|m| {
+        m.event_indicators(&mut z[..n]);
+        Ok(z[k])
+    })
 }
 
 /// Where a step returns early, if at all: `None` goes on.
@@ -997,7 +1151,7 @@ pub unsafe fn fmi3DoStep<M: Model>(
     })
 }
 
-/// Exports the FMI 3.0 co-simulation functions for the model `$model` under their C names,
+/// Exports the FMI 3.0 functions (co-simulation and model exchange) for the model `$model` under their C names,
 /// with `instantiation_token()`. Each forwards to the generic one of
 /// [`crate::glue::fmi3::exports`]; `tests/abi_types.rs` checks every signature against the
 /// standard's headers.
@@ -1017,10 +1171,6 @@ macro_rules! export_fmi3 {
         }
 
         $crate::export_fmi3!(@plain
-            fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String,
-                resourcePath: fmi3String, visible: fmi3Boolean, loggingOn: fmi3Boolean,
-                instanceEnvironment: fmi3InstanceEnvironment, logMessage: fmi3LogMessageCallback)
-                -> fmi3Instance;
             fmi3InstantiateScheduledExecution(instanceName: fmi3String,
                 instantiationToken: fmi3String, resourcePath: fmi3String, visible: fmi3Boolean,
                 loggingOn: fmi3Boolean, instanceEnvironment: fmi3InstanceEnvironment,
@@ -1030,6 +1180,10 @@ macro_rules! export_fmi3 {
         );
 
         $crate::export_fmi3!(@forward $model;
+            fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String,
+                resourcePath: fmi3String, visible: fmi3Boolean, loggingOn: fmi3Boolean,
+                instanceEnvironment: fmi3InstanceEnvironment, logMessage: fmi3LogMessageCallback)
+                -> fmi3Instance;
             fmi3InstantiateCoSimulation(instanceName: fmi3String, instantiationToken: fmi3String,
                 resourcePath: fmi3String, visible: fmi3Boolean, loggingOn: fmi3Boolean,
                 eventModeUsed: fmi3Boolean, earlyReturnAllowed: fmi3Boolean,

@@ -19,7 +19,7 @@ use super::Version;
 use super::fmu_state::FmuState;
 use super::logger::Logger;
 use crate::boundary::Model;
-use fmu_interface::fmi3::{CoSimulation, Generated, model_description};
+use fmu_interface::fmi3::{CoSimulation, Generated, ModelExchange, model_description};
 use types::{fmi3InstanceEnvironment, fmi3IntermediateUpdateCallback};
 
 /// What the FMI 3.0 co-simulation glue implements, as its model description states it.
@@ -34,9 +34,23 @@ pub const CAPABILITIES: CoSimulation = CoSimulation {
     can_return_early_after_intermediate_update: true,
 };
 
-/// The FMI 3.0 model description of model `M`, as the glue implements it.
+/// What the FMI 3.0 model-exchange glue implements, as its model description states it.
+pub const MODEL_EXCHANGE: ModelExchange = ModelExchange {
+    needs_completed_integrator_step: true,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivatives: true,
+};
+
+/// The FMI 3.0 model description of model `M`, as the glue implements it: one archive with
+/// both interfaces.
 pub fn fmi3_description<M: Model>() -> Generated {
-    model_description(M::interface(), &CAPABILITIES)
+    model_description(
+        M::interface(),
+        &CAPABILITIES,
+        Some(&MODEL_EXCHANGE),
+        &super::start_nominals::<M>(),
+    )
 }
 
 /// The instantiation token of model `M`'s FMI 3.0 description, made once per process.
