@@ -1,6 +1,6 @@
 //! fmi2DoStep, fmi2GetReal and fmi2SetReal, and fmi3DoStep (with and without early return,
-//! with Event Mode updates), fmi3GetFloat64 and fmi3SetFloat64, and FMI 2.0 model exchange's
-//! evaluations and event iterations allocate nothing (a counting
+//! with Event Mode updates), fmi3GetFloat64 and fmi3SetFloat64, and FMI 2.0 and FMI 3.0 model
+//! exchange's evaluations and event iterations allocate nothing (a counting
 //! global allocator around a whole paper case with input changes, slips and events; logging
 //! off).
 
@@ -115,4 +115,19 @@ fn model_exchange_evaluations_and_events_allocate_nothing() {
     );
     assert!(master.x.iter().all(|v| v.is_finite()));
     direct::free(c);
+}
+
+#[test]
+fn fmi3_model_exchange_evaluations_and_events_allocate_nothing() {
+    // The same run through FMI 3.0 model exchange: fmi3SetTime, fmi3SetContinuousStates,
+    // fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators, fmi3CompletedIntegratorStep
+    // and the event iterations (fmi3EnterEventMode, fmi3UpdateDiscreteStates,
+    // fmi3EnterContinuousTimeMode).
+    let c = direct3::me_instance(&[]);
+    let mut master = direct3::Euler3::new(c, 0.0);
+    let allocations = counting::allocations_in(|| master.run_to(30.0, 1e-3));
+    assert_eq!(allocations, 0);
+    assert!(master.events >= 3, "{} events", master.events);
+    assert!(master.x.iter().all(|v| v.is_finite()));
+    direct3::free(c);
 }

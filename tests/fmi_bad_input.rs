@@ -1111,6 +1111,72 @@ fn model_exchange_rows() -> Vec<(&'static str, &'static str, &'static str, capi:
     table.to_vec()
 }
 
+/// FMI 3.0 model exchange: the same rules as [`model_exchange_rows`] in FMI 3.0's argument
+/// names, and FMI 3.0's own (seed and sensitivity counts, the update's out-flags).
+fn model_exchange_rows3() -> Vec<(&'static str, &'static str, &'static str, Call3)> {
+    use capi3::{NX, NZ, lib};
+    type Bad = (&'static str, &'static str, &'static str, Call3);
+    #[rustfmt::skip]
+    let table: &[Bad] = &[
+        ("continuous-time mode", "fmi3SetContinuousStates", "nContinuousStates = 13 is not the number of continuous states, 14", |f| unsafe { lib().fmi3SetContinuousStates(f.c, [0.0; NX].as_ptr(), NX - 1) }),
+        ("continuous-time mode", "fmi3SetContinuousStates", "continuousStates[] is a null pointer", |f| unsafe { lib().fmi3SetContinuousStates(f.c, null(), NX) }),
+        ("continuous-time mode", "fmi3SetContinuousStates", "continuousStates[3] = NaN (w2) is invalid: must be a finite number", |f| {
+            let mut x = [0.0; NX];
+            x[3] = f64::NAN;
+            unsafe { lib().fmi3SetContinuousStates(f.c, x.as_ptr(), NX) }
+        }),
+        ("continuous-time mode", "fmi3SetContinuousStates", "continuousStates[0] = inf (phi1)", |f| {
+            let mut x = [0.0; NX];
+            x[0] = f64::INFINITY;
+            unsafe { lib().fmi3SetContinuousStates(f.c, x.as_ptr(), NX) }
+        }),
+        ("continuous-time mode", "fmi3SetTime", "time = NaN must be a finite number", |f| unsafe { lib().fmi3SetTime(f.c, f64::NAN) }),
+        ("event mode", "fmi3SetTime", "time = -inf must be a finite number", |f| unsafe { lib().fmi3SetTime(f.c, f64::NEG_INFINITY) }),
+        ("event mode", "fmi3GetContinuousStateDerivatives", "nContinuousStates = 15 is not the number of continuous states, 14", |f| unsafe { lib().fmi3GetContinuousStateDerivatives(f.c, [0.0; NX + 1].as_mut_ptr(), NX + 1) }),
+        ("event mode", "fmi3GetContinuousStateDerivatives", "derivatives[] is a null pointer", |f| unsafe { lib().fmi3GetContinuousStateDerivatives(f.c, null_mut(), NX) }),
+        ("continuous-time mode", "fmi3GetEventIndicators", "nEventIndicators = 7 is not the number of event indicators, 8", |f| unsafe { lib().fmi3GetEventIndicators(f.c, [0.0; NZ].as_mut_ptr(), NZ - 1) }),
+        ("continuous-time mode", "fmi3GetContinuousStates", "nContinuousStates = 0 is not the number of continuous states", |f| unsafe { lib().fmi3GetContinuousStates(f.c, null_mut(), 0) }),
+        ("instantiated", "fmi3GetNominalsOfContinuousStates", "nominals[] is a null pointer", |f| unsafe { lib().fmi3GetNominalsOfContinuousStates(f.c, null_mut(), NX) }),
+        ("instantiated", "fmi3GetNumberOfContinuousStates", "nContinuousStates is a null pointer", |f| unsafe { lib().fmi3GetNumberOfContinuousStates(f.c, null_mut()) }),
+        ("terminated", "fmi3GetNumberOfEventIndicators", "nEventIndicators is a null pointer", |f| unsafe { lib().fmi3GetNumberOfEventIndicators(f.c, null_mut()) }),
+        ("event mode", "fmi3UpdateDiscreteStates", "valuesOfContinuousStatesChanged is a null pointer", |f| {
+            let (mut a, mut b, mut c, mut d, mut e) = (false, false, false, false, 0.0);
+            unsafe { lib().fmi3UpdateDiscreteStates(f.c, &mut a, &mut b, &mut c, null_mut(), &mut d, &mut e) }
+        }),
+        ("continuous-time mode", "fmi3CompletedIntegratorStep", "terminateSimulation is a null pointer", |f| { let mut e = false; unsafe { lib().fmi3CompletedIntegratorStep(f.c, true, &mut e, null_mut()) } }),
+        ("continuous-time mode", "fmi3GetDirectionalDerivative", "unknowns 20 is not a state derivative (der(...))", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi3GetDirectionalDerivative(f.c, &vr("M12"), 1, &vr("w1"), 1, &1.0, 1, &mut dv, 1) }
+        }),
+        ("continuous-time mode", "fmi3GetDirectionalDerivative", "knowns 1 is not a continuous state or an input (J1)", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi3GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("J1"), 1, &1.0, 1, &mut dv, 1) }
+        }),
+        ("continuous-time mode", "fmi3GetDirectionalDerivative", "seed = NaN (value reference 15) is invalid", |f| {
+            let mut dv = 0.0;
+            unsafe { lib().fmi3GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &f64::NAN, 1, &mut dv, 1) }
+        }),
+        ("event mode", "fmi3GetDirectionalDerivative", "sensitivity[] is a null pointer", |f| unsafe {
+            lib().fmi3GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &1.0, 1, null_mut(), 1)
+        }),
+        ("event mode", "fmi3GetDirectionalDerivative", "nSensitivity = 2 differs from nUnknowns = 1", |f| {
+            let mut dv = [0.0; 2];
+            unsafe { lib().fmi3GetDirectionalDerivative(f.c, &vr("der(w1)"), 1, &vr("tau_ext"), 1, &1.0, 1, dv.as_mut_ptr(), 2) }
+        }),
+    ];
+    table.to_vec()
+}
+
+type Call3 = fn(&Fmu3) -> u32;
+
+#[test]
+fn every_bad_input_of_fmi3_model_exchange_is_refused_with_a_reason_and_changes_nothing() {
+    for (i, (phase, function, says, call)) in model_exchange_rows3().into_iter().enumerate() {
+        let f = Fmu3::me_in_phase(&format!("bad input ME3 {i} {function}"), phase);
+        capi3::assert_refused(&f, function, &[says.to_string()], call);
+    }
+}
+
 #[test]
 fn every_bad_input_of_model_exchange_is_refused_with_a_reason_and_changes_nothing() {
     for (i, (phase, function, says, call)) in model_exchange_rows().into_iter().enumerate() {

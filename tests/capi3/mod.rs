@@ -397,3 +397,100 @@ pub fn assert_refused(f: &Fmu3, function: &str, says: &[String], call: impl FnOn
         );
     }
 }
+
+/// The numbers of continuous states and event indicators (model exchange).
+pub const NX: usize = 14;
+pub const NZ: usize = 8;
+
+/// The phases of an FMI 3.0 model-exchange instance, as [`Fmu3::me_in_phase`] names them.
+pub const ME_PHASES: [&str; 5] = [
+    "instantiated",
+    "initialization mode",
+    "event mode",
+    "continuous-time mode",
+    "terminated",
+];
+
+/// fmi3InstantiateModelExchange with this module's logger.
+pub fn instantiate_me(name: &str, token: &str, env: *mut c_void) -> fmi3Instance {
+    let (n, t) = (CString::new(name).unwrap(), CString::new(token).unwrap());
+    // SAFETY: valid strings, callback and environment.
+    unsafe {
+        lib().fmi3InstantiateModelExchange(
+            n.as_ptr(),
+            t.as_ptr(),
+            null(),
+            false,
+            false,
+            env,
+            Some(log_message),
+        )
+    }
+}
+
+/// What fmi3UpdateDiscreteStates reports: discreteStatesNeedUpdate, terminateSimulation,
+/// nominalsOfContinuousStatesChanged, valuesOfContinuousStatesChanged,
+/// nextEventTimeDefined.
+pub type UpdateFlags = [bool; 5];
+
+impl Fmu3 {
+    /// An instance for model exchange.
+    pub fn me(name: &str) -> Fmu3 {
+        let mut updates = Box::new(Updates {
+            seen: vec![],
+            ask: None,
+            instance: null_mut(),
+        });
+        let env = (&mut *updates as *mut Updates).cast();
+        let c = instantiate_me(name, token(), env);
+        assert!(!c.is_null(), "instantiate {name} for model exchange");
+        updates.instance = c;
+        Fmu3 {
+            c,
+            name: name.into(),
+            updates,
+        }
+    }
+
+    /// A model-exchange instance in `phase` (one of [`ME_PHASES`]), after the initial event
+    /// iteration when past initialization.
+    pub fn me_in_phase(name: &str, phase: &str) -> Fmu3 {
+        let f = Fmu3::me(name);
+        let l = lib();
+        // SAFETY: a live instance; each call's arguments are valid.
+        unsafe {
+            if phase == "instantiated" {
+                return f;
+            }
+            assert_eq!(
+                l.fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, false, 0.0),
+                OK
+            );
+            if phase == "initialization mode" {
+                return f;
+            }
+            assert_eq!(l.fmi3ExitInitializationMode(f.c), OK, "{}", f.last());
+            while f.update_me()[0] {}
+            match phase {
+                "event mode" => {}
+                "continuous-time mode" => assert_eq!(l.fmi3EnterContinuousTimeMode(f.c), OK),
+                "terminated" => assert_eq!(l.fmi3Terminate(f.c), OK),
+                _ => panic!("no phase {phase}"),
+            }
+        }
+        f
+    }
+
+    /// fmi3UpdateDiscreteStates of a model-exchange instance, which must succeed.
+    pub fn update_me(&self) -> UpdateFlags {
+        let mut b = [true; 5];
+        let mut next = f64::NAN;
+        // SAFETY: a live instance and six output slots.
+        let status = unsafe {
+            let [a, t, n, v, d] = &mut b;
+            lib().fmi3UpdateDiscreteStates(self.c, a, t, n, v, d, &mut next)
+        };
+        assert_eq!(status, OK, "{}", self.last());
+        b
+    }
+}
