@@ -268,14 +268,17 @@ def simulate(case: Case, fmu: str, interval: float = 0.001, stop: float | None =
 
     def call_logger(message):
         run.calls += 1
-        if message.startswith("fmi2Instantiate("):
+        if message.startswith(("fmi2Instantiate(", "fmi3Instantiate")):
             run.instantiate_call = message
         if " -> " in message:
             status = message.rsplit(" -> ", 1)[1]
             if status != "OK" and not status.startswith("0x"):
                 run.calls_not_ok.append(message)
 
-    def logger(component, instance, status, category, message):
+    def logger(*args):
+        # FMI 2.0: (component, instance, status, category, message); FMI 3.0's logMessage:
+        # (instanceEnvironment, status, category, message).
+        status, category, message = args[-3:]
         run.log.append((int(status), category.decode("utf-8", "replace"),
                         message.decode("utf-8", "replace")))
 

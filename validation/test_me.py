@@ -1,7 +1,9 @@
-"""Model Exchange of the FMI 2.0 archive with fmpy, against the independent reference traces.
+"""Model Exchange of the FMI 2.0 and the FMI 3.0 archive with fmpy, against the independent
+reference traces.
 
-Run (with the FMU built):  .venv/bin/python -m pytest validation/test_me.py -q
-The FMU is $RAILDRIVE_FMU, else target/fmu/RailDrive.fmu.
+Run (with the FMUs built):  .venv/bin/python -m pytest validation/test_me.py -q
+The FMUs are $RAILDRIVE_FMU, else target/fmu/RailDrive.fmu, and $RAILDRIVE_FMU3, else
+fmi3/RailDrive.fmu beside it (as validation/test_fmi3.py finds it). Every test runs on both.
 
 fmpy integrates the drive with its own solver (fmpy.simulate_fmu, fmi_type='ModelExchange'):
 CVode (BDF, root finding on the event indicators) at the case's tolerance (the
@@ -13,7 +15,8 @@ DefaultExperiment's 1e-10 for the paper cases), sampled on the 1 ms grid:
   and peaks within 0.5 % (fmu_support.check_against_reference, as for co-simulation);
 - the energy balance E_motor = E_kinetic + E_elastic + E_damping + E_rolling + W_slip_2 +
   W_slip_3 within 1e-6 of the motor's largest work, at every sample;
-- fmi2GetDirectionalDerivative equals central differences of fmi2GetDerivatives to 1e-6
+- fmi2GetDirectionalDerivative (fmi3GetDirectionalDerivative) equals central differences of
+  fmi2GetDerivatives (fmi3GetContinuousStateDerivatives) to 1e-6
   (relative to the largest entry of each column of the Jacobian) for every state and input, in
   every mode set the run visits (contact modes and the signs of the wheel speeds);
 - no FMI call returns anything but OK, and the FMU logs nothing above OK.
@@ -34,14 +37,37 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import fmu_support as fs  # noqa: E402
+from test_fmi3 import fmu3_path  # noqa: E402
 
 CASES = fs.case_names()
+VERSIONS = ("2.0", "3.0")
 ME_EVENT_TIME_TOL = 1e-3       # s, contact events, CVode at the case's tolerance
 ENERGY_BALANCE_TOL = 1e-6      # of the largest |E_motor|
 JACOBIAN_TOL = 1e-6            # of the largest entry of the column
 ENERGY_TERMS = ("E_kinetic", "E_elastic", "E_damping", "E_rolling", "W_slip_2", "W_slip_3")
 
-fmu = fs.fmu_or_fail
+
+
+def fmu(version="2.0"):
+    """The archive of FMI `version`, or a loud failure saying how to build it."""
+    if version == "2.0":
+        return fs.fmu_or_fail()
+    try:
+        return fmu3_path()
+    except fs.FmuMissing as e:
+        pytest.fail(str(e), pytrace=False)
+
+
+class Api:
+    """The fmpy calls the checks make, in either version's names."""
+
+    def __init__(self, f, version):
+        self.f = f
+        fmi3 = version == "3.0"
+        self.get_real = f.getFloat64 if fmi3 else f.getReal
+        self.set_real = f.setFloat64 if fmi3 else f.setReal
+        self.get_int = f.getInt32 if fmi3 else f.getInteger
+        self.get_derivatives = f.getContinuousStateDerivatives if fmi3 else f.getDerivatives
 
 
 @functools.lru_cache(maxsize=None)
@@ -50,25 +76,26 @@ def case(name):
 
 
 @functools.lru_cache(maxsize=None)
-def run(name):
-    """The CVode run of a case, with the Jacobian checked in every mode set it visits
-    (`jacobians`)."""
+def run(name, version="2.0"):
+    """The CVode run of a case through FMI `version`, with the Jacobian checked in every mode
+    set it visits (`jacobians`)."""
     from fmpy import read_model_description
-    md = read_model_description(fmu())
+    md = read_model_description(fmu(version))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     seen, problems = {}, []
 
     def step_finished(t, recorder):
-        f = recorder.fmu
-        m2, m3 = f.getInteger([vr["mode_2"], vr["mode_3"]])
-        w2, w3 = f.getReal([vr["w2"], vr["w3"]])
+        f = Api(recorder.fmu, version)
+        m2, m3 = f.get_int([vr["mode_2"], vr["mode_3"]])
+        w2, w3 = f.get_real([vr["w2"], vr["w3"]])
         key = (m2, m3, int(np.sign(w2)), int(np.sign(w3)))
         if seen.get(key, 0) < 2:         # twice per mode set: at its start and a step later
             seen[key] = seen.get(key, 0) + 1
-            problems.extend(jacobian_problems(f, md, "%s, t = %.6f s, modes %s" % (name, t, key)))
+            label = "FMI %s, %s, t = %.6f s, modes %s" % (version, name, t, key)
+            problems.extend(jacobian_problems(f, md, label))
         return True
 
-    r = fs.simulate(case(name), fmu(), solver="CVode", step_finished=step_finished)
+    r = fs.simulate(case(name), fmu(version), solver="CVode", step_finished=step_finished)
     return r, seen, problems
 
 
@@ -76,21 +103,25 @@ def report(problems):
     assert not problems, "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", CASES)
-def test_me_contact_events(name):
-    problems, _ = fs.check_contact_events(case(name), run(name)[0], tol=ME_EVENT_TIME_TOL)
+def test_me_contact_events(name, version):
+    problems, _ = fs.check_contact_events(case(name), run(name, version)[0],
+                                          tol=ME_EVENT_TIME_TOL)
     report(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", CASES)
-def test_me_moments_counters_energies(name):
-    problems, _ = fs.check_against_reference(case(name), run(name)[0].result)
+def test_me_moments_counters_energies(name, version):
+    problems, _ = fs.check_against_reference(case(name), run(name, version)[0].result)
     report(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", CASES)
-def test_me_energy_balance(name):
-    r = run(name)[0].result
+def test_me_energy_balance(name, version):
+    r = run(name, version)[0].result
     e_motor = np.asarray(r["E_motor"], dtype=float)
     stored = sum(np.asarray(r[n], dtype=float) for n in ENERGY_TERMS)
     scale = max(np.max(np.abs(e_motor)), 1.0)
@@ -101,20 +132,25 @@ def test_me_energy_balance(name):
         % (name, residual[j], scale, r["time"][j], ENERGY_BALANCE_TOL))
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", CASES)
-def test_me_fmi_calls_return_ok(name):
-    r = run(name)[0]
+def test_me_fmi_calls_return_ok(name, version):
+    r = run(name, version)[0]
     assert r.calls > 1000, "%s: the fmi_call_logger saw only %d calls" % (name, r.calls)
-    assert "fmi2ModelExchange" in r.instantiate_call or "fmuType=0" in r.instantiate_call, \
-        r.instantiate_call
+    if version == "2.0":
+        assert "fmi2ModelExchange" in r.instantiate_call or "fmuType=0" in r.instantiate_call, \
+            r.instantiate_call
+    else:
+        assert r.instantiate_call.startswith("fmi3InstantiateModelExchange("), r.instantiate_call
     bad = r.calls_not_ok[:5] + ["FMU log [status %d, %s]: %s" % x for x in r.log_not_ok[:5]]
     assert not bad, "%s: %d FMI calls with a status other than OK, %d log messages above OK; " \
         "first:\n%s" % (name, len(r.calls_not_ok), len(r.log_not_ok), "\n".join(bad))
 
 
-def test_me_euler_smoke():
+@pytest.mark.parametrize("version", VERSIONS)
+def test_me_euler_smoke(version):
     c = case("paper_rigid")
-    r = fs.simulate(c, fmu(), solver="Euler", stop=30.0)
+    r = fs.simulate(c, fmu(version), solver="Euler", stop=30.0)
     bad = r.calls_not_ok[:5] + ["FMU log [status %d, %s]: %s" % x for x in r.log_not_ok[:5]]
     assert not bad, "\n".join(bad)
     changes = fs.mode_changes(r.result)
@@ -133,10 +169,11 @@ def _ptr(a):
     return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
 
-def jacobian_problems(f, md, label):
-    """Checks fmi2GetDirectionalDerivative against central differences of fmi2GetDerivatives
-    at the present state of the model-exchange instance `f` (in continuous-time mode), and
-    restores the state and inputs exactly."""
+def jacobian_problems(api, md, label):
+    """Checks the directional derivatives against central differences of the derivatives at
+    the present state of the model-exchange instance of `api` (an Api, in continuous-time
+    mode), and restores the state and inputs exactly."""
+    f = api.f
     nx = md.numberOfContinuousStates
     states = [d.variable.derivative.valueReference for d in md.derivatives]
     ders = [d.variable.valueReference for d in md.derivatives]
@@ -149,7 +186,7 @@ def jacobian_problems(f, md, label):
     def derivatives(x):
         f.setContinuousStates(_ptr(x), nx)
         dx = np.zeros(nx)
-        f.getDerivatives(_ptr(dx), nx)
+        api.get_derivatives(_ptr(dx), nx)
         return dx
 
     problems = []
@@ -176,22 +213,23 @@ def jacobian_problems(f, md, label):
     for v in inputs:
         # The derivatives are linear in each input (a product of two at most, f0_i P_i):
         # differences over a step of a thousandth of its size are exact up to rounding.
-        u0 = f.getReal([v.valueReference])[0]
+        u0 = api.get_real([v.valueReference])[0]
         h = 1e-3 * max(abs(u0), 1.0)
         lo = max(u0 - h, 0.0) if v.name != "tau_ext" else u0 - h
-        f.setReal([v.valueReference], [u0 + h])
+        api.set_real([v.valueReference], [u0 + h])
         dp = derivatives(x0)
-        f.setReal([v.valueReference], [lo])
+        api.set_real([v.valueReference], [lo])
         dm = derivatives(x0)
-        f.setReal([v.valueReference], [u0])
+        api.set_real([v.valueReference], [u0])
         f.setContinuousStates(_ptr(x0), nx)
         exact = np.array(f.getDirectionalDerivative(ders, [v.valueReference], [1.0]))
         compare(v.name, exact, (dp - dm) / (u0 + h - lo))
     return problems
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", CASES)
-def test_me_directional_derivatives_equal_central_differences(name):
-    _, seen, problems = run(name)
+def test_me_directional_derivatives_equal_central_differences(name, version):
+    _, seen, problems = run(name, version)
     assert len(seen) >= 2, "%s: only the mode sets %s were visited" % (name, sorted(seen))
     report(problems)
