@@ -123,6 +123,57 @@ pub fn checked(function: &str, status: fmi2Status) -> fmi2Status {
     status
 }
 
+/// How a version's error messages name the function: FMI 2.0's start with "{function}: ",
+/// FMI 3.0's carry ": {function}: " after the instance name.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Naming {
+    Prefix,
+    AfterInstance,
+}
+
+/// What both call-sequence oracles check of a call on a live instance that returned `error`
+/// (`status`, of either version): the messages since message `logged` include an error that
+/// names the function (`naming`; `None`: the importer switched error messages off), one of
+/// them reporting an illegal call sequence if the call was not `legal` in its phase; and the
+/// instance's FMU state, `snapshot()` after the call, is `before`, byte for byte.
+#[allow(clippy::too_many_arguments)]
+pub fn check_refusal<S>(
+    function: &str,
+    status: S,
+    error: S,
+    legal: bool,
+    naming: Option<Naming>,
+    logged: usize,
+    before: &[u8],
+    snapshot: impl FnOnce() -> Option<Vec<u8>>,
+) where
+    S: Copy + PartialEq + std::fmt::Debug,
+    fmi2Status: PartialEq<S>,
+{
+    if status != error {
+        return;
+    }
+    if let Some(naming) = naming {
+        let new = messages_since(logged);
+        let names = |m: &Message| match naming {
+            Naming::Prefix => m.text.starts_with(&format!("{function}: ")),
+            Naming::AfterInstance => m.text.contains(&format!(": {function}: ")),
+        };
+        assert!(
+            new.iter().any(|m| m.status == error && names(m)),
+            "{function} returned {error:?} (an error) with no message: {new:?}"
+        );
+        if !legal {
+            assert!(new.iter().any(|m| m.text.contains("illegal call sequence")));
+        }
+    }
+    let after = snapshot().expect("a refused call leaves the error state alone");
+    assert!(
+        before == after.as_slice(),
+        "{function} returned {error:?} (an error) but changed the instance"
+    );
+}
+
 /// The value references of all Real variables.
 pub fn real_references() -> Vec<u32> {
     (0..VARIABLES.len() as u32)

@@ -17,8 +17,8 @@
 //! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
 
 use crate::{
-    checked, instantiate, last_successful_time, message_count, messages_since, read_reals,
-    serialize, snapshot,
+    Naming, check_refusal, checked, instantiate, last_successful_time, message_count,
+    messages_since, read_reals, serialize, snapshot,
 };
 use fmu_interface::Variable;
 use fmu_interface::{Causality, FmiType};
@@ -770,25 +770,17 @@ impl Session {
                 "{function} with valid arguments in {phase:?}"
             );
         }
-        if status == fmi2Error {
-            if errors_logged {
-                let prefix = format!("{function}: ");
-                let new = messages_since(logged);
-                assert!(
-                    new.iter()
-                        .any(|m| m.status == fmi2Error && m.text.starts_with(&prefix)),
-                    "{function} returned fmi2Error with no message: {new:?}"
-                );
-                if !legal {
-                    assert!(new.iter().any(|m| m.text.contains("illegal call sequence")));
-                }
-            }
-            let after = snapshot(c).expect("a refused call leaves the error state alone");
-            assert!(
-                before == after,
-                "{function} returned fmi2Error but changed the instance"
-            );
-        }
+        let naming = errors_logged.then_some(Naming::Prefix);
+        check_refusal(
+            function,
+            status,
+            fmi2Error,
+            legal,
+            naming,
+            logged,
+            &before,
+            || snapshot(c),
+        );
         status
     }
 

@@ -20,7 +20,7 @@
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
-use crate::{message_count, messages_since};
+use crate::{Naming, check_refusal, message_count, messages_since};
 use raildrive::fmi3::types::*;
 use raildrive::fmi3::*;
 use raildrive::model::variables::VARIABLES;
@@ -465,23 +465,17 @@ impl Session3 {
                 messages_since(logged)
             );
         }
-        if status == fmi3Error {
-            let named = format!(": {function}: ");
-            let new = messages_since(logged);
-            assert!(
-                new.iter()
-                    .any(|m| m.status == fmi3Error && m.text.contains(&named)),
-                "{function} returned fmi3Error with no message: {new:?}"
-            );
-            if !legal {
-                assert!(new.iter().any(|m| m.text.contains("illegal call sequence")));
-            }
-            let after = snapshot(c).expect("a refused call leaves the error state alone");
-            assert!(
-                before == after,
-                "{function} returned fmi3Error but changed the instance"
-            );
-        }
+        let naming = Some(Naming::AfterInstance);
+        check_refusal(
+            function,
+            status,
+            fmi3Error,
+            legal,
+            naming,
+            logged,
+            &before,
+            || snapshot(c),
+        );
         status
     }
 
