@@ -87,6 +87,8 @@ pub struct Flags {
     pub event_mode: bool,
     pub early_return: bool,
     pub callback: bool,
+    /// For model exchange (fmi3InstantiateModelExchange; the other flags are then unused).
+    pub model_exchange: bool,
 }
 
 /// A new instance named `name`, whose messages this crate keeps; `updates` is its
@@ -94,6 +96,25 @@ pub struct Flags {
 pub fn instantiate(name: &str, flags: Flags, updates: *mut Updates) -> fmi3Instance {
     let name = CString::new(name).expect("no NUL");
     let token = CString::new(instantiation_token()).expect("no NUL");
+    if flags.model_exchange {
+        // SAFETY: valid strings, callback and environment.
+        let c = unsafe {
+            fmi3InstantiateModelExchange(
+                name.as_ptr(),
+                token.as_ptr(),
+                null(),
+                false,
+                flags.logging_on,
+                updates.cast(),
+                Some(keep),
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "fmi3InstantiateModelExchange with valid arguments failed"
+        );
+        return c;
+    }
     // SAFETY: valid strings, callbacks and environment.
     let c = unsafe {
         fmi3InstantiateCoSimulation(

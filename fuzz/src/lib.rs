@@ -13,6 +13,7 @@
 #![allow(non_upper_case_globals)] // the C API's constants, matched by name
 
 pub mod fmi3;
+pub mod me;
 pub mod ops;
 pub mod ops3;
 pub mod seeds;
@@ -110,6 +111,12 @@ mod direct;
 pub fn instantiate(name: &str, logging_on: bool) -> fmi2Component {
     // SAFETY: the callbacks live for the call.
     unsafe { direct::instantiate(name, &callbacks(), logging_on) }
+}
+
+/// A new model-exchange instance named `name`, whose messages this crate keeps.
+pub fn instantiate_me(name: &str, logging_on: bool) -> fmi2Component {
+    // SAFETY: the callbacks live for the call.
+    unsafe { direct::instantiate_for(fmi2ModelExchange, name, &callbacks(), logging_on) }
 }
 
 /// Checks that `status` is one FMI 2.0 allows a co-simulation function to return here:

@@ -15,7 +15,14 @@
 //!   message that says so;
 //! - every value read with `fmi2OK` is finite and in its variable's range;
 //! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+//!
+//! Instances may be for model exchange (bit 1 of `Instantiate`'s flag byte), and op codes
+//! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the
+//! FMI 2.0 model-exchange state machine (Event and Continuous-Time Mode), a function of the
+//! other interface is an error, an FMU state goes back only to an instance of its interface,
+//! and what the model-exchange getters return with fmi2OK is finite.
 
+use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
 use crate::{
     Naming, check_refusal, checked, instantiate, last_successful_time, message_count,
     messages_since, read_reals, serialize, snapshot,
@@ -206,6 +213,8 @@ pub enum Op {
     Instantiate {
         slot: u8,
         logging_on: bool,
+        /// For model exchange (else co-simulation).
+        me: bool,
     },
     InstantiateBad(BadInstantiate),
     Free {
@@ -305,20 +314,36 @@ pub enum Op {
         slot: u8,
         directional: bool,
     },
+    /// A model-exchange call.
+    Me {
+        slot: u8,
+        call: MeCall,
+    },
 }
 
 const OPS: u8 = 23;
 
 impl Op {
     pub fn decode(r: &mut Reader) -> Op {
-        let code = r.u8() % OPS;
+        let byte = r.u8();
+        let code = byte % OPS;
         let slot = r.u8();
+        if byte >= ME_CODE {
+            return Op::Me {
+                slot,
+                call: MeCall::decode(byte, r),
+            };
+        }
         let kind = |b: u8| [Kind::Real, Kind::Integer, Kind::Boolean, Kind::String][b as usize % 4];
         match code {
-            0 => Op::Instantiate {
-                slot,
-                logging_on: r.bool(),
-            },
+            0 => {
+                let flags = r.u8();
+                Op::Instantiate {
+                    slot,
+                    logging_on: flags & 1 == 1,
+                    me: flags & 2 != 0,
+                }
+            }
             1 => Op::InstantiateBad(
                 [
                     BadInstantiate::UnknownType,
@@ -422,10 +447,14 @@ impl Op {
     pub fn encode(&self, w: &mut Writer) {
         let kind = |k: Kind| k as u8;
         match self {
-            Op::Instantiate { slot, logging_on } => {
+            Op::Instantiate {
+                slot,
+                logging_on,
+                me,
+            } => {
                 w.u8(0);
                 w.u8(*slot);
-                w.bool(*logging_on);
+                w.u8(u8::from(*logging_on) | u8::from(*me) << 1);
             }
             Op::InstantiateBad(bad) => {
                 w.u8(1);
@@ -568,6 +597,7 @@ impl Op {
                 w.u8(*slot);
                 w.bool(*directional);
             }
+            Op::Me { slot, call } => call.encode(*slot, w),
         }
     }
 }
@@ -590,8 +620,11 @@ pub fn encode(ops: &[Op]) -> Vec<u8> {
     w.0
 }
 
-/// The FMI 2.0 co-simulation states an instance can be in (the standard's state machine; an
-/// instance never reaches "error" or "fatal" without a bug, which aborts the fuzzer first).
+/// The FMI 2.0 states an instance can be in (the standard's state machines of co-simulation
+/// and model exchange; an instance never reaches "error" or "fatal" without a bug, which
+/// aborts the fuzzer first). A co-simulation instance is never in Event or Continuous-Time
+/// Mode, a model-exchange one never in StepComplete or StepFailed, so a function's phases are
+/// the union of both interfaces'.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Phase {
     Instantiated,
@@ -599,6 +632,8 @@ enum Phase {
     StepComplete,
     StepFailed,
     Terminated,
+    EventMode,
+    ContinuousTime,
 }
 
 use Phase::*;
@@ -609,10 +644,31 @@ const ANY: &[Phase] = &[
     StepComplete,
     StepFailed,
     Terminated,
+    EventMode,
+    ContinuousTime,
 ];
-const READABLE: &[Phase] = &[Initialization, StepComplete, StepFailed, Terminated];
-const SETTABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
+const READABLE: &[Phase] = &[
+    Initialization,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    EventMode,
+    ContinuousTime,
+];
+const SETTABLE: &[Phase] = &[
+    Instantiated,
+    Initialization,
+    StepComplete,
+    EventMode,
+    ContinuousTime,
+];
 const SIMULATED: &[Phase] = &[StepComplete, StepFailed, Terminated];
+/// Model exchange's own sets.
+const EVENT: &[Phase] = &[EventMode];
+const CONTINUOUS: &[Phase] = &[ContinuousTime];
+const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTime];
+const EVALUABLE: &[Phase] = &[Initialization, EventMode, ContinuousTime, Terminated];
+const NOMINALS: &[Phase] = &[Instantiated, EventMode, ContinuousTime, Terminated];
 
 /// An instance slot.
 enum Slot {
@@ -625,14 +681,17 @@ enum Slot {
 struct Instance {
     c: fmi2Component,
     phase: Phase,
+    /// For model exchange.
+    me: bool,
     /// `logStatusError` is on (it is from the start; `fmi2SetDebugLogging` may switch it).
     errors_logged: bool,
 }
 
 struct State {
     s: fmi2FMUstate,
-    /// The phase of the instance it was taken from.
+    /// The phase and interface of the instance it was taken from.
     phase: Phase,
+    me: bool,
 }
 
 /// The instances and states of one input; dropping it frees them all.
@@ -729,6 +788,16 @@ impl Session {
         self.live(slot).map(|i| i.phase)
     }
 
+    /// A live instance for model exchange.
+    fn is_me(&self, slot: u8) -> bool {
+        self.live(slot).is_some_and(|i| i.me)
+    }
+
+    /// A live instance for co-simulation.
+    fn is_cs(&self, slot: u8) -> bool {
+        self.live(slot).is_some_and(|i| !i.me)
+    }
+
     fn state(&self, state: u8) -> Option<&State> {
         self.states[state as usize % STATE_SLOTS].as_ref()
     }
@@ -787,13 +856,23 @@ impl Session {
     /// Runs one call and checks it.
     pub fn run(&mut self, op: &Op) {
         match op {
-            Op::Instantiate { slot, logging_on } => {
+            Op::Instantiate {
+                slot,
+                logging_on,
+                me,
+            } => {
                 self.free(*slot);
                 self.names += 1;
-                let c = instantiate(&format!("fuzz{}", self.names), *logging_on);
+                let name = format!("fuzz{}", self.names);
+                let c = if *me {
+                    crate::instantiate_me(&name, *logging_on)
+                } else {
+                    instantiate(&name, *logging_on)
+                };
                 self.slots[*slot as usize % SLOTS] = Slot::Live(Instance {
                     c,
                     phase: Instantiated,
+                    me: *me,
                     errors_logged: true,
                 });
             }
@@ -872,12 +951,16 @@ impl Session {
                             fmi2ExitInitializationMode,
                             &[Initialization],
                             false,
-                            StepComplete,
+                            if self.is_me(*slot) {
+                                EventMode
+                            } else {
+                                StepComplete
+                            },
                         ),
                         Op::Terminate { .. } => (
                             "fmi2Terminate",
                             fmi2Terminate,
-                            &[StepComplete, StepFailed],
+                            &[StepComplete, StepFailed, EventMode, ContinuousTime],
                             true,
                             Terminated,
                         ),
@@ -942,9 +1025,10 @@ impl Session {
                 values,
             } => {
                 let n = vrs.len().min(orders.len()).min(values.len());
-                let valid =
-                    (0..n).all(|i| is_input(vrs[i]) && orders[i] == 1 && values[i].is_finite());
-                self.guarded(
+                let me = self.is_me(*slot);
+                let valid = !me
+                    && (0..n).all(|i| is_input(vrs[i]) && orders[i] == 1 && values[i].is_finite());
+                let status = self.guarded(
                     *slot,
                     "fmi2SetRealInputDerivatives",
                     SETTABLE,
@@ -959,6 +1043,7 @@ impl Session {
                         )
                     },
                 );
+                assert!(!me || status == fmi2Error, "co-simulation's, refused in ME");
             }
             Op::GetOutputDerivatives { slot, vrs, orders } => {
                 let n = vrs.len().min(orders.len());
@@ -984,6 +1069,10 @@ impl Session {
                         "derivatives {values:?}"
                     );
                 }
+                assert!(
+                    !self.is_me(*slot) || status == fmi2Error,
+                    "co-simulation's, refused in ME"
+                );
             }
             Op::DoStep { .. } if self.steps == MAX_STEPS => {}
             Op::DoStep { slot, at, h } => {
@@ -1006,7 +1095,8 @@ impl Session {
                 });
                 if status == fmi2OK {
                     let phase = self.phase(*slot).expect("OK on a live instance");
-                    self.states[k] = Some(State { s, phase });
+                    let me = self.is_me(*slot);
+                    self.states[k] = Some(State { s, phase, me });
                 }
             }
             Op::SetState { slot, state } => {
@@ -1014,11 +1104,16 @@ impl Session {
                     self.state_pointer(*state),
                     self.state(*state).map(|s| s.phase),
                 );
-                let status =
-                    self.guarded(*slot, "fmi2SetFMUstate", ANY, phase.is_some(), |c| unsafe {
-                        fmi2SetFMUstate(c, s)
-                    });
+                // A state goes back only to an instance of its interface.
+                let same = self.state(*state).map(|s| s.me) == self.live(*slot).map(|i| i.me);
+                let valid = phase.is_some() && same;
+                let status = self.guarded(*slot, "fmi2SetFMUstate", ANY, valid, |c| unsafe {
+                    fmi2SetFMUstate(c, s)
+                });
                 if let Some(phase) = phase {
+                    if !same && self.live(*slot).is_some() {
+                        assert_eq!(status, fmi2Error, "a state of the other interface");
+                    }
                     self.transition(*slot, status, phase);
                 } else {
                     assert_eq!(status, fmi2Error, "fmi2SetFMUstate(NULL)");
@@ -1061,6 +1156,133 @@ impl Session {
                 };
                 assert_eq!(status, fmi2Error, "unsupported functions are errors");
             }
+            Op::Me { slot, call } => self.me(*slot, call),
+        }
+    }
+
+    /// One model-exchange call. On a co-simulation instance each is an error: "illegal call
+    /// sequence" where the phase does not allow it, a refusal naming both interfaces where it
+    /// does.
+    fn me(&mut self, slot: u8, call: &MeCall) {
+        let (me, cs) = (self.is_me(slot), self.is_cs(slot));
+        let c = self.pointer(slot);
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let status = match call {
+            MeCall::EnterEventMode => {
+                let status = self.guarded(slot, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, true, |c| unsafe {
+                    fmi2EnterEventMode(c)
+                });
+                self.transition(slot, status, EventMode);
+                status
+            }
+            MeCall::Update => {
+                let mut info = fmi2EventInfo {
+                    newDiscreteStatesNeeded: 9,
+                    terminateSimulation: 9,
+                    nominalsOfContinuousStatesChanged: 9,
+                    valuesOfContinuousStatesChanged: 9,
+                    nextEventTimeDefined: 9,
+                    nextEventTime: f64::NAN,
+                };
+                let status = self.guarded(slot, "fmi2NewDiscreteStates", EVENT, true, |c| unsafe {
+                    fmi2NewDiscreteStates(c, &mut info)
+                });
+                if status == fmi2OK || status == fmi2Discard {
+                    let flag = |b: fmi2Boolean| b == fmi2False || b == fmi2True;
+                    assert!(
+                        flag(info.newDiscreteStatesNeeded)
+                            && flag(info.valuesOfContinuousStatesChanged)
+                            && info.nominalsOfContinuousStatesChanged == fmi2False
+                            && info.nextEventTimeDefined == fmi2False,
+                        "{info:?}"
+                    );
+                    assert_eq!(
+                        info.terminateSimulation == fmi2True,
+                        status == fmi2Discard,
+                        "terminateSimulation exactly with a discard: {info:?}"
+                    );
+                }
+                status
+            }
+            MeCall::EnterContinuousTimeMode => {
+                let status = self.guarded(slot, "fmi2EnterContinuousTimeMode", EVENT, true, |c| unsafe {
+                    fmi2EnterContinuousTimeMode(c)
+                });
+                self.transition(slot, status, ContinuousTime);
+                status
+            }
+            MeCall::CompletedIntegratorStep => {
+                let (mut enter, mut terminate) = (9, 9);
+                let status = self.guarded(slot, "fmi2CompletedIntegratorStep", CONTINUOUS, true, |c| unsafe {
+                    fmi2CompletedIntegratorStep(c, fmi2True, &mut enter, &mut terminate)
+                });
+                if status == fmi2OK {
+                    assert_eq!((enter, terminate), (fmi2False, fmi2False));
+                }
+                status
+            }
+            MeCall::SetTime(t) => self.guarded(slot, "fmi2SetTime", EVENT_OR_CONTINUOUS, t.is_finite(), |c| unsafe {
+                fmi2SetTime(c, *t)
+            }),
+            MeCall::SetStates { index, value } => {
+                let mut x = [0.0; NX];
+                if me && self.phase(slot) == Some(ContinuousTime) {
+                    // SAFETY: an array of NX.
+                    let status = unsafe { fmi2GetContinuousStates(c, x.as_mut_ptr(), NX) };
+                    assert_eq!(status, fmi2OK, "the states in continuous-time mode");
+                }
+                x[*index as usize % NX] = *value;
+                self.guarded(slot, "fmi2SetContinuousStates", CONTINUOUS, finite(&x), |c| unsafe {
+                    fmi2SetContinuousStates(c, x.as_ptr(), NX)
+                })
+            }
+            MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
+                // Not valid for sure anywhere: the initial model needs valid parameters, and
+                // states the importer set may overflow the derivatives.
+                let mut v = [f64::NAN; NX];
+                let (function, allowed, n) = match call {
+                    MeCall::Derivatives => ("fmi2GetDerivatives", EVALUABLE, NX),
+                    MeCall::Indicators => ("fmi2GetEventIndicators", EVALUABLE, NZ),
+                    MeCall::States => ("fmi2GetContinuousStates", EVALUABLE, NX),
+                    _ => ("fmi2GetNominalsOfContinuousStates", NOMINALS, NX),
+                };
+                let status = self.guarded(slot, function, allowed, false, |c| unsafe {
+                    let p = v.as_mut_ptr();
+                    match call {
+                        MeCall::Derivatives => fmi2GetDerivatives(c, p, n),
+                        MeCall::Indicators => fmi2GetEventIndicators(c, p, n),
+                        MeCall::States => fmi2GetContinuousStates(c, p, n),
+                        _ => fmi2GetNominalsOfContinuousStates(c, p, n),
+                    }
+                });
+                if status == fmi2OK {
+                    assert!(finite(&v[..n]), "{function} returned OK with {v:?}");
+                    if matches!(call, MeCall::Nominals) {
+                        assert!(v.iter().all(|x| *x > 0.0), "nominals {v:?}");
+                    }
+                }
+                status
+            }
+            MeCall::Directional {
+                unknown,
+                known,
+                seed,
+            } => {
+                let mut dv = f64::NAN;
+                let valid = me
+                    && is_derivative(*unknown)
+                    && is_state_or_input(*known)
+                    && seed.is_finite()
+                    && self.phase(slot) != Some(Initialization);
+                // Co-simulation instances refuse it in every phase, not as a call sequence.
+                let allowed = if me { EVALUABLE } else { ANY };
+                self.guarded(slot, "fmi2GetDirectionalDerivative", allowed, valid, |c| unsafe {
+                    fmi2GetDirectionalDerivative(c, unknown, 1, known, 1, seed, &mut dv)
+                })
+            }
+        };
+        if cs {
+            assert_eq!(status, fmi2Error, "{call:?} on a co-simulation instance");
         }
     }
 
@@ -1099,6 +1321,7 @@ impl Session {
         self.run(&Op::Instantiate {
             slot: 0,
             logging_on: false,
+            me: false,
         });
         self.pointer(0)
     }
@@ -1122,7 +1345,10 @@ impl Session {
         let typed = vrs.iter().all(|vr| is_type(*vr, kind));
         // In initialization mode the outputs need valid parameters, which is the FMU's to say.
         let phase = self.phase(slot);
-        let valid = typed && phase.is_some_and(|p| SIMULATED.contains(&p));
+        let valid = typed
+            && phase.is_some_and(|p| SIMULATED.contains(&p) || EVENT_OR_CONTINUOUS.contains(&p));
+        // In model exchange the importer sets the states: outputs may overflow there.
+        let me = self.is_me(slot);
         let (function, status, ints): (&str, fmi2Status, Vec<i32>) = match kind {
             Kind::Real => {
                 // After a discard (and a terminate that follows one) outputs that overflowed
@@ -1134,7 +1360,7 @@ impl Session {
                     slot,
                     "fmi2GetReal",
                     READABLE,
-                    valid && !after_discard,
+                    valid && !after_discard && !me,
                     |c| unsafe { fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr()) },
                 );
                 if status == fmi2OK {
@@ -1142,7 +1368,7 @@ impl Session {
                         v.iter().all(|x| x.is_finite()),
                         "fmi2GetReal {vrs:?} = {v:?}"
                     );
-                } else if valid && after_discard && self.live(slot).is_some_and(|i| i.errors_logged)
+                } else if valid && after_discard && !me && self.live(slot).is_some_and(|i| i.errors_logged)
                 {
                     let why = messages_since(logged);
                     assert!(
@@ -1225,7 +1451,7 @@ impl Session {
         let Some(source) = self.state(state) else {
             return;
         };
-        let (s, phase) = (source.s, source.phase);
+        let (s, phase, me) = (source.s, source.phase, source.me);
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
@@ -1249,7 +1475,11 @@ impl Session {
             assert_eq!(status, fmi2Error, "a corrupted byte is refused");
             return;
         }
-        self.states[k] = Some(State { s: target, phase });
+        self.states[k] = Some(State {
+            s: target,
+            phase,
+            me,
+        });
         assert!(
             serialize(c, target) == blob,
             "a deserialized state serializes to the same bytes"
@@ -1257,7 +1487,8 @@ impl Session {
     }
 
     fn status(&mut self, slot: u8, kind: u32, of: Kind) {
-        let known = kind <= fmi2Terminated;
+        let me = self.is_me(slot);
+        let known = kind <= fmi2Terminated && !me;
         let status = match of {
             Kind::Real => {
                 let mut t = f64::NAN;
@@ -1265,7 +1496,7 @@ impl Session {
                     slot,
                     "fmi2GetRealStatus",
                     SIMULATED,
-                    kind == fmi2LastSuccessfulTime,
+                    kind == fmi2LastSuccessfulTime && !me,
                     |c| unsafe { fmi2GetRealStatus(c, kind, &mut t) },
                 );
                 if status == fmi2OK {
@@ -1282,7 +1513,7 @@ impl Session {
                     slot,
                     "fmi2GetBooleanStatus",
                     SIMULATED,
-                    kind == fmi2Terminated,
+                    kind == fmi2Terminated && !me,
                     |c| unsafe { fmi2GetBooleanStatus(c, kind, &mut b) },
                 );
                 if status == fmi2OK {
@@ -1306,8 +1537,8 @@ impl Session {
                 })
             }
         };
-        if !known {
-            assert_eq!(status, fmi2Error, "unknown status kind {kind}");
+        if !known && self.live(slot).is_some() {
+            assert_eq!(status, fmi2Error, "unknown status kind {kind} (or model exchange)");
         }
     }
 }

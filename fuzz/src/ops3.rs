@@ -17,9 +17,16 @@
 //!   with eventModeUsed and only at an early return, and reaches a time in (t, t + h];
 //! - every value read with fmi3OK is finite (and the Integers in their ranges);
 //! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+//!
+//! Instances may be for model exchange (bit 5 of `Instantiate`'s flag byte), and op codes
+//! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the
+//! FMI 3.0 model-exchange state machine (Event and Continuous-Time Mode), a function of the
+//! other interface is an error, and what the model-exchange getters return with fmi3OK is
+//! finite.
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
+use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
 use crate::{Naming, check_refusal, message_count, messages_since};
 use raildrive::fmi3::types::*;
 use raildrive::fmi3::*;
@@ -120,14 +127,26 @@ pub enum Op3 {
     Reset {
         slot: u8,
     },
+    /// A model-exchange call.
+    Me {
+        slot: u8,
+        call: MeCall,
+    },
 }
 
 const OPS: u8 = 17;
 
 impl Op3 {
     pub fn decode(r: &mut Reader) -> Op3 {
-        let code = r.u8() % OPS;
+        let byte = r.u8();
+        let code = byte % OPS;
         let slot = r.u8();
+        if byte >= ME_CODE {
+            return Op3::Me {
+                slot,
+                call: MeCall::decode(byte, r),
+            };
+        }
         let kind = |b: u8| KINDS[b as usize % 4];
         match code {
             0 => {
@@ -138,6 +157,7 @@ impl Op3 {
                     event_mode: bit(1),
                     early_return: bit(2),
                     callback: bit(3),
+                    model_exchange: bit(5),
                 };
                 Op3::Instantiate {
                     slot,
@@ -222,6 +242,7 @@ impl Op3 {
                     flags.early_return,
                     flags.callback,
                     *ask,
+                    flags.model_exchange,
                 ];
                 w.u8(bits
                     .iter()
@@ -304,6 +325,7 @@ impl Op3 {
             }
             Op3::Terminate { slot } => code_slot(w, 15, *slot),
             Op3::Reset { slot } => code_slot(w, 16, *slot),
+            Op3::Me { slot, call } => call.encode(*slot, w),
         }
     }
 }
@@ -333,6 +355,9 @@ pub const VERSION_BYTE: u8 = 0x80;
 
 /// The FMI 3.0 co-simulation states an instance can be in (FMI 3.0, 4.2; Intermediate Update
 /// Mode lasts only as long as the callback, Configuration Mode is not supported).
+/// Model exchange adds Continuous-Time Mode (FMI 3.0, 3.2), and shares Event Mode; a
+/// co-simulation instance is never in Continuous-Time Mode, a model-exchange one never in Step
+/// Mode, so a function's phases are the union of both interfaces'.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Phase {
     Instantiated,
@@ -341,6 +366,7 @@ enum Phase {
     Event,
     StepDiscarded,
     Terminated,
+    ContinuousTime,
 }
 
 use Phase::*;
@@ -352,9 +378,23 @@ const ANY: &[Phase] = &[
     Event,
     StepDiscarded,
     Terminated,
+    ContinuousTime,
 ];
-const READABLE: &[Phase] = &[Initialization, Step, Event, StepDiscarded, Terminated];
-const SETTABLE: &[Phase] = &[Instantiated, Initialization, Step, Event];
+const READABLE: &[Phase] = &[
+    Initialization,
+    Step,
+    Event,
+    StepDiscarded,
+    Terminated,
+    ContinuousTime,
+];
+const SETTABLE: &[Phase] = &[Instantiated, Initialization, Step, Event, ContinuousTime];
+/// Model exchange's own sets.
+const EVENT: &[Phase] = &[Event];
+const CONTINUOUS: &[Phase] = &[ContinuousTime];
+const EVENT_OR_CONTINUOUS: &[Phase] = &[Event, ContinuousTime];
+const EVALUABLE: &[Phase] = &[Initialization, Event, ContinuousTime, Terminated];
+const NOMINALS: &[Phase] = &[Instantiated, Event, ContinuousTime, Terminated];
 
 /// An instance slot.
 enum Slot {
@@ -535,16 +575,20 @@ impl Session3 {
                     |c| unsafe { fmi3ExitInitializationMode(c) },
                 );
                 if status != fmi3Error {
-                    let event_mode = self.live(*slot).is_some_and(|i| i.flags.event_mode);
+                    let event_mode = self
+                        .live(*slot)
+                        .is_some_and(|i| i.flags.event_mode || i.flags.model_exchange);
                     self.set_phase(*slot, if event_mode { Event } else { Step });
                 }
             }
             Op3::EnterEventMode { slot } => {
-                let event_mode = self.live(*slot).is_some_and(|i| i.flags.event_mode);
+                let event_mode = self
+                    .live(*slot)
+                    .is_some_and(|i| i.flags.event_mode || i.flags.model_exchange);
                 let status = self.guarded(
                     *slot,
                     "fmi3EnterEventMode",
-                    &[Step],
+                    &[Step, ContinuousTime],
                     event_mode,
                     |c| unsafe { fmi3EnterEventMode(c) },
                 );
@@ -565,8 +609,15 @@ impl Session3 {
                         fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut next)
                     },
                 );
-                if status == fmi3OK {
-                    let [pending, terminate, _, _, next_defined] = flags;
+                let [pending, terminate, nominals, _, next_defined] = flags;
+                if self.is_me(*slot) {
+                    // Model exchange: another pass when the new modes are inconsistent at
+                    // once; chattering ends the simulation (a discard).
+                    if status != fmi3Error {
+                        assert!(!nominals && !next_defined, "{flags:?}");
+                        assert_eq!(terminate, status == fmi3Discard, "{flags:?}");
+                    }
+                } else if status == fmi3OK {
                     assert!(
                         !pending && !terminate && !next_defined,
                         "no discrete state of this FMU asks for more"
@@ -574,9 +625,11 @@ impl Session3 {
                 }
             }
             Op3::EnterStepMode { slot } => {
-                let status = self.guarded(*slot, "fmi3EnterStepMode", &[Event], true, |c| unsafe {
+                let me = self.is_me(*slot);
+                let status = self.guarded(*slot, "fmi3EnterStepMode", &[Event], !me, |c| unsafe {
                     fmi3EnterStepMode(c)
                 });
+                assert!(!me || status == fmi3Error, "co-simulation's, refused in ME");
                 if status != fmi3Error {
                     self.set_phase(*slot, Step);
                 }
@@ -619,6 +672,10 @@ impl Session3 {
                         "output derivatives {values:?}"
                     );
                 }
+                assert!(
+                    !self.is_me(*slot) || status == fmi3Error,
+                    "co-simulation's, refused in ME"
+                );
             }
             Op3::GetState { slot, state } => {
                 let k = *state as usize % STATE_SLOTS;
@@ -665,7 +722,7 @@ impl Session3 {
                 let status = self.guarded(
                     *slot,
                     "fmi3Terminate",
-                    &[Step, Event, StepDiscarded],
+                    &[Step, Event, StepDiscarded, ContinuousTime],
                     true,
                     |c| unsafe { fmi3Terminate(c) },
                 );
@@ -680,6 +737,123 @@ impl Session3 {
                     self.set_phase(*slot, Instantiated);
                 }
             }
+            Op3::Me { slot, call } => self.me(*slot, call),
+        }
+    }
+
+    /// A live instance for model exchange.
+    fn is_me(&self, slot: u8) -> bool {
+        self.live(slot).is_some_and(|i| i.flags.model_exchange)
+    }
+
+    /// One model-exchange call. On a co-simulation instance each is an error: "illegal call
+    /// sequence" where the phase does not allow it, a refusal naming both interfaces where it
+    /// does.
+    fn me(&mut self, slot: u8, call: &MeCall) {
+        let me = self.is_me(slot);
+        let cs = self.live(slot).is_some() && !me;
+        let c = self.pointer(slot);
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let status = match call {
+            MeCall::EnterEventMode => {
+                // (Op3::EnterEventMode's call, as an ME op too.)
+                let status = self.guarded(slot, "fmi3EnterEventMode", &[Step, ContinuousTime], me, |c| unsafe {
+                    fmi3EnterEventMode(c)
+                });
+                if status != fmi3Error {
+                    self.set_phase(slot, Event);
+                }
+                if cs {
+                    return;
+                }
+                status
+            }
+            MeCall::Update => {
+                self.run(&Op3::UpdateDiscreteStates { slot });
+                return;
+            }
+            MeCall::EnterContinuousTimeMode => {
+                let status = self.guarded(slot, "fmi3EnterContinuousTimeMode", EVENT, me, |c| unsafe {
+                    fmi3EnterContinuousTimeMode(c)
+                });
+                if status != fmi3Error {
+                    self.set_phase(slot, ContinuousTime);
+                }
+                status
+            }
+            MeCall::CompletedIntegratorStep => {
+                let (mut enter, mut terminate) = (true, true);
+                let status = self.guarded(slot, "fmi3CompletedIntegratorStep", CONTINUOUS, true, |c| unsafe {
+                    fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate)
+                });
+                if status == fmi3OK {
+                    assert_eq!((enter, terminate), (false, false));
+                }
+                status
+            }
+            MeCall::SetTime(t) => self.guarded(slot, "fmi3SetTime", EVENT_OR_CONTINUOUS, me && t.is_finite(), |c| unsafe {
+                fmi3SetTime(c, *t)
+            }),
+            MeCall::SetStates { index, value } => {
+                let mut x = [0.0; NX];
+                if me && self.live(slot).map(|i| i.phase) == Some(ContinuousTime) {
+                    // SAFETY: an array of NX.
+                    let status = unsafe { fmi3GetContinuousStates(c, x.as_mut_ptr(), NX) };
+                    assert_eq!(status, fmi3OK, "the states in continuous-time mode");
+                }
+                x[*index as usize % NX] = *value;
+                self.guarded(slot, "fmi3SetContinuousStates", CONTINUOUS, finite(&x), |c| unsafe {
+                    fmi3SetContinuousStates(c, x.as_ptr(), NX)
+                })
+            }
+            MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
+                // Not valid for sure anywhere: the initial model needs valid parameters, and
+                // states the importer set may overflow the derivatives.
+                let mut v = [f64::NAN; NX];
+                let (function, allowed, n) = match call {
+                    MeCall::Derivatives => ("fmi3GetContinuousStateDerivatives", EVALUABLE, NX),
+                    MeCall::Indicators => ("fmi3GetEventIndicators", EVALUABLE, NZ),
+                    MeCall::States => ("fmi3GetContinuousStates", EVALUABLE, NX),
+                    _ => ("fmi3GetNominalsOfContinuousStates", NOMINALS, NX),
+                };
+                let status = self.guarded(slot, function, allowed, false, |c| unsafe {
+                    let p = v.as_mut_ptr();
+                    match call {
+                        MeCall::Derivatives => fmi3GetContinuousStateDerivatives(c, p, n),
+                        MeCall::Indicators => fmi3GetEventIndicators(c, p, n),
+                        MeCall::States => fmi3GetContinuousStates(c, p, n),
+                        _ => fmi3GetNominalsOfContinuousStates(c, p, n),
+                    }
+                });
+                if status == fmi3OK {
+                    assert!(finite(&v[..n]), "{function} returned OK with {v:?}");
+                    if matches!(call, MeCall::Nominals) {
+                        assert!(v.iter().all(|x| *x > 0.0), "nominals {v:?}");
+                    }
+                }
+                status
+            }
+            MeCall::Directional {
+                unknown,
+                known,
+                seed,
+            } => {
+                let mut dv = f64::NAN;
+                let phase = self.live(slot).map(|i| i.phase);
+                let valid = me
+                    && is_derivative(*unknown)
+                    && is_state_or_input(*known)
+                    && seed.is_finite()
+                    && phase != Some(Initialization);
+                // Co-simulation instances refuse it in every phase, not as a call sequence.
+                let allowed = if me { EVALUABLE } else { ANY };
+                self.guarded(slot, "fmi3GetDirectionalDerivative", allowed, valid, |c| unsafe {
+                    fmi3GetDirectionalDerivative(c, unknown, 1, known, 1, seed, 1, &mut dv, 1)
+                })
+            }
+        };
+        if cs {
+            assert_eq!(status, fmi3Error, "{call:?} on a co-simulation instance");
         }
     }
 

@@ -2,6 +2,7 @@
 //! inputs that reach deep into the FMU, for the fuzzer to mutate.
 
 use crate::fmi3::{self, Flags};
+use crate::me::MeCall;
 use crate::ops::{At, Kind, Op, encode};
 use crate::ops3::{self, Kind as Kind3, Op3};
 use crate::{HEADER_LEN, instantiate, serialize};
@@ -44,6 +45,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::Instantiate {
             slot: 0,
             logging_on: true,
+            me: false,
         },
         Op::Setup {
             slot: 0,
@@ -196,6 +198,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::Instantiate {
             slot: 1,
             logging_on: false,
+            me: false,
         },
         Op::SetState { slot: 1, state: 0 },
         Op::DoStep {
@@ -213,11 +216,76 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::SetState { slot: 1, state: 0 },
     ]);
 
+    // Model exchange: initialization, the event iteration, continuous-time evaluations with a
+    // state the importer moved, an event, FMU states of both interfaces, calls of the other
+    // interface.
+    let me_call = |call| Op::Me { slot: 0, call };
+    let mut me = vec![
+        Op::Instantiate {
+            slot: 0,
+            logging_on: true,
+            me: true,
+        },
+        me_call(MeCall::Nominals),
+        Op::Enter { slot: 0 },
+        me_call(MeCall::Derivatives),
+        Op::Exit { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.5)),
+        me_call(MeCall::SetStates {
+            index: 2,
+            value: 0.02,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vr("der(w2)"),
+            known: vr("e2"),
+            seed: 1.0,
+        }),
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        me_call(MeCall::States),
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 0.1,
+        },
+        Op::Instantiate {
+            slot: 1,
+            logging_on: false,
+            me: false,
+        },
+        Op::SetState { slot: 1, state: 0 },
+        Op::SetState { slot: 0, state: 0 },
+        Op::Me {
+            slot: 1,
+            call: MeCall::Derivatives,
+        },
+        Op::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op::SetState { slot: 0, state: 1 },
+        Op::Terminate { slot: 0 },
+    ];
+    me.push(me_call(MeCall::Indicators));
+
     vec![
         ("run", run),
         ("discard", discard),
         ("bad_input", bad),
         ("two_instances", shared),
+        ("model_exchange", me),
     ]
 }
 
@@ -271,6 +339,7 @@ pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
         event_mode: true,
         early_return: true,
         callback: false,
+        model_exchange: false,
     };
     let start = |flags, ask| {
         [
@@ -427,10 +496,54 @@ pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
         Op3::Free { slot: 0 },
         Op3::Reset { slot: 0 },
     ]);
+    // Model exchange: the event iteration, continuous-time evaluations with a state the
+    // importer moved, an event, an FMU state and its round trip, co-simulation calls refused.
+    let me_flags = Flags {
+        logging_on: true,
+        model_exchange: true,
+        ..Flags::default()
+    };
+    let me_call = |call| Op3::Me { slot: 0, call };
+    let mut me = start(me_flags, false).to_vec();
+    me.extend([
+        me_call(MeCall::Nominals),
+        Op3::ExitInitialization { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.5)),
+        me_call(MeCall::SetStates {
+            index: 2,
+            value: 0.02,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vr("der(w2)"),
+            known: vr("e2"),
+            seed: 1.0,
+        }),
+        Op3::GetState { slot: 0, state: 0 },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        Op3::EnterStepMode { slot: 0 },
+        me_call(MeCall::States),
+        Op3::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op3::SetState { slot: 0, state: 1 },
+        me_call(MeCall::Derivatives),
+        Op3::Terminate { slot: 0 },
+    ]);
+
     vec![
         ("fmi3_event_mode", event_mode),
         ("fmi3_callback_asks", asking),
         ("fmi3_bad_input", bad),
+        ("fmi3_model_exchange", me),
     ]
 }
 
