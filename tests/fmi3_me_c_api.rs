@@ -453,3 +453,61 @@ fn instantiation_checks_the_token_and_the_name() {
     assert_eq!(unsafe { capi::lib().fmi2Reset(f.c) }, capi::ERROR);
     let _ = ERROR;
 }
+
+#[test]
+fn a_state_with_the_importer_s_time_past_the_stop_time_round_trips() {
+    // The fuzzer's case: the importer's solver evaluates past stopTime; the FMU state taken
+    // there must deserialize (it was refused as inconsistent).
+    let f = Fmu3::me("me3 past stop");
+    // SAFETY: a live instance; each call's arguments are valid.
+    unsafe {
+        assert_eq!(
+            lib().fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, true, 1e-9),
+            OK
+        );
+        assert_eq!(lib().fmi3ExitInitializationMode(f.c), OK);
+        while f.update_me()[0] {}
+        assert_eq!(lib().fmi3EnterContinuousTimeMode(f.c), OK);
+        assert_eq!(lib().fmi3SetTime(f.c, 0.5), OK);
+    }
+    let s = f.get_state();
+    let blob = f.serialize(s);
+    let mut restored: sys::fmi3FMUState = null_mut();
+    // SAFETY: a blob of its length, a slot.
+    let status =
+        unsafe { lib().fmi3DeserializeFMUState(f.c, blob.as_ptr(), blob.len(), &mut restored) };
+    assert_eq!(status, OK, "{}", f.last());
+    assert_eq!(f.set_state(restored), OK, "{}", f.last());
+    f.free_state(restored);
+    f.free_state(s);
+}
+
+#[test]
+fn an_overflowed_state_gives_errors_or_finite_values() {
+    let f = Fmu3::me_in_phase("me3 overflow", "continuous-time mode");
+    let mut x = [0.0; NX];
+    // SAFETY: arrays of NX.
+    unsafe {
+        assert_eq!(lib().fmi3GetContinuousStates(f.c, x.as_mut_ptr(), NX), OK);
+        x[2] = 1e308; // e2: the branch moment c12 * e2 overflows
+        x[3] = -1e308;
+        assert_eq!(lib().fmi3SetContinuousStates(f.c, x.as_ptr(), NX), OK);
+    }
+    assert_refused(
+        &f,
+        "fmi3GetContinuousStateDerivatives",
+        &["is not finite".into()],
+        |f| unsafe { lib().fmi3GetContinuousStateDerivatives(f.c, [0.0; NX].as_mut_ptr(), NX) },
+    );
+    let mut z = [f64::NAN; NZ];
+    // SAFETY: an array of NZ.
+    if unsafe { lib().fmi3GetEventIndicators(f.c, z.as_mut_ptr(), NZ) } == OK {
+        assert!(z.iter().all(|v| v.is_finite()), "{z:?}");
+    } else {
+        assert!(
+            f.last().contains("is not finite: the state overflowed"),
+            "{}",
+            f.last()
+        );
+    }
+}

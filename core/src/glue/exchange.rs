@@ -164,7 +164,17 @@ impl<M: Model> FmuState<M> {
         self.with_model(|m| {
             m.event_indicators(out);
             Ok(())
-        })
+        })?;
+        // As with the derivatives: a value that is not finite is an error, never a value.
+        match out.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Error(format!(
+                "event indicator {} = {} at t = {} is not finite: the state overflowed",
+                k + 1,
+                out[k],
+                Num(self.time())
+            ))),
+        }
     }
 
     pub fn get_nominals(&self, out: &mut [f64], a: &ArgNames) -> Result<()> {
@@ -237,10 +247,22 @@ impl<M: Model> FmuState<M> {
             model.directional_derivative(dx.as_ref(), &du, df.as_mut());
             Ok(())
         })?;
-        for (slot, k) in out.iter_mut().zip(picks) {
+        for (slot, &k) in out.iter_mut().zip(&picks) {
             *slot = df.as_ref()[k];
         }
-        Ok(())
+        match out.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(i) => Err(Error(format!(
+                "the directional derivative of {} = {} at t = {} is not finite: the state \
+                 overflowed",
+                named::<M>(unknowns[i])
+                    .trim_start()
+                    .trim_start_matches('(')
+                    .trim_end_matches(')'),
+                out[i],
+                Num(self.time())
+            ))),
+        }
     }
 }
 
