@@ -48,14 +48,15 @@ cargo bench --workspace -- --test
 step "cargo test --release --features panic-probe --test fmi_panic"
 cargo test --release --features panic-probe --test fmi_panic
 
-# Memory: the FMU binary's life cycles, FMI 2.0 and 3.0, under valgrind's memcheck (errors,
+# Memory: the FMU binary's life cycles, FMI 2.0 and 3.0, co-simulation and model exchange,
+# under valgrind's memcheck (errors,
 # and definite, indirect or possible leaks fail; what stays reachable is the loader's and the
 # pointer registries' empty roots), then 10,000 cycles natively with the resident set measured.
 if ! command -v valgrind > /dev/null; then
     step "installing valgrind"
     apt_install valgrind
 fi
-step "memcheck: valgrind over FMI 2.0 and 3.0 instantiate / step / FMU state / reset / free cycles"
+step "memcheck: valgrind over FMI 2.0 and 3.0 instantiate / step / FMU state / reset / free cycles, co-simulation and model exchange"
 memdir=$(mktemp -d)
 # The binary (both versions' exports) with the FMI 2.0 GUID and the FMI 3.0 token.
 read -r guid token < <(.venv/bin/python - "$RAILDRIVE_FMU" "$RAILDRIVE_FMU3" "$memdir" <<'PY'

@@ -11,7 +11,12 @@
  * again, terminate, free. The FMI 3.0 cycles allow early return, use Event Mode in every
  * other cycle (entering it, setting an input and updating at every event) and the
  * intermediate-update callback in every fourth pair (reading an output from inside it, and
- * asking for an early return), on a slippery rail so that the wheels slip at once. Any
+ * asking for an early return), on a slippery rail so that the wheels slip at once. And
+ * each cycle once through FMI 2.0 and once through FMI 3.0 model exchange: instantiate for
+ * model exchange, initialize, the event iteration, forward-Euler continuous-time evaluations
+ * (time, states, derivatives, event indicators, completed steps, an event iteration at every
+ * indicator sign change), nominals and a directional derivative, an FMU state taken,
+ * serialized, deserialized and restored, refused calls, free. Any
  * unexpected status fails. With MAX_RSS_GROWTH_KB, a tenth of the cycles (at least 100) warm
  * up first, then the resident set size must not grow by more than that over the CYCLES
  * cycles. The value references are the FMU's (README "Variables"). */
@@ -59,7 +64,28 @@ static struct {
     fmi2Status (*SerializedFMUstateSize)(fmi2Component, fmi2FMUstate, size_t *);
     fmi2Status (*SerializeFMUstate)(fmi2Component, fmi2FMUstate, char *, size_t);
     fmi2Status (*DeSerializeFMUstate)(fmi2Component, const char *, size_t, fmi2FMUstate *);
+    /* model exchange */
+    fmi2Status (*EnterEventMode)(fmi2Component);
+    fmi2Status (*NewDiscreteStates)(fmi2Component, void *);
+    fmi2Status (*EnterContinuousTimeMode)(fmi2Component);
+    fmi2Status (*CompletedIntegratorStep)(fmi2Component, int, int *, int *);
+    fmi2Status (*SetTime)(fmi2Component, double);
+    fmi2Status (*SetContinuousStates)(fmi2Component, const double *, size_t);
+    fmi2Status (*GetDerivatives)(fmi2Component, double *, size_t);
+    fmi2Status (*GetEventIndicators)(fmi2Component, double *, size_t);
+    fmi2Status (*GetContinuousStates)(fmi2Component, double *, size_t);
+    fmi2Status (*GetNominalsOfContinuousStates)(fmi2Component, double *, size_t);
+    fmi2Status (*GetDirectionalDerivative)(fmi2Component, const fmi2ValueReference *, size_t,
+                                           const fmi2ValueReference *, size_t, const double *,
+                                           double *);
 } fmi;
+
+/* fmi2EventInfo */
+typedef struct {
+    int newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    double nextEventTime;
+} fmi2EventInfo;
 
 typedef void *fmi3Instance;
 typedef void *fmi3FMUState;
@@ -93,7 +119,24 @@ static struct {
     fmi2Status (*SerializeFMUState)(fmi3Instance, fmi3FMUState, unsigned char *, size_t);
     fmi2Status (*DeserializeFMUState)(fmi3Instance, const unsigned char *, size_t,
                                       fmi3FMUState *);
+    /* model exchange */
+    fmi3Instance (*InstantiateModelExchange)(const char *, const char *, const char *, bool,
+                                             bool, void *, fmi3LogMessageCallback);
+    fmi2Status (*EnterContinuousTimeMode)(fmi3Instance);
+    fmi2Status (*CompletedIntegratorStep)(fmi3Instance, bool, bool *, bool *);
+    fmi2Status (*SetTime)(fmi3Instance, double);
+    fmi2Status (*SetContinuousStates)(fmi3Instance, const double *, size_t);
+    fmi2Status (*GetContinuousStateDerivatives)(fmi3Instance, double *, size_t);
+    fmi2Status (*GetEventIndicators)(fmi3Instance, double *, size_t);
+    fmi2Status (*GetContinuousStates)(fmi3Instance, double *, size_t);
+    fmi2Status (*GetNominalsOfContinuousStates)(fmi3Instance, double *, size_t);
+    fmi2Status (*GetDirectionalDerivative)(fmi3Instance, const fmi2ValueReference *, size_t,
+                                           const fmi2ValueReference *, size_t, const double *,
+                                           size_t, double *, size_t);
 } fmi3;
+
+/* Model exchange: 14 continuous states, 8 event indicators; der(w2) = 56, e2 = 51. */
+enum { NX = 14, NZ = 8, DER_W2 = 56, E2 = 51 };
 
 /* Value references: parameters J1 = 1, r3 = 11; inputs tau_ext = 15, P2 = 18; the Real
  * outputs M12 .. M_motor are 20 .. 31, mode_2 and mode_3 are 32 and 33. */
@@ -326,6 +369,151 @@ static void cycle3(int i) {
     fmi3.FreeInstance(c);
 }
 
+/* FMI 2.0 model exchange */
+
+static void event_iteration(fmi2Component c) {
+    fmi2EventInfo info;
+    int k = 0;
+    do {
+        EXPECT(fmi.NewDiscreteStates(c, &info), OK);
+    } while (info.newDiscreteStatesNeeded && ++k < 100);
+}
+
+static void cycle_me(int i) {
+    fmi2Component c = fmi.Instantiate("memcheck me", 0, guid, "", &callbacks, 0, i % 2);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate (model exchange) failed\n");
+        exit(1);
+    }
+    fmi2ValueReference f0_ref = F0_2, der = DER_W2, e2 = E2;
+    double f0 = 0.01, x[NX], dx[NX], z[NZ], before[NZ], n[NX], t = 0.0, seed = 1.0, dv, bad = 0.0 / 0.0;
+    int enter, terminate;
+    EXPECT(fmi.GetNominalsOfContinuousStates(c, n, NX), OK);
+    EXPECT(fmi.SetupExperiment(c, 1, 1e-6, 0.0, 0, 0.0), OK);
+    EXPECT(fmi.EnterInitializationMode(c), OK);
+    EXPECT(fmi.SetReal(c, &f0_ref, 1, &f0), OK);
+    EXPECT(fmi.ExitInitializationMode(c), OK);
+    event_iteration(c);
+    EXPECT(fmi.EnterContinuousTimeMode(c), OK);
+    EXPECT(fmi.GetContinuousStates(c, x, NX), OK);
+    EXPECT(fmi.GetEventIndicators(c, before, NZ), OK);
+    for (int k = 0; k < 60 + i % 5; k++) {
+        EXPECT(fmi.GetDerivatives(c, dx, NX), OK);
+        for (int j = 0; j < NX; j++) x[j] += 1e-3 * dx[j];
+        t += 1e-3;
+        EXPECT(fmi.SetTime(c, t), OK);
+        EXPECT(fmi.SetContinuousStates(c, x, NX), OK);
+        EXPECT(fmi.GetEventIndicators(c, z, NZ), OK);
+        EXPECT(fmi.CompletedIntegratorStep(c, 1, &enter, &terminate), OK);
+        int crossed = 0;
+        for (int j = 0; j < NZ; j++) crossed |= (before[j] > 0) != (z[j] > 0);
+        if (crossed || k == 30) {
+            EXPECT(fmi.EnterEventMode(c), OK);
+            event_iteration(c);
+            EXPECT(fmi.EnterContinuousTimeMode(c), OK);
+            EXPECT(fmi.GetContinuousStates(c, x, NX), OK);
+            EXPECT(fmi.GetEventIndicators(c, z, NZ), OK);
+        }
+        memcpy(before, z, sizeof z);
+    }
+    EXPECT(fmi.GetNominalsOfContinuousStates(c, n, NX), OK);
+    EXPECT(fmi.GetDirectionalDerivative(c, &der, 1, &e2, 1, &seed, &dv), OK);
+
+    fmi2FMUstate state = NULL, copy = NULL;
+    size_t size = 0;
+    EXPECT(fmi.GetFMUstate(c, &state), OK);
+    EXPECT(fmi.SerializedFMUstateSize(c, state, &size), OK);
+    char *blob = malloc(size);
+    EXPECT(fmi.SerializeFMUstate(c, state, blob, size), OK);
+    EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &copy), OK);
+    free(blob);
+    EXPECT(fmi.SetFMUstate(c, copy), OK);
+    EXPECT(fmi.GetDerivatives(c, dx, NX), OK);
+    EXPECT(fmi.FreeFMUstate(c, &state), OK);
+    EXPECT(fmi.FreeFMUstate(c, &copy), OK);
+
+    x[3] = bad;
+    EXPECT(fmi.SetContinuousStates(c, x, NX), ERROR);
+    EXPECT(fmi.GetDerivatives(c, dx, NX - 1), ERROR);
+    EXPECT(fmi.DoStep(c, t, 0.1, 1), ERROR);
+    EXPECT(fmi.GetDirectionalDerivative(c, &e2, 1, &e2, 1, &seed, &dv), ERROR);
+    EXPECT(fmi.Terminate(c), OK);
+    fmi.FreeInstance(c);
+}
+
+/* FMI 3.0 model exchange */
+
+static void event_iteration3(fmi3Instance c) {
+    bool b[5];
+    double next;
+    int k = 0;
+    do {
+        EXPECT(fmi3.UpdateDiscreteStates(c, &b[0], &b[1], &b[2], &b[3], &b[4], &next), OK);
+    } while (b[0] && ++k < 100);
+}
+
+static void cycle_me3(int i) {
+    fmi3Instance c = fmi3.InstantiateModelExchange("memcheck me3", token, "", false, i % 3 == 0,
+                                                   NULL, log3);
+    if (!c) {
+        fprintf(stderr, "fmi3InstantiateModelExchange failed\n");
+        exit(1);
+    }
+    fmi2ValueReference f0_ref = F0_2, der = DER_W2, e2 = E2;
+    double f0 = 0.01, x[NX], dx[NX], z[NZ], before[NZ], n[NX], t = 0.0, seed = 1.0, dv, bad = 0.0 / 0.0;
+    bool enter, terminate;
+    EXPECT(fmi3.GetNominalsOfContinuousStates(c, n, NX), OK);
+    EXPECT(fmi3.EnterInitializationMode(c, true, 1e-6, 0.0, false, 0.0), OK);
+    EXPECT(fmi3.SetFloat64(c, &f0_ref, 1, &f0, 1), OK);
+    EXPECT(fmi3.ExitInitializationMode(c), OK);
+    event_iteration3(c);
+    EXPECT(fmi3.EnterContinuousTimeMode(c), OK);
+    EXPECT(fmi3.GetContinuousStates(c, x, NX), OK);
+    EXPECT(fmi3.GetEventIndicators(c, before, NZ), OK);
+    for (int k = 0; k < 60 + i % 5; k++) {
+        EXPECT(fmi3.GetContinuousStateDerivatives(c, dx, NX), OK);
+        for (int j = 0; j < NX; j++) x[j] += 1e-3 * dx[j];
+        t += 1e-3;
+        EXPECT(fmi3.SetTime(c, t), OK);
+        EXPECT(fmi3.SetContinuousStates(c, x, NX), OK);
+        EXPECT(fmi3.GetEventIndicators(c, z, NZ), OK);
+        EXPECT(fmi3.CompletedIntegratorStep(c, true, &enter, &terminate), OK);
+        int crossed = 0;
+        for (int j = 0; j < NZ; j++) crossed |= (before[j] > 0) != (z[j] > 0);
+        if (crossed || k == 30) {
+            EXPECT(fmi3.EnterEventMode(c), OK);
+            event_iteration3(c);
+            EXPECT(fmi3.EnterContinuousTimeMode(c), OK);
+            EXPECT(fmi3.GetContinuousStates(c, x, NX), OK);
+            EXPECT(fmi3.GetEventIndicators(c, z, NZ), OK);
+        }
+        memcpy(before, z, sizeof z);
+    }
+    EXPECT(fmi3.GetNominalsOfContinuousStates(c, n, NX), OK);
+    EXPECT(fmi3.GetDirectionalDerivative(c, &der, 1, &e2, 1, &seed, 1, &dv, 1), OK);
+
+    fmi3FMUState state = NULL, copy = NULL;
+    size_t size = 0;
+    EXPECT(fmi3.GetFMUState(c, &state), OK);
+    EXPECT(fmi3.SerializedFMUStateSize(c, state, &size), OK);
+    unsigned char *blob = malloc(size);
+    EXPECT(fmi3.SerializeFMUState(c, state, blob, size), OK);
+    EXPECT(fmi3.DeserializeFMUState(c, blob, size, &copy), OK);
+    free(blob);
+    EXPECT(fmi3.SetFMUState(c, copy), OK);
+    EXPECT(fmi3.GetContinuousStateDerivatives(c, dx, NX), OK);
+    EXPECT(fmi3.FreeFMUState(c, &state), OK);
+    EXPECT(fmi3.FreeFMUState(c, &copy), OK);
+
+    x[3] = bad;
+    EXPECT(fmi3.SetContinuousStates(c, x, NX), ERROR);
+    EXPECT(fmi3.GetContinuousStateDerivatives(c, dx, NX - 1), ERROR);
+    EXPECT(fmi3.EnterStepMode(c), ERROR);
+    EXPECT(fmi3.GetDirectionalDerivative(c, &e2, 1, &e2, 1, &seed, 1, &dv, 1), ERROR);
+    EXPECT(fmi3.Terminate(c), OK);
+    fmi3.FreeInstance(c);
+}
+
 static long resident_kb(void) {
     long pages = 0, resident = 0;
     FILE *f = fopen("/proc/self/statm", "r");
@@ -356,6 +544,10 @@ int main(int argc, char **argv) {
         SYMBOL(SetRealInputDerivatives), SYMBOL(DoStep), SYMBOL(GetRealStatus),
         SYMBOL(GetFMUstate), SYMBOL(SetFMUstate), SYMBOL(FreeFMUstate),
         SYMBOL(SerializedFMUstateSize), SYMBOL(SerializeFMUstate), SYMBOL(DeSerializeFMUstate),
+        SYMBOL(EnterEventMode), SYMBOL(NewDiscreteStates), SYMBOL(EnterContinuousTimeMode),
+        SYMBOL(CompletedIntegratorStep), SYMBOL(SetTime), SYMBOL(SetContinuousStates),
+        SYMBOL(GetDerivatives), SYMBOL(GetEventIndicators), SYMBOL(GetContinuousStates),
+        SYMBOL(GetNominalsOfContinuousStates), SYMBOL(GetDirectionalDerivative),
     };
     struct { const char *name; void **slot; } symbols3[] = {
 #define SYMBOL3(f) {"fmi3" #f, (void **)&fmi3.f}
@@ -365,7 +557,11 @@ int main(int argc, char **argv) {
         SYMBOL3(DoStep), SYMBOL3(Terminate), SYMBOL3(Reset), SYMBOL3(SetFloat64),
         SYMBOL3(GetFloat64), SYMBOL3(GetInt32), SYMBOL3(GetFMUState), SYMBOL3(SetFMUState),
         SYMBOL3(FreeFMUState), SYMBOL3(SerializedFMUStateSize), SYMBOL3(SerializeFMUState),
-        SYMBOL3(DeserializeFMUState),
+        SYMBOL3(DeserializeFMUState), SYMBOL3(InstantiateModelExchange),
+        SYMBOL3(EnterContinuousTimeMode), SYMBOL3(CompletedIntegratorStep), SYMBOL3(SetTime),
+        SYMBOL3(SetContinuousStates), SYMBOL3(GetContinuousStateDerivatives),
+        SYMBOL3(GetEventIndicators), SYMBOL3(GetContinuousStates),
+        SYMBOL3(GetNominalsOfContinuousStates), SYMBOL3(GetDirectionalDerivative),
     };
     for (size_t i = 0; i < sizeof symbols / sizeof symbols[0]; i++) {
         if (!(*symbols[i].slot = dlsym(so, symbols[i].name))) {
@@ -385,12 +581,12 @@ int main(int argc, char **argv) {
     long before = 0;
     if (argc == 6) {
         int warm_up = cycles / 10 > 100 ? cycles / 10 : 100;
-        for (int i = 0; i < warm_up; i++) cycle(i), cycle3(i);
+        for (int i = 0; i < warm_up; i++) cycle(i), cycle3(i), cycle_me(i), cycle_me3(i);
         before = resident_kb();
     }
-    for (int i = 0; i < cycles; i++) cycle(i), cycle3(i);
-    printf("%d cycles of each version, %lu messages logged, %lu intermediate updates, %lu "
-           "early returns\n", cycles, messages, updates, early_returns);
+    for (int i = 0; i < cycles; i++) cycle(i), cycle3(i), cycle_me(i), cycle_me3(i);
+    printf("%d cycles of each version and interface, %lu messages logged, %lu intermediate "
+           "updates, %lu early returns\n", cycles, messages, updates, early_returns);
     if (!updates || !early_returns) {
         fprintf(stderr, "the FMI 3.0 cycles met no event\n");
         return 1;
