@@ -6,8 +6,8 @@
 //! `fmi3GetFloat64` of every Real output: one by early return from a 1 s step, the other by a
 //! step whose end is the onset. The integration is the same; the difference of the two is what
 //! the early return costs more (or less) than a step end. The paper case in 1 s steps with and
-//! without early return shows the whole-run view. `cargo bench --bench fmi3`; figures in
-//! BENCHMARKS.md.
+//! without early return shows the whole-run view. And model exchange through FMI 3.0 beside
+//! FMI 2.0 (`model_exchange`). `cargo bench --bench fmi3`; figures in BENCHMARKS.md.
 
 #[path = "../tests/support/direct.rs"]
 mod direct;
@@ -146,5 +146,44 @@ fn compare(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, compare);
+/// Model exchange through FMI 3.0 beside FMI 2.0: one evaluation (SetTime +
+/// SetContinuousStates + GetContinuousStateDerivatives / GetDerivatives + GetEventIndicators)
+/// at the wound-up state of 20 s, and the paper case's 60 s by forward Euler at 1 ms (target:
+/// at most 0.15 µs per evaluation, as FMI 2.0).
+fn model_exchange(c: &mut Criterion) {
+    let mut g = c.benchmark_group("model_exchange_fmi3_vs_fmi2");
+    g.sample_size(20);
+    let inst3 = direct3::me_instance(&[]);
+    let mut at3 = direct3::Euler3::new(inst3, 0.0);
+    at3.run_to(20.0, 1e-3);
+    g.bench_function("fmi3_evaluation", |b| {
+        b.iter(|| {
+            at3.evaluate();
+            black_box(at3.dx[1] + at3.z[0])
+        })
+    });
+    direct3::free(inst3);
+    let inst2 = direct::me_instance(&[]);
+    let mut at2 = direct::Euler::new(inst2, 0.0);
+    at2.run_to(20.0, 1e-3);
+    g.bench_function("fmi2_evaluation", |b| {
+        b.iter(|| {
+            at2.evaluate();
+            black_box(at2.dx[1] + at2.z[0])
+        })
+    });
+    direct::free(inst2);
+    g.bench_function("fmi3_paper_60s_euler_1ms", |b| {
+        b.iter(|| {
+            let inst = direct3::me_instance(&[]);
+            let mut m = direct3::Euler3::new(inst, 0.0);
+            m.run_to(60.0, 1e-3);
+            direct3::free(inst);
+            black_box(m.events)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, compare, model_exchange);
 criterion_main!(benches);
