@@ -139,12 +139,24 @@ fn fmi3(fixture: &Fixture, blob: &[u8]) {
     // SAFETY: the state just decoded, freed at the end.
     unsafe {
         // A state of Event Mode goes to this instance (it uses Event Mode); any other the
-        // FMU accepted must restore too.
-        assert_eq!(
-            fmi3SetFMUState(c, state),
-            fmi3OK,
-            "restoring an accepted state"
-        );
+        // FMU accepted must restore too, but for a model-exchange state: states of either
+        // interface decode (FMI 3.0 has model exchange too), each is restored only into an
+        // instance of its own, and this one is for co-simulation.
+        let from = message_count();
+        let restored = fmi3SetFMUState(c, state);
+        if restored != fmi3OK {
+            let said = messages_since(from);
+            assert!(
+                restored == fmi3Error
+                    && said.iter().any(|m| m
+                        .text
+                        .contains("was saved by an instance for model exchange")),
+                "restoring an accepted state: status {restored}, {said:?}"
+            );
+            assert_eq!(fmi3FreeFMUState(c, &mut state), fmi3OK);
+            assert_eq!(fmi3Reset(c), fmi3OK);
+            return;
+        }
         v3::read_floats(c);
         let first = step_once3(c);
         assert_eq!(fmi3SetFMUState(c, state), fmi3OK, "restoring it again");

@@ -116,7 +116,6 @@ pub fn is_derivative(vr: u32) -> bool {
 pub fn is_state_or_input(vr: u32) -> bool {
     let m = &raildrive::model::variables::RAILDRIVE;
     m.continuous_states().iter().any(|&(s, _)| s == vr)
-        || m
-            .by_reference(vr)
+        || m.by_reference(vr)
             .is_some_and(|v| v.causality() == fmu_interface::Causality::Input)
 }

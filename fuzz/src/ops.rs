@@ -1169,9 +1169,13 @@ impl Session {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         let status = match call {
             MeCall::EnterEventMode => {
-                let status = self.guarded(slot, "fmi2EnterEventMode", EVENT_OR_CONTINUOUS, true, |c| unsafe {
-                    fmi2EnterEventMode(c)
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi2EnterEventMode",
+                    EVENT_OR_CONTINUOUS,
+                    true,
+                    |c| unsafe { fmi2EnterEventMode(c) },
+                );
                 self.transition(slot, status, EventMode);
                 status
             }
@@ -1205,25 +1209,39 @@ impl Session {
                 status
             }
             MeCall::EnterContinuousTimeMode => {
-                let status = self.guarded(slot, "fmi2EnterContinuousTimeMode", EVENT, true, |c| unsafe {
-                    fmi2EnterContinuousTimeMode(c)
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi2EnterContinuousTimeMode",
+                    EVENT,
+                    true,
+                    |c| unsafe { fmi2EnterContinuousTimeMode(c) },
+                );
                 self.transition(slot, status, ContinuousTime);
                 status
             }
             MeCall::CompletedIntegratorStep => {
                 let (mut enter, mut terminate) = (9, 9);
-                let status = self.guarded(slot, "fmi2CompletedIntegratorStep", CONTINUOUS, true, |c| unsafe {
-                    fmi2CompletedIntegratorStep(c, fmi2True, &mut enter, &mut terminate)
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi2CompletedIntegratorStep",
+                    CONTINUOUS,
+                    true,
+                    |c| unsafe {
+                        fmi2CompletedIntegratorStep(c, fmi2True, &mut enter, &mut terminate)
+                    },
+                );
                 if status == fmi2OK {
                     assert_eq!((enter, terminate), (fmi2False, fmi2False));
                 }
                 status
             }
-            MeCall::SetTime(t) => self.guarded(slot, "fmi2SetTime", EVENT_OR_CONTINUOUS, t.is_finite(), |c| unsafe {
-                fmi2SetTime(c, *t)
-            }),
+            MeCall::SetTime(t) => self.guarded(
+                slot,
+                "fmi2SetTime",
+                EVENT_OR_CONTINUOUS,
+                t.is_finite(),
+                |c| unsafe { fmi2SetTime(c, *t) },
+            ),
             MeCall::SetStates { index, value } => {
                 let mut x = [0.0; NX];
                 if me && self.phase(slot) == Some(ContinuousTime) {
@@ -1232,9 +1250,13 @@ impl Session {
                     assert_eq!(status, fmi2OK, "the states in continuous-time mode");
                 }
                 x[*index as usize % NX] = *value;
-                self.guarded(slot, "fmi2SetContinuousStates", CONTINUOUS, finite(&x), |c| unsafe {
-                    fmi2SetContinuousStates(c, x.as_ptr(), NX)
-                })
+                self.guarded(
+                    slot,
+                    "fmi2SetContinuousStates",
+                    CONTINUOUS,
+                    finite(&x),
+                    |c| unsafe { fmi2SetContinuousStates(c, x.as_ptr(), NX) },
+                )
             }
             MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
                 // Not valid for sure anywhere: the initial model needs valid parameters, and
@@ -1276,9 +1298,15 @@ impl Session {
                     && self.phase(slot) != Some(Initialization);
                 // Co-simulation instances refuse it in every phase, not as a call sequence.
                 let allowed = if me { EVALUABLE } else { ANY };
-                self.guarded(slot, "fmi2GetDirectionalDerivative", allowed, valid, |c| unsafe {
-                    fmi2GetDirectionalDerivative(c, unknown, 1, known, 1, seed, &mut dv)
-                })
+                self.guarded(
+                    slot,
+                    "fmi2GetDirectionalDerivative",
+                    allowed,
+                    valid,
+                    |c| unsafe {
+                        fmi2GetDirectionalDerivative(c, unknown, 1, known, 1, seed, &mut dv)
+                    },
+                )
             }
         };
         if cs {
@@ -1368,7 +1396,10 @@ impl Session {
                         v.iter().all(|x| x.is_finite()),
                         "fmi2GetReal {vrs:?} = {v:?}"
                     );
-                } else if valid && after_discard && !me && self.live(slot).is_some_and(|i| i.errors_logged)
+                } else if valid
+                    && after_discard
+                    && !me
+                    && self.live(slot).is_some_and(|i| i.errors_logged)
                 {
                     let why = messages_since(logged);
                     assert!(
@@ -1538,7 +1569,10 @@ impl Session {
             }
         };
         if !known && self.live(slot).is_some() {
-            assert_eq!(status, fmi2Error, "unknown status kind {kind} (or model exchange)");
+            assert_eq!(
+                status, fmi2Error,
+                "unknown status kind {kind} (or model exchange)"
+            );
         }
     }
 }

@@ -25,8 +25,8 @@
 //! finite.
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
-use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
 use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
+use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
 use crate::{Naming, check_refusal, message_count, messages_since};
 use raildrive::fmi3::types::*;
 use raildrive::fmi3::*;
@@ -757,9 +757,13 @@ impl Session3 {
         let status = match call {
             MeCall::EnterEventMode => {
                 // (Op3::EnterEventMode's call, as an ME op too.)
-                let status = self.guarded(slot, "fmi3EnterEventMode", &[Step, ContinuousTime], me, |c| unsafe {
-                    fmi3EnterEventMode(c)
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi3EnterEventMode",
+                    &[Step, ContinuousTime],
+                    me,
+                    |c| unsafe { fmi3EnterEventMode(c) },
+                );
                 if status != fmi3Error {
                     self.set_phase(slot, Event);
                 }
@@ -773,9 +777,10 @@ impl Session3 {
                 return;
             }
             MeCall::EnterContinuousTimeMode => {
-                let status = self.guarded(slot, "fmi3EnterContinuousTimeMode", EVENT, me, |c| unsafe {
-                    fmi3EnterContinuousTimeMode(c)
-                });
+                let status =
+                    self.guarded(slot, "fmi3EnterContinuousTimeMode", EVENT, me, |c| unsafe {
+                        fmi3EnterContinuousTimeMode(c)
+                    });
                 if status != fmi3Error {
                     self.set_phase(slot, ContinuousTime);
                 }
@@ -783,17 +788,25 @@ impl Session3 {
             }
             MeCall::CompletedIntegratorStep => {
                 let (mut enter, mut terminate) = (true, true);
-                let status = self.guarded(slot, "fmi3CompletedIntegratorStep", CONTINUOUS, true, |c| unsafe {
-                    fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate)
-                });
+                let status = self.guarded(
+                    slot,
+                    "fmi3CompletedIntegratorStep",
+                    CONTINUOUS,
+                    true,
+                    |c| unsafe { fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate) },
+                );
                 if status == fmi3OK {
                     assert_eq!((enter, terminate), (false, false));
                 }
                 status
             }
-            MeCall::SetTime(t) => self.guarded(slot, "fmi3SetTime", EVENT_OR_CONTINUOUS, me && t.is_finite(), |c| unsafe {
-                fmi3SetTime(c, *t)
-            }),
+            MeCall::SetTime(t) => self.guarded(
+                slot,
+                "fmi3SetTime",
+                EVENT_OR_CONTINUOUS,
+                me && t.is_finite(),
+                |c| unsafe { fmi3SetTime(c, *t) },
+            ),
             MeCall::SetStates { index, value } => {
                 let mut x = [0.0; NX];
                 if me && self.live(slot).map(|i| i.phase) == Some(ContinuousTime) {
@@ -802,9 +815,13 @@ impl Session3 {
                     assert_eq!(status, fmi3OK, "the states in continuous-time mode");
                 }
                 x[*index as usize % NX] = *value;
-                self.guarded(slot, "fmi3SetContinuousStates", CONTINUOUS, finite(&x), |c| unsafe {
-                    fmi3SetContinuousStates(c, x.as_ptr(), NX)
-                })
+                self.guarded(
+                    slot,
+                    "fmi3SetContinuousStates",
+                    CONTINUOUS,
+                    finite(&x),
+                    |c| unsafe { fmi3SetContinuousStates(c, x.as_ptr(), NX) },
+                )
             }
             MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
                 // Not valid for sure anywhere: the initial model needs valid parameters, and
@@ -847,9 +864,15 @@ impl Session3 {
                     && phase != Some(Initialization);
                 // Co-simulation instances refuse it in every phase, not as a call sequence.
                 let allowed = if me { EVALUABLE } else { ANY };
-                self.guarded(slot, "fmi3GetDirectionalDerivative", allowed, valid, |c| unsafe {
-                    fmi3GetDirectionalDerivative(c, unknown, 1, known, 1, seed, 1, &mut dv, 1)
-                })
+                self.guarded(
+                    slot,
+                    "fmi3GetDirectionalDerivative",
+                    allowed,
+                    valid,
+                    |c| unsafe {
+                        fmi3GetDirectionalDerivative(c, unknown, 1, known, 1, seed, 1, &mut dv, 1)
+                    },
+                )
             }
         };
         if cs {

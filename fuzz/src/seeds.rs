@@ -10,8 +10,9 @@ use raildrive::fmi::types::*;
 use raildrive::fmi::*;
 use raildrive::fmi3::types::fmi3OK;
 use raildrive::fmi3::{
-    fmi3DoStep, fmi3EnterEventMode, fmi3EnterInitializationMode, fmi3EnterStepMode,
-    fmi3ExitInitializationMode, fmi3FreeInstance, fmi3Terminate, fmi3UpdateDiscreteStates,
+    fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3EnterInitializationMode,
+    fmi3EnterStepMode, fmi3ExitInitializationMode, fmi3FreeInstance, fmi3SetTime, fmi3Terminate,
+    fmi3UpdateDiscreteStates,
 };
 use raildrive::model::variables::by_name;
 use std::ptr::null_mut;
@@ -600,6 +601,38 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
         assert_eq!(fmi3Terminate(c), fmi3OK);
         take("fmi3_terminated");
         fmi3FreeInstance(c);
+    }
+    // A model-exchange state in Continuous-Time Mode (the target's co-simulation instance
+    // refuses it for its interface).
+    let me = fmi3::instantiate(
+        "seeds3 me",
+        Flags {
+            model_exchange: true,
+            ..Flags::default()
+        },
+        null_mut(),
+    );
+    let mut flags = [false; 5];
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(me, false, 0.0, 0.0, false, 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(me), fmi3OK);
+        let [a, b, d, e, f] = &mut flags;
+        assert_eq!(
+            fmi3UpdateDiscreteStates(me, a, b, d, e, f, &mut 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3EnterContinuousTimeMode(me), fmi3OK);
+        assert_eq!(fmi3SetTime(me, 0.25), fmi3OK);
+        let blob = fmi3::snapshot(me).expect("a state in continuous-time mode");
+        taken.push((
+            "fmi3_model_exchange",
+            [&[3u8][..], &blob[HEADER_LEN..]].concat(),
+        ));
+        fmi3FreeInstance(me);
     }
     taken
 }

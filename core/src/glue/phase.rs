@@ -31,15 +31,15 @@ pub enum Phase {
     Error,
     /// Event Mode (after the first phases, so that their serialized codes stay): FMI 3.0
     /// co-simulation's, between `fmi3EnterEventMode` (or `fmi3ExitInitializationMode` with
-    /// `eventModeUsed`) and `fmi3EnterStepMode`; FMI 2.0 model exchange's, after
+    /// `eventModeUsed`) and `fmi3EnterStepMode`; model exchange's (FMI 2.0 and 3.0), after
     /// `fmi2ExitInitializationMode` or `fmi2EnterEventMode` and until
-    /// `fmi2EnterContinuousTimeMode`.
+    /// `fmi2EnterContinuousTimeMode`, and their `fmi3` counterparts.
     EventMode,
     /// FMI 3.0 only: inside the importer's intermediate-update callback, during
     /// `fmi3DoStep`; only reads are allowed. Never in a saved FMU state.
     IntermediateUpdate,
-    /// FMI 2.0 model exchange: between `fmi2EnterContinuousTimeMode` and
-    /// `fmi2EnterEventMode` (or `fmi2Terminate`).
+    /// Model exchange (FMI 2.0 and 3.0): between `fmi2EnterContinuousTimeMode` and
+    /// `fmi2EnterEventMode` (or `fmi2Terminate`), and their `fmi3` counterparts.
     ContinuousTimeMode,
 }
 

@@ -1,10 +1,10 @@
-//! The FMI 3.0 co-simulation glue, generic over the model: the same FMU state, values,
-//! serialization, registry, logger and panic boundary as FMI 2.0 ([`crate::glue`]), with FMI
-//! 3.0's own state machine (`phase`), Event Mode, early return and intermediate updates.
+//! The FMI 3.0 glue (co-simulation and model exchange), generic over the model: the same FMU
+//! state, values, serialization, registry, logger, panic boundary and model-exchange
+//! operations as FMI 2.0 ([`crate::glue`]), with FMI 3.0's own state machines (`phase`), Event
+//! Mode, early return and intermediate updates.
 //!
 //! - [`types`]: the C types of the FMI 3.0 headers.
-//! - [`exports`]: the `fmi3*` functions a co-simulation FMU exports, as generic Rust
-//!   functions; [`export_fmi3!`](crate::export_fmi3) exports them under their C names.
+//! - [`exports`]: the `fmi3*` functions, as generic Rust functions; [`export_fmi3!`](crate::export_fmi3) exports them under their C names.
 //! - `phase`: for every function, the phases it may be called in.
 //!
 //! Both versions live in one binary (`fmi2*` and `fmi3*` names do not collide); an instance,
