@@ -2,10 +2,10 @@
 //! and its description, co-simulation with and without early return, Event Mode, Enumerations
 //! as Int64, refusals.
 //!
-//! What the crate lacks: its schema refuses the `unit` attribute of `Float64` variables (valid
-//! FMI 3.0), so it cannot import the archive as packaged; the tests give it a copy whose
-//! description has the `unit` and `displayUnit` attributes removed (same binary, same
-//! instantiation token). It has no intermediate-update callback (it passes none to
+//! What the crate lacks: its schema refuses the `unit` and `nominal` attributes of `Float64`
+//! variables (valid FMI 3.0), so it cannot import the archive as packaged; the tests give it a
+//! copy whose description has the `unit`, `displayUnit` and `nominal` attributes removed (same
+//! binary, same instantiation token). It has no intermediate-update callback (it passes none to
 //! fmi3InstantiateCoSimulation), so that part is tested through the C API
 //! (`tests/fmi3_c_api.rs`) and fmpy only.
 
@@ -18,7 +18,8 @@ use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 use packaged::{fmu3, vr};
 
-/// The packaged archive with the units removed from its description.
+/// The packaged archive with the units (and the states' nominals, which the crate's schema
+/// refuses too) removed from its description.
 fn without_units() -> Vec<u8> {
     use std::io::{Read, Write};
     let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu3()).unwrap()).unwrap();
@@ -34,7 +35,7 @@ fn without_units() -> Vec<u8> {
             for line in xml.lines() {
                 let mut l = line.to_owned();
                 if l.trim_start().starts_with("<Float64 ") {
-                    for attr in [" unit=\"", " displayUnit=\""] {
+                    for attr in [" unit=\"", " displayUnit=\"", " nominal=\""] {
                         if let Some(at) = l.find(attr) {
                             let end = at + attr.len() + l[at + attr.len()..].find('"').unwrap() + 1;
                             l.replace_range(at..end, "");
