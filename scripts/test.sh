@@ -50,14 +50,15 @@ cargo bench --workspace -- --test
 step "cargo test --release --features panic-probe --test fmi_panic"
 cargo test --release --features panic-probe --test fmi_panic
 
-# Memory: the FMU binary's life cycles, FMI 2.0 and 3.0, under valgrind's memcheck (errors,
+# Memory: the FMU binary's life cycles, FMI 2.0 and 3.0, co-simulation and model exchange,
+# under valgrind's memcheck (errors,
 # and definite, indirect or possible leaks fail; what stays reachable is the loader's and the
 # pointer registries' empty roots), then 10,000 cycles natively with the resident set measured.
 if ! command -v valgrind > /dev/null; then
     step "installing valgrind"
     apt_install valgrind
 fi
-step "memcheck: valgrind over FMI 2.0 and 3.0 instantiate / step / FMU state / reset / free cycles"
+step "memcheck: valgrind over FMI 2.0 and 3.0 instantiate / step / FMU state / reset / free cycles, co-simulation and model exchange"
 memdir=$(mktemp -d)
 # The binary (both versions' exports) with the FMI 2.0 GUID and the FMI 3.0 token.
 read -r guid token < <(.venv/bin/python - "$RAILDRIVE_FMU" "$RAILDRIVE_FMU3" "$memdir" <<'PY'
@@ -100,16 +101,17 @@ checker=../shared/tools/check_fmu_package.py
 # The FMI 3.0 archives with the same checker. Two of its FMI 3.0 checks read fmpy's attributes
 # under FMI 3.0's spelling (canGetAndSetFMUState, canSerializeFMUState: fmpy stores them as
 # canGetAndSetFMUstate / canSerializeFMUstate), so they report every FMI 3.0 FMU; and it wants
-# no fmi3 symbols beyond the common and co-simulation ones, while fmpy 0.3.32 loads every
-# fmi3* function (the FMUs export all of them, the others refusing). Those findings are
-# listed and checked here with fmpy instead; any other finding fails.
+# no fmi3 symbols beyond those of the interfaces the description declares (co-simulation and
+# model exchange), while fmpy 0.3.32 loads every fmi3* function, fmi3ActivateModelPartition of
+# Scheduled Execution too (the FMUs export it, refusing). Those findings are listed and checked
+# here with fmpy instead; any other finding fails.
 check_fmi3_package() {
     local out unexplained
     out=$(.venv/bin/python "$checker" "$1" || true)
     printf '%s\n' "$out"
     unexplained=$(printf '%s\n' "$out" | grep -v -e '^CoSimulation canGetAndSetFMUState is not true$' \
         -e '^CoSimulation canSerializeFMUState is not true$' \
-        -e '^the binary exports 11 other symbols: ' -e ' problems$' \
+        -e '^the binary exports 1 other symbols: fmi3ActivateModelPartition$' -e ' problems$' \
         -e '^the FMU package follows its specification$' || true)
     if [ -n "$unexplained" ]; then
         echo "check_fmu_package.py found problems in $1:"; echo "$unexplained"; exit 1
@@ -117,9 +119,10 @@ check_fmi3_package() {
     .venv/bin/python - "$1" <<'PY'
 import sys
 from fmpy import read_model_description
-cs = read_model_description(sys.argv[1]).coSimulation
-assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate, "FMU state flags"
-print("checked with fmpy: canGetAndSetFMUState and canSerializeFMUState are true")
+md = read_model_description(sys.argv[1])
+for i in (md.coSimulation, md.modelExchange):
+    assert i.canGetAndSetFMUstate and i.canSerializeFMUstate, "FMU state flags"
+print("checked with fmpy: canGetAndSetFMUState and canSerializeFMUState are true (CS and ME)")
 PY
 }
 

@@ -2,6 +2,7 @@
 //! inputs that reach deep into the FMU, for the fuzzer to mutate.
 
 use crate::fmi3::{self, Flags};
+use crate::me::MeCall;
 use crate::ops::{At, Kind, Op, encode};
 use crate::ops3::{self, Kind as Kind3, Op3};
 use crate::{HEADER_LEN, instantiate, serialize};
@@ -9,8 +10,9 @@ use raildrive::fmi::types::*;
 use raildrive::fmi::*;
 use raildrive::fmi3::types::fmi3OK;
 use raildrive::fmi3::{
-    fmi3DoStep, fmi3EnterEventMode, fmi3EnterInitializationMode, fmi3EnterStepMode,
-    fmi3ExitInitializationMode, fmi3FreeInstance, fmi3Terminate, fmi3UpdateDiscreteStates,
+    fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3EnterInitializationMode,
+    fmi3EnterStepMode, fmi3ExitInitializationMode, fmi3FreeInstance, fmi3SetTime, fmi3Terminate,
+    fmi3UpdateDiscreteStates,
 };
 use raildrive::model::variables::by_name;
 use std::ptr::null_mut;
@@ -44,6 +46,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::Instantiate {
             slot: 0,
             logging_on: true,
+            me: false,
         },
         Op::Setup {
             slot: 0,
@@ -196,6 +199,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::Instantiate {
             slot: 1,
             logging_on: false,
+            me: false,
         },
         Op::SetState { slot: 1, state: 0 },
         Op::DoStep {
@@ -213,11 +217,76 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         Op::SetState { slot: 1, state: 0 },
     ]);
 
+    // Model exchange: initialization, the event iteration, continuous-time evaluations with a
+    // state the importer moved, an event, FMU states of both interfaces, calls of the other
+    // interface.
+    let me_call = |call| Op::Me { slot: 0, call };
+    let mut me = vec![
+        Op::Instantiate {
+            slot: 0,
+            logging_on: true,
+            me: true,
+        },
+        me_call(MeCall::Nominals),
+        Op::Enter { slot: 0 },
+        me_call(MeCall::Derivatives),
+        Op::Exit { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.5)),
+        me_call(MeCall::SetStates {
+            index: 2,
+            value: 0.02,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vr("der(w2)"),
+            known: vr("e2"),
+            seed: 1.0,
+        }),
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        me_call(MeCall::States),
+        Op::DoStep {
+            slot: 0,
+            at: At::Now,
+            h: 0.1,
+        },
+        Op::Instantiate {
+            slot: 1,
+            logging_on: false,
+            me: false,
+        },
+        Op::SetState { slot: 1, state: 0 },
+        Op::SetState { slot: 0, state: 0 },
+        Op::Me {
+            slot: 1,
+            call: MeCall::Derivatives,
+        },
+        Op::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op::SetState { slot: 0, state: 1 },
+        Op::Terminate { slot: 0 },
+    ];
+    me.push(me_call(MeCall::Indicators));
+
     vec![
         ("run", run),
         ("discard", discard),
         ("bad_input", bad),
         ("two_instances", shared),
+        ("model_exchange", me),
     ]
 }
 
@@ -271,6 +340,7 @@ pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
         event_mode: true,
         early_return: true,
         callback: false,
+        model_exchange: false,
     };
     let start = |flags, ask| {
         [
@@ -427,10 +497,54 @@ pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
         Op3::Free { slot: 0 },
         Op3::Reset { slot: 0 },
     ]);
+    // Model exchange: the event iteration, continuous-time evaluations with a state the
+    // importer moved, an event, an FMU state and its round trip, co-simulation calls refused.
+    let me_flags = Flags {
+        logging_on: true,
+        model_exchange: true,
+        ..Flags::default()
+    };
+    let me_call = |call| Op3::Me { slot: 0, call };
+    let mut me = start(me_flags, false).to_vec();
+    me.extend([
+        me_call(MeCall::Nominals),
+        Op3::ExitInitialization { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.5)),
+        me_call(MeCall::SetStates {
+            index: 2,
+            value: 0.02,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vr("der(w2)"),
+            known: vr("e2"),
+            seed: 1.0,
+        }),
+        Op3::GetState { slot: 0, state: 0 },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        Op3::EnterStepMode { slot: 0 },
+        me_call(MeCall::States),
+        Op3::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op3::SetState { slot: 0, state: 1 },
+        me_call(MeCall::Derivatives),
+        Op3::Terminate { slot: 0 },
+    ]);
+
     vec![
         ("fmi3_event_mode", event_mode),
         ("fmi3_callback_asks", asking),
         ("fmi3_bad_input", bad),
+        ("fmi3_model_exchange", me),
     ]
 }
 
@@ -487,6 +601,38 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
         assert_eq!(fmi3Terminate(c), fmi3OK);
         take("fmi3_terminated");
         fmi3FreeInstance(c);
+    }
+    // A model-exchange state in Continuous-Time Mode (the target's co-simulation instance
+    // refuses it for its interface).
+    let me = fmi3::instantiate(
+        "seeds3 me",
+        Flags {
+            model_exchange: true,
+            ..Flags::default()
+        },
+        null_mut(),
+    );
+    let mut flags = [false; 5];
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(me, false, 0.0, 0.0, false, 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(me), fmi3OK);
+        let [a, b, d, e, f] = &mut flags;
+        assert_eq!(
+            fmi3UpdateDiscreteStates(me, a, b, d, e, f, &mut 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3EnterContinuousTimeMode(me), fmi3OK);
+        assert_eq!(fmi3SetTime(me, 0.25), fmi3OK);
+        let blob = fmi3::snapshot(me).expect("a state in continuous-time mode");
+        taken.push((
+            "fmi3_model_exchange",
+            [&[3u8][..], &blob[HEADER_LEN..]].concat(),
+        ));
+        fmi3FreeInstance(me);
     }
     taken
 }

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailVehicle"
-  guid="{b5e9474e-58f4-20e8-8936-d4df3ce22385}"
+  guid="{bfc6c0ed-d2e6-727a-9506-7b875ea94f51}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -288,7 +288,7 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="A.M_motor" valueReference="44" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated">
@@ -312,7 +312,7 @@
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="B.M_motor" valueReference="50" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated">
@@ -340,7 +340,7 @@
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="A2.P_peak" valueReference="57" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
@@ -352,7 +352,7 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="A3.P" valueReference="60" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated">
@@ -368,7 +368,7 @@
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="A3.P_peak" valueReference="64" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
@@ -380,7 +380,7 @@
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="B2.P" valueReference="67" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated">
@@ -396,7 +396,7 @@
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="B2.P_peak" valueReference="71" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
@@ -408,7 +408,7 @@
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="B3.P" valueReference="74" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated">
@@ -424,7 +424,7 @@
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm" nominal="1"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="B3.P_peak" valueReference="78" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated">
@@ -436,7 +436,7 @@
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="A2.mode" valueReference="81" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated">
@@ -504,23 +504,23 @@
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="1"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="1"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="at_rest" valueReference="102" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated">
@@ -528,7 +528,7 @@
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="E_kinetic" valueReference="104" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated">
@@ -548,7 +548,7 @@
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated">
@@ -556,63 +556,63 @@
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 116 -->
     <ScalarVariable name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s"/>
+      <Real unit="1/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s"/>
+      <Real unit="1/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated">

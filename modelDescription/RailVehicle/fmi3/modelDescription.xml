@@ -4,11 +4,21 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailVehicle"
-  instantiationToken="{f5b84f6c-07e3-c5ff-fa0e-8b55f854442c}"
+  instantiationToken="{4127928c-4794-220b-ad6d-358870b95c77}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
   variableNamingConvention="structured">
+  <ModelExchange
+    modelIdentifier="RailVehicle"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="false"
+    needsCompletedIntegratorStep="true"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="RailVehicle"
     needsExecutionTool="false"
@@ -154,44 +164,44 @@
     <Float64 name="B3.zr" valueReference="40" description="rail height offset under wheel B3, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="A.M12" valueReference="41" description="moment in group A's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="A.M13" valueReference="42" description="moment in group A's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="A.M_motor" valueReference="44" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="A.M12_peak" valueReference="45" description="running maximum of abs(A.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="A.M13_peak" valueReference="46" description="running maximum of abs(A.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="B.M12" valueReference="47" description="moment in group B's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="B.M13" valueReference="48" description="moment in group B's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="B.M_motor" valueReference="50" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="B.M12_peak" valueReference="51" description="running maximum of abs(B.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="B.M13_peak" valueReference="52" description="running maximum of abs(B.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
     <Float64 name="A2.P" valueReference="53" description="vertical load on wheel A2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A2.F" valueReference="54" description="tangential rail force on the vehicle at wheel A2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A2.v0" valueReference="55" description="slip velocity of wheel A2: v - r_A2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="A2.P_peak" valueReference="57" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A2.P_min" valueReference="58" description="running minimum of A2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="A3.P" valueReference="60" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A3.F" valueReference="61" description="tangential rail force on the vehicle at wheel A3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A3.v0" valueReference="62" description="slip velocity of wheel A3: v - r_A3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="A3.P_peak" valueReference="64" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="A3.P_min" valueReference="65" description="running minimum of A3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="B2.P" valueReference="67" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B2.F" valueReference="68" description="tangential rail force on the vehicle at wheel B2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B2.v0" valueReference="69" description="slip velocity of wheel B2: v - r_B2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="B2.P_peak" valueReference="71" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B2.P_min" valueReference="72" description="running minimum of B2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="B3.P" valueReference="74" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B3.F" valueReference="75" description="tangential rail force on the vehicle at wheel B3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B3.v0" valueReference="76" description="slip velocity of wheel B3: v - r_B3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
     <Float64 name="B3.P_peak" valueReference="78" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
     <Float64 name="B3.P_min" valueReference="79" description="running minimum of B3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Int32 name="A2.mode" valueReference="81" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
     <Int32 name="A3.mode" valueReference="82" description="contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
     <Int32 name="B2.mode" valueReference="83" description="contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
@@ -208,66 +218,92 @@
     <Int32 name="A3.lift_offs" valueReference="94" description="number of lift-offs of wheel A3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
     <Int32 name="B2.lift_offs" valueReference="95" description="number of lift-offs of wheel B2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
     <Int32 name="B3.lift_offs" valueReference="96" description="number of lift-offs of wheel B3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Float64 name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m"/>
-    <Float64 name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m"/>
-    <Float64 name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1"/>
-    <Float64 name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1"/>
+    <Float64 name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s" nominal="1"/>
+    <Float64 name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="1"/>
+    <Float64 name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="0.001"/>
+    <Float64 name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
+    <Float64 name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
     <Boolean name="at_rest" valueReference="102" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Float64 name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="E_kinetic" valueReference="104" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="E_elastic" valueReference="105" description="elastic energy: the shafts and the track springs in contact" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="E_potential" valueReference="106" description="change of the frame's gravity potential since the start" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
     <Float64 name="E_damping" valueReference="107" description="energy dissipated by the shaft and track damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
     <Float64 name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(A.w1)" valueReference="126" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(A.q2)" valueReference="127" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(A2.w)" valueReference="128" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(A.q3)" valueReference="129" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(A3.w)" valueReference="130" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(A.delta)" valueReference="131" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(B.phi1)" valueReference="132" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(B.w1)" valueReference="133" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(B.q2)" valueReference="134" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(B2.w)" valueReference="135" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(B.q3)" valueReference="136" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(B3.w)" valueReference="137" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(B.delta)" valueReference="138" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="der(x)" valueReference="139" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(v)" valueReference="140" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(z)" valueReference="141" description="heave rate" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(sx)" valueReference="142" description="pitch rate" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(sy)" valueReference="143" description="roll rate" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(z_rate)" valueReference="144" description="heave acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(sx_rate)" valueReference="145" description="pitch acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2"/>
-    <Float64 name="der(sy_rate)" valueReference="146" description="roll acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2"/>
-    <Float64 name="der(E_motor)" valueReference="147" description="power of both motors" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(E_damping_shafts)" valueReference="148" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(E_rolling)" valueReference="149" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(A2.W_slip)" valueReference="150" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(A3.W_slip)" valueReference="151" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(B2.W_slip)" valueReference="152" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(B3.W_slip)" valueReference="153" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(E_damping_track)" valueReference="154" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(W_rail)" valueReference="155" description="power of the moving rails" causality="local" variability="continuous" initial="calculated" unit="W"/>
-    <Float64 name="der(W_transfer)" valueReference="156" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
+    <Float64 name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
+    <Float64 name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
+    <Float64 name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
+    <Float64 name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
+    <Float64 name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="112"/>
+    <Float64 name="der(A.w1)" valueReference="126" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="43"/>
+    <Float64 name="der(A.q2)" valueReference="127" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="113"/>
+    <Float64 name="der(A2.w)" valueReference="128" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="56"/>
+    <Float64 name="der(A.q3)" valueReference="129" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="114"/>
+    <Float64 name="der(A3.w)" valueReference="130" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="63"/>
+    <Float64 name="der(A.delta)" valueReference="131" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="115"/>
+    <Float64 name="der(B.phi1)" valueReference="132" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="116"/>
+    <Float64 name="der(B.w1)" valueReference="133" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="49"/>
+    <Float64 name="der(B.q2)" valueReference="134" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="117"/>
+    <Float64 name="der(B2.w)" valueReference="135" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="70"/>
+    <Float64 name="der(B.q3)" valueReference="136" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="118"/>
+    <Float64 name="der(B3.w)" valueReference="137" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="77"/>
+    <Float64 name="der(B.delta)" valueReference="138" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="119"/>
+    <Float64 name="der(x)" valueReference="139" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="98"/>
+    <Float64 name="der(v)" valueReference="140" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="97"/>
+    <Float64 name="der(z)" valueReference="141" description="heave rate" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="99"/>
+    <Float64 name="der(sx)" valueReference="142" description="pitch rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="100"/>
+    <Float64 name="der(sy)" valueReference="143" description="roll rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="101"/>
+    <Float64 name="der(z_rate)" valueReference="144" description="heave acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="120"/>
+    <Float64 name="der(sx_rate)" valueReference="145" description="pitch acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="121"/>
+    <Float64 name="der(sy_rate)" valueReference="146" description="roll acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="122"/>
+    <Float64 name="der(E_motor)" valueReference="147" description="power of both motors" causality="local" variability="continuous" initial="calculated" unit="W" derivative="103"/>
+    <Float64 name="der(E_damping_shafts)" valueReference="148" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="123"/>
+    <Float64 name="der(E_rolling)" valueReference="149" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W" derivative="108"/>
+    <Float64 name="der(A2.W_slip)" valueReference="150" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="59"/>
+    <Float64 name="der(A3.W_slip)" valueReference="151" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="66"/>
+    <Float64 name="der(B2.W_slip)" valueReference="152" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="73"/>
+    <Float64 name="der(B3.W_slip)" valueReference="153" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="80"/>
+    <Float64 name="der(E_damping_track)" valueReference="154" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="124"/>
+    <Float64 name="der(W_rail)" valueReference="155" description="power of the moving rails" causality="local" variability="continuous" initial="calculated" unit="W" derivative="110"/>
+    <Float64 name="der(W_transfer)" valueReference="156" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated" unit="W" derivative="111"/>
+    <Float64 name="event_indicator_1" valueReference="158" description="switching function 1 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_2" valueReference="159" description="switching function 2 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_3" valueReference="160" description="switching function 3 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_4" valueReference="161" description="switching function 4 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_5" valueReference="162" description="switching function 5 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_6" valueReference="163" description="switching function 6 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_7" valueReference="164" description="switching function 7 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_8" valueReference="165" description="switching function 8 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_9" valueReference="166" description="switching function 9 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_10" valueReference="167" description="switching function 10 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_11" valueReference="168" description="switching function 11 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_12" valueReference="169" description="switching function 12 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_13" valueReference="170" description="switching function 13 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_14" valueReference="171" description="switching function 14 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_15" valueReference="172" description="switching function 15 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_16" valueReference="173" description="switching function 16 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_17" valueReference="174" description="switching function 17 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_18" valueReference="175" description="switching function 18 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_19" valueReference="176" description="switching function 19 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_20" valueReference="177" description="switching function 20 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_21" valueReference="178" description="switching function 21 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_22" valueReference="179" description="switching function 22 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_23" valueReference="180" description="switching function 23 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_24" valueReference="181" description="switching function 24 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_25" valueReference="182" description="switching function 25 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_26" valueReference="183" description="switching function 26 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="41" dependencies=""/>
@@ -341,6 +377,38 @@
     <Output valueReference="109" dependencies=""/>
     <Output valueReference="110" dependencies=""/>
     <Output valueReference="111" dependencies=""/>
+    <ContinuousStateDerivative valueReference="125" dependencies="43"/>
+    <ContinuousStateDerivative valueReference="126" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="127" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="128" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="129" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="130" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="49"/>
+    <ContinuousStateDerivative valueReference="133" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="134" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="135" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="136" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="137" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="138" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="139" dependencies="97"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="120"/>
+    <ContinuousStateDerivative valueReference="142" dependencies="121"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="122"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="151" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="152" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="153" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="154" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="155" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="156" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
     <InitialUnknown valueReference="41" dependencies=""/>
     <InitialUnknown valueReference="42" dependencies=""/>
     <InitialUnknown valueReference="43" dependencies=""/>
@@ -412,5 +480,76 @@
     <InitialUnknown valueReference="109" dependencies=""/>
     <InitialUnknown valueReference="110" dependencies=""/>
     <InitialUnknown valueReference="111" dependencies=""/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <EventIndicator valueReference="158"/>
+    <EventIndicator valueReference="159"/>
+    <EventIndicator valueReference="160"/>
+    <EventIndicator valueReference="161"/>
+    <EventIndicator valueReference="162"/>
+    <EventIndicator valueReference="163"/>
+    <EventIndicator valueReference="164"/>
+    <EventIndicator valueReference="165"/>
+    <EventIndicator valueReference="166"/>
+    <EventIndicator valueReference="167"/>
+    <EventIndicator valueReference="168"/>
+    <EventIndicator valueReference="169"/>
+    <EventIndicator valueReference="170"/>
+    <EventIndicator valueReference="171"/>
+    <EventIndicator valueReference="172"/>
+    <EventIndicator valueReference="173"/>
+    <EventIndicator valueReference="174"/>
+    <EventIndicator valueReference="175"/>
+    <EventIndicator valueReference="176"/>
+    <EventIndicator valueReference="177"/>
+    <EventIndicator valueReference="178"/>
+    <EventIndicator valueReference="179"/>
+    <EventIndicator valueReference="180"/>
+    <EventIndicator valueReference="181"/>
+    <EventIndicator valueReference="182"/>
+    <EventIndicator valueReference="183"/>
   </ModelStructure>
 </fmiModelDescription>
