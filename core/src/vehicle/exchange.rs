@@ -2,7 +2,8 @@
 //! vector, the vehicle evaluates it in its current modes, and at an event decides the new
 //! modes with the co-simulation loop's own decision and projection
 //! ([`Vehicle::decide_now`], `events::settle`). The event indicators are the switching
-//! functions (docs/vehicle.md section 4), the ones co-simulation locates.
+//! functions (docs/vehicle.md section 4), the ones co-simulation locates; the directional
+//! derivative is exact (`tangent.rs`).
 
 use super::decision::Fired;
 use super::events::ModeChange;
@@ -14,15 +15,6 @@ use crate::solver::Rhs as _;
 
 /// Look-ahead along the derivative for a function at zero at an event (s), as the drive's.
 const SIMULTANEOUS: f64 = 1e-9;
-/// The directional derivative's step: this fraction of the nominal scales.
-const TANGENT_STEP: f64 = 1e-6;
-/// The inputs' nominal scales for that step: motor torques, friction coefficients, rail
-/// heights.
-const INPUT_SCALE: VehicleInputs = VehicleInputs {
-    tau_ext: [1e4; 2],
-    f0: [0.25; 4],
-    zr: [1e-3; 4],
-};
 
 impl Vehicle {
     /// f(t, y) in the current modes with the inputs `ramp` (the present's by default).
@@ -54,41 +46,9 @@ impl Vehicle {
         })
     }
 
-    /// The directional derivative of f along (dx, du) by a central difference with a step
-    /// of [`TANGENT_STEP`] of the nominal scales. In one mode f is a polynomial of degree at
-    /// most three in (y, u): the loads, forces and accelerations are linear, the power
-    /// integrands bilinear, the slip power f0 P v0 cubic; so the central difference has no
-    /// error of first or second order, its truncation error is of order TANGENT_STEP² of the
-    /// slip power's third derivative, and its rounding about 1e-10 relative. A step across
-    /// a load's clamp at zero (a wheel in contact within TANGENT_STEP of zero load) would
-    /// not be the current mode's derivative; the decision lifts such a wheel off.
+    /// The directional derivative of f along (dx, du), exact (`tangent.rs`).
     pub(super) fn exchange_tangent(&self, dx: &[f64], du: &VehicleInputs) -> Vector {
-        let n = self.exchange_nominals();
-        let du_parts = du.tau_ext.iter().chain(&du.f0).chain(&du.zr);
-        let scales = INPUT_SCALE;
-        let u_scales = scales.tau_ext.iter().chain(&scales.f0).chain(&scales.zr);
-        let size = dx
-            .iter()
-            .zip(&n)
-            .map(|(d, s)| (d / s).abs())
-            .chain(du_parts.zip(u_scales).map(|(d, s)| (d / s).abs()))
-            .fold(0.0, f64::max);
-        if size == 0.0 {
-            return [0.0; DIM];
-        }
-        let h = TANGENT_STEP / size;
-        let side = |s: f64| {
-            let y: Vector = std::array::from_fn(|i| self.y[i] + s * h * dx[i]);
-            let v = &self.ramp.value;
-            let value = VehicleInputs {
-                tau_ext: std::array::from_fn(|g| v.tau_ext[g] + s * h * du.tau_ext[g]),
-                f0: std::array::from_fn(|j| v.f0[j] + s * h * du.f0[j]),
-                zr: std::array::from_fn(|j| v.zr[j] + s * h * du.zr[j]),
-            };
-            self.rates(&y, InputRamp { value, ..self.ramp })
-        };
-        let (plus, minus) = (side(1.0), side(-1.0));
-        std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h))
+        self.exact_tangent(dx, du)
     }
 
     /// Folds the present's signals into the running peaks (an accepted step).
@@ -166,11 +126,11 @@ mod tests {
             / scale
     }
 
-    /// The directional derivative against central differences with a step a thousand times
-    /// larger (no first- or second-order error: they agree to 1e-6), in the modes of a
-    /// rolling vehicle, a lifted and a slipping wheel, and a vehicle at rest; along a pure
-    /// speed direction der(x) = v gives exactly 1. (Not at a wheel in contact at zero load,
-    /// warp_beyond's A3 at the start: a step across the load's clamp, docs/vehicle.md §11.)
+    /// The exact directional derivative against central differences (a step of 1e-6 of the
+    /// nominal scales along a direction in every state and input: they agree to 1e-6,
+    /// measured 1e-10), in the modes of the differential with a spinning wheel, a rolling
+    /// vehicle, a lifted and a slipping wheel, and a vehicle at rest; along a pure speed
+    /// direction der(x) = v gives exactly 1.
     #[test]
     fn the_directional_derivative_agrees_with_central_differences() {
         let mut warped = VehicleParams::default();
@@ -182,18 +142,28 @@ mod tests {
             "/../validation/tracks/dip_left.csv"
         )
         .into();
+        let mut differential = VehicleParams::default();
+        differential.drive.mechanism = crate::model::Mechanism::Differential;
+        differential.drive.motor_a = 40e3;
+        differential.frame.cx = 0.4;
+        differential.frame.cy = 0.5;
         let cases = [
+            at(differential, 0.1),
             at(VehicleParams::default(), 1.0),
             at(warped, 0.5),
             at(VehicleParams::default(), 0.0),
             at(dip, 1.27),
         ];
-        assert!(!cases[1].mode.wheels[1].on, "A3 lifted");
         assert!(
-            cases[3].mode.wheels.iter().any(|w| w.on && w.c != 0),
+            cases[0].mode.wheels[3].c != 0,
+            "B3 spins on the differential"
+        );
+        assert!(!cases[2].mode.wheels[1].on, "A3 lifted");
+        assert!(
+            cases[4].mode.wheels.iter().any(|w| w.on && w.c != 0),
             "a wheel slips"
         );
-        assert_eq!(cases[2].mode.veh, 0, "at rest");
+        assert_eq!(cases[3].mode.veh, 0, "at rest");
         for v in &cases {
             let n = v.exchange_nominals();
             let dx: Vector = std::array::from_fn(|i| n[i] * ((i * 7 % 11) as f64 - 5.0) / 5.0);
@@ -203,7 +173,7 @@ mod tests {
                 zr: [1e-5, -2e-5, 0.0, 3e-5],
             };
             let exact = v.exchange_tangent(&dx, &du);
-            let h = 1e-3;
+            let h = 1e-6;
             let side = |s: f64| {
                 let y: Vector = std::array::from_fn(|i| v.y[i] + s * h * dx[i]);
                 let u = &v.ramp.value;
@@ -215,8 +185,8 @@ mod tests {
                 v.rates(&y, InputRamp { value, ..v.ramp })
             };
             let (plus, minus) = (side(1.0), side(-1.0));
-            let coarse: Vector = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
-            let d = distance(&exact, &coarse);
+            let central: Vector = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
+            let d = distance(&exact, &central);
             assert!(d <= 1e-6, "t = {}: {d:e}", v.t);
             let mut speed = [0.0; DIM];
             speed[ix::V] = 1.0;

@@ -193,6 +193,16 @@ impl Frame {
         (self.mass_inv * f).into()
     }
 
+    /// The change of q'' with the loads' changes `d_loads` and the traction's `d_total`
+    /// ([`Frame::accelerations`] is affine in both: its weight term drops out).
+    pub fn acceleration_change(&self, d_loads: &[f64; 4], d_total: f64) -> [f64; 3] {
+        let mut f = Vector3::new(0.0, self.params.h * d_total, 0.0);
+        for (row, load) in self.rows.iter().zip(d_loads) {
+            f += *load * Vector3::from(*row);
+        }
+        (self.mass_inv * f).into()
+    }
+
     /// Kinetic energy of heave, pitch and roll, q'^T (M G G^T + diag(0, Iy, Ix)) q' / 2.
     pub fn kinetic(&self, dq: &[f64; 3]) -> f64 {
         let v = Vector3::from(*dq);

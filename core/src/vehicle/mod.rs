@@ -22,6 +22,7 @@ mod restore;
 pub mod rhs;
 pub mod support;
 pub mod switching;
+mod tangent;
 pub mod track;
 pub mod variables;
 
