@@ -232,4 +232,100 @@ mod tests {
         v.derivatives(&mut dx);
         assert!(dx[ix::V] > 0.0, "the vehicle accelerates: {}", dx[ix::V]);
     }
+
+    /// One classical Runge-Kutta step of length `h` from (t, y0) through the model-exchange
+    /// calls an importer makes; leaves the vehicle at (t + h, y1).
+    fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64) -> Vector {
+        let f = |v: &mut Vehicle, t: f64, y: &Vector| {
+            v.set_time(t);
+            v.set_continuous_states(y);
+            let mut dx = [0.0; DIM];
+            v.derivatives(&mut dx);
+            dx
+        };
+        let along = |k: &Vector, s: f64| -> Vector { std::array::from_fn(|i| y0[i] + s * k[i]) };
+        let k1 = f(v, t, y0);
+        let k2 = f(v, t + h / 2.0, &along(&k1, h / 2.0));
+        let k3 = f(v, t + h / 2.0, &along(&k2, h / 2.0));
+        let k4 = f(v, t + h, &along(&k3, h));
+        let y1: Vector =
+            std::array::from_fn(|i| y0[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        v.set_time(t + h);
+        v.set_continuous_states(&y1);
+        y1
+    }
+
+    /// An importer's loop: fixed RK4 steps of `h`, a step whose end has an event indicator
+    /// below zero (that was not at its start) cut by bisection to 1e-12 s, then the
+    /// discrete-state update; returns the mode changes.
+    fn model_exchange_run(p: VehicleParams, t_end: f64, h: f64) -> Vec<ModeChange> {
+        let mut v = at(p, 0.0);
+        v.hand_over_integration();
+        let mut changes = Vec::new();
+        let mut t = 0.0;
+        let crossed =
+            |z0: &[f64; COUNT], z: &[f64; COUNT]| (0..COUNT).any(|k| z0[k] >= 0.0 && z[k] < 0.0);
+        while t < t_end {
+            let y0 = v.y;
+            let z0 = v.exchange_indicators();
+            rk4(&mut v, t, &y0, h);
+            if !crossed(&z0, &v.exchange_indicators()) {
+                t += h;
+                v.completed_step();
+                continue;
+            }
+            let (mut lo, mut hi) = (0.0, h);
+            while hi - lo > 1e-12 {
+                let mid = 0.5 * (lo + hi);
+                rk4(&mut v, t, &y0, mid);
+                if crossed(&z0, &v.exchange_indicators()) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            rk4(&mut v, t, &y0, hi);
+            t += hi;
+            v.completed_step();
+            v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
+        }
+        changes
+    }
+
+    /// warp_beyond's first 0.9 s through Model Exchange: A3 (at zero load) spins and lifts
+    /// off, the traction rocks the frame onto B2, which touches down, sticks and slips, as
+    /// in co-simulation: the same six contact changes, each within 1e-6 s of co-simulation's
+    /// (measured 2.5e-11 s).
+    #[test]
+    fn model_exchange_finds_co_simulation_s_events() {
+        let mut p = VehicleParams::default();
+        p.frame.e[0] = 0.03;
+        let contacts = |changes: &[ModeChange]| -> Vec<(f64, [(bool, i8); 4])> {
+            changes
+                .iter()
+                .filter(|c| {
+                    (0..4).any(|j| {
+                        let (o, n) = (c.old.wheels[j], c.new.wheels[j]);
+                        o.on != n.on || o.c != n.c
+                    })
+                })
+                .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
+                .collect()
+        };
+        let me = contacts(&model_exchange_run(p.clone(), 0.9, 1e-5));
+        let mut v = at(p, 0.0);
+        let mut cs = Vec::new();
+        let ramp = InputRamp {
+            value: VehicleInputs::default(),
+            slope: VehicleInputs::ZERO,
+        };
+        v.advance_to(0.9, &ramp, &mut |c| cs.push(*c)).unwrap();
+        let cs = contacts(&cs);
+        assert!(cs.len() >= 5, "{cs:?}");
+        assert_eq!(me.len(), cs.len(), "{me:?}\n{cs:?}");
+        for (a, b) in me.iter().zip(&cs) {
+            assert_eq!(a.1, b.1, "{me:?}\n{cs:?}");
+            assert!((a.0 - b.0).abs() <= 1e-6, "{a:?} against {b:?}");
+        }
+    }
 }
