@@ -184,6 +184,58 @@ pub fn check_target(t: f64, now: f64, stop_time: Option<f64>) -> Result<(), Adva
     })
 }
 
+/// The guard against chattering modes, shared by the models: mode decisions within
+/// [`Burst::WIDTH`] of the first of them (s, relative to max(1, |t|)) form one burst, and a
+/// burst of more than [`Burst::MAX`] ends the advance with [`AdvanceError::Chattering`]. A
+/// physical stick-slip cycle or a bounce takes milliseconds; a burst is the mode logic
+/// chattering (a Zeno sequence included).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Burst {
+    /// The time of the burst's first decision (NaN before any).
+    pub start: f64,
+    /// The decisions since.
+    pub events: u32,
+}
+
+impl Burst {
+    pub const WIDTH: f64 = 1e-9;
+    pub const MAX: u32 = 32;
+    pub const NONE: Burst = Burst {
+        start: f64::NAN,
+        events: 0,
+    };
+
+    /// Counts a decision at `t`: one more of the burst, or the first of a new one.
+    pub fn count(&mut self, t: f64) -> Result<(), AdvanceError> {
+        // NaN (no burst yet) compares false: a new burst.
+        if t - self.start <= Burst::WIDTH * t.abs().max(1.0) {
+            self.events = self.events.saturating_add(1);
+            if self.events > Burst::MAX {
+                return Err(AdvanceError::Chattering {
+                    reached: t,
+                    since: self.start,
+                    events: self.events,
+                });
+            }
+        } else {
+            self.start = t;
+            self.events = 1;
+        }
+        Ok(())
+    }
+
+    /// A guard some run could have left at time `t` (under Model Exchange, `external`, the
+    /// importer may have set the time back): no burst yet, or one that began by then and
+    /// ended an advance at the most.
+    pub fn is_valid(&self, t: f64, external: bool) -> bool {
+        if self.start.is_nan() {
+            self.events == 0
+        } else {
+            (external || self.start <= t) && self.events <= Burst::MAX + 1
+        }
+    }
+}
+
 /// What [`Model::update_discrete_states`] did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DiscreteUpdate {

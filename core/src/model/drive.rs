@@ -11,7 +11,7 @@ use super::modes::decide;
 use super::peaks::{Extrema, Quartic};
 use super::{EventKind, InputRamp, Inputs, Mechanism, ModeEvent, Params, Signal};
 use crate::boundary::{
-    AdvanceError, DiscreteUpdate, Model, Reached, Settings, check_target, check_times,
+    AdvanceError, Burst, DiscreteUpdate, Model, Reached, Settings, check_target, check_times,
 };
 use crate::solver::{
     Attempt, Controller, Dense, Rhs as _, Tolerance, bracket_crossing, initial_step,
@@ -23,11 +23,6 @@ use serde::{Deserialize, Serialize};
 pub(super) const SIMULTANEOUS: f64 = 1e-9;
 /// Events located to this width (s), relative to max(1, |t|).
 const EVENT_WIDTH: f64 = 1e-12;
-/// Mode decisions within this width of the first of them (s, relative to max(1, |t|)) form
-/// one burst; a burst of more than [`MAX_EVENTS_IN_BURST`] ends the advance. A physical
-/// stick-slip cycle takes milliseconds; a burst is the mode logic chattering.
-const BURST_WIDTH: f64 = 1e-9;
-pub(super) const MAX_EVENTS_IN_BURST: u32 = 32;
 
 /// The simulated drive: parameters, inputs, continuous state, contact modes, counters and the
 /// solver's own state, all plain data. `Clone` it (or serialize it with serde) to save a state;
@@ -73,10 +68,8 @@ pub struct Drive {
     pub(super) slips: [u32; 2],
     /// The inputs changed at `t`: the integration restarts there before it goes on.
     pub(super) restart_pending: bool,
-    /// Guard against chattering modes: the time of the first mode change of the current
-    /// burst and the changes since (see [`BURST_WIDTH`]).
-    pub(super) burst_start: f64,
-    pub(super) burst_events: u32,
+    /// Guard against chattering modes ([`Burst`]).
+    pub(super) burst: Burst,
     /// The importer integrates (Model Exchange, [`Model::hand_over_integration`]): `t` and `y` are
     /// what it set, and the segment is unused.
     pub(super) external: bool,
@@ -200,20 +193,7 @@ impl Drive {
         fired: [bool; 4],
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
-        // NaN (no burst yet) compares false: a new burst.
-        if self.t - self.burst_start <= BURST_WIDTH * self.t.abs().max(1.0) {
-            self.burst_events = self.burst_events.saturating_add(1);
-            if self.burst_events > MAX_EVENTS_IN_BURST {
-                return Err(AdvanceError::Chattering {
-                    reached: self.t,
-                    since: self.burst_start,
-                    events: self.burst_events,
-                });
-            }
-        } else {
-            self.burst_start = self.t;
-            self.burst_events = 1;
-        }
+        self.burst.count(self.t)?;
         let u = self.inputs.at(self.t);
         let old: Modes = self.sys.modes;
         let decision = decide(&self.params, &u, &mut self.y, &old, &self.now, fired);
@@ -430,8 +410,7 @@ impl Model for Drive {
             peaks: [0.0; 2],
             slips: [0; 2],
             restart_pending: false,
-            burst_start: f64::NAN,
-            burst_events: 0,
+            burst: Burst::NONE,
             external: false,
         };
         // The start need not be consistent with "all stuck" (a lifted wheel, say).

@@ -115,7 +115,6 @@ impl Drive {
 mod tests {
     use super::*;
     use crate::boundary::Model as _;
-    use crate::model::drive::MAX_EVENTS_IN_BURST;
     use crate::model::dynamics::ix;
     use crate::model::{Params, Settings};
 
@@ -169,8 +168,10 @@ mod tests {
     #[test]
     fn a_burst_of_decisions_at_one_instant_is_chattering() {
         let mut d = twisted(0.01);
-        d.burst_start = 0.0;
-        d.burst_events = MAX_EVENTS_IN_BURST;
+        d.burst = crate::boundary::Burst {
+            start: 0.0,
+            events: crate::boundary::Burst::MAX,
+        };
         let err = d.update_discrete_states(&mut |_| {}).unwrap_err();
         assert!(matches!(err, AdvanceError::Chattering { .. }), "{err}");
     }

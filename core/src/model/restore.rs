@@ -3,7 +3,7 @@
 
 use super::Drive;
 use super::Inputs;
-use super::drive::{MAX_EVENTS_IN_BURST, tolerance};
+use super::drive::tolerance;
 use super::dynamics::{DIM, ModeSystem, evaluate, moment_functionals};
 use super::peaks::{Extrema, Quartic};
 use crate::boundary::Model as _;
@@ -84,15 +84,8 @@ impl Drive {
         if !peaks_ok {
             return Err(bad("peaks", f64::NAN));
         }
-        // No burst yet, or one that began by now and ended an advance at the most.
-        let burst_ok = if self.burst_start.is_nan() {
-            self.burst_events == 0
-        } else {
-            (self.external || self.burst_start <= self.t)
-                && self.burst_events <= MAX_EVENTS_IN_BURST + 1
-        };
-        if !burst_ok {
-            return Err(bad("event guard", self.burst_start));
+        if !self.burst.is_valid(self.t, self.external) {
+            return Err(bad("event guard", self.burst.start));
         }
         Ok(())
     }
@@ -116,12 +109,11 @@ mod tests {
         assert_eq!(d.validate(), Ok(()));
         let guard = |start: f64, events: u32| {
             let mut s = d;
-            s.burst_start = start;
-            s.burst_events = events;
+            s.burst = crate::boundary::Burst { start, events };
             s.validate().map_err(|e| e.name.into_owned())
         };
         assert_eq!(
-            guard(0.0, MAX_EVENTS_IN_BURST + 1),
+            guard(0.0, crate::boundary::Burst::MAX + 1),
             Ok(()),
             "a burst that ended an advance"
         );
@@ -129,7 +121,7 @@ mod tests {
             (f64::NAN, 1),
             (1.0, 1),
             (f64::INFINITY, 1),
-            (0.0, MAX_EVENTS_IN_BURST + 2),
+            (0.0, crate::boundary::Burst::MAX + 2),
             (0.0, u32::MAX),
         ] {
             assert_eq!(

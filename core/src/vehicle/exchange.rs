@@ -233,6 +233,26 @@ mod tests {
         assert!(dx[ix::V] > 0.0, "the vehicle accelerates: {}", dx[ix::V]);
     }
 
+    /// Decisions at ever closer instants (a Zeno sequence the mode logic might produce) end
+    /// in chattering once a burst holds more than Burst::MAX of them.
+    #[test]
+    fn a_burst_of_decisions_is_chattering() {
+        let mut v = at(VehicleParams::default(), 0.0);
+        v.hand_over_integration();
+        v.burst = crate::boundary::Burst {
+            start: 0.0,
+            events: crate::boundary::Burst::MAX,
+        };
+        let mut x = v.y;
+        x[ix::Q2] = 0.01;
+        v.set_continuous_states(&x);
+        let err = v.update_discrete_states(&mut |_| {}).unwrap_err();
+        assert!(matches!(err, AdvanceError::Chattering { .. }), "{err}");
+        let mut saved = v.clone();
+        saved.burst.events = crate::boundary::Burst::MAX + 2;
+        assert_eq!(saved.validate().unwrap_err().name, "event guard");
+    }
+
     /// One classical Runge-Kutta step of length `h` from (t, y0) through the model-exchange
     /// calls an importer makes; leaves the vehicle at (t + h, y1).
     fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64) -> Vector {

@@ -20,7 +20,7 @@ use super::rhs::{DIM, Evaluation, Segment, Vector, VehicleInputs, ix};
 use super::switching::switching;
 use super::track::Track;
 use crate::boundary::{
-    AdvanceError, InputRamp, Model as _, Reached, Settings, check_target, check_times,
+    AdvanceError, Burst, InputRamp, Model as _, Reached, Settings, check_target, check_times,
 };
 use crate::model::Params;
 use crate::solver::{Attempt, Controller, Dense, Rhs as _, Tolerance, initial_step};
@@ -142,6 +142,9 @@ pub struct Vehicle {
     pub(super) start_potential: f64,
     /// The inputs changed at `t`: the integration restarts there before it goes on.
     pub(super) restart_pending: bool,
+    /// Guard against chattering modes across instants ([`Burst`]; `settle` bounds the
+    /// decisions at one instant).
+    pub(super) burst: Burst,
     /// The importer integrates (Model Exchange): `t` and `y` are what it set.
     pub(super) external: bool,
 }
@@ -227,6 +230,7 @@ impl Vehicle {
             tally: Tally::default(),
             start_potential,
             restart_pending: false,
+            burst: Burst::NONE,
             external: false,
         };
         vehicle
@@ -331,6 +335,7 @@ impl Vehicle {
         fired: Option<Fired>,
         on_event: &mut dyn FnMut(&ModeChange),
     ) -> Result<(), AdvanceError> {
+        self.burst.count(self.t)?;
         let mut seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
         let mut changes = Vec::new();
         let result = settle(

@@ -76,6 +76,9 @@ impl Vehicle {
         if !normal {
             return Err(bad("mode", f64::NAN));
         }
+        if !self.burst.is_valid(self.t, self.external) {
+            return Err(bad("event guard", self.burst.start));
+        }
         // An axle's interval holds its position (to the width of an event's location).
         for (a, &k) in self.axle.iter().enumerate() {
             let s_axle = self.y[super::rhs::ix::X] + f.frame.rows[2 * a][1];
