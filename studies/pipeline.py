@@ -31,10 +31,11 @@ def settings(study: Study) -> Settings:
 
 
 def with_metrics(row: dict, study: Study) -> dict:
-    """A worker's raw row (final outputs, first-event time) with the profile's metrics."""
+    """A worker's raw row (final outputs, the first and last counted events) with the
+    profile's metrics."""
     if row["status"] != "ok":
         return row
-    return {**row, **study.profile.compute(row["outputs"], row["first_event"])}
+    return {**row, **study.profile.compute(row["outputs"], row["events"])}
 
 
 def run_study(

@@ -5,8 +5,9 @@ mechanism enumeration and the default stop time are read from the FMU's own
 modelDescription.xml (model.py), and the worker-side run loop (runner.py) is told what to
 set and read. A `Profile` adds what a model description cannot say: which enumeration
 selects the mechanism, which outputs are read at the end of a run, which event counters
-have their first event located in time, and how the per-run metrics are computed from
-those outputs (on the client, so the workers need none of this).
+have their first and last events located in time (the steady cycle the rates per km are
+measured over, see cycle_metrics), and how the per-run metrics are computed from those
+outputs (on the client, so the workers need none of this).
 
 A study picks its FMU with `[study] fmu = "NAME"` (default "RailDrive"); the file is
 `--fmu PATH`, else `$NAME_FMU` (upper case, e.g. $RAILDRIVE_FMU), else
@@ -48,13 +49,13 @@ class Profile:
     name: str  # the FMU's modelName, and the value of [study] fmu
     build_hint: str  # how to get the FMU file
     selector: str  # Enumeration parameter that [study] mechanisms sets
-    real_outputs: tuple[str, ...]  # read once at the end of a run
+    real_outputs: tuple[str, ...]  # read at the end of a run (and at the first and last counted event)
     integer_outputs: tuple[str, ...]
-    counters: tuple[str, ...]  # Integer outputs whose first increase is located in time
-    event_time_key: str  # [run] key of the resolution of that time
+    counters: tuple[str, ...]  # Integer outputs whose first and last increases are located in time
+    event_time_key: str  # [run] key of the resolution of those times
     metrics: dict[str, Metric]  # result columns, in order
     key_metrics: tuple[str, ...]  # summary table and default plots
-    compute: Callable[[dict[str, float], float], dict[str, float | int]]  # outputs, first event time
+    compute: Callable[[dict[str, float], dict], dict[str, float | int]]  # final outputs, events (runner.py)
 
     @property
     def env_var(self) -> str:
@@ -65,61 +66,127 @@ class Profile:
         return Path(os.environ.get(self.env_var, REPO / "target" / "fmu" / f"{self.name}.fmu"))
 
 
+# --- rates over the steady cycle, shared by the profiles ----------------------------------------
+#
+# A rigid axle with unequal wheel radii is a self-oscillation: the shafts wind up until a wheel
+# slips, the slip relieves them, they wind up again. Counting slips over a fixed horizon and
+# dividing by the distance measures the horizon as much as the cycle: a 120 s run holds whole
+# slips only, so the rate climbs in stairs of one slip per run distance, and the start-up
+# (rest to the first slip, with no slip at all) is averaged in. The rates here are measured
+# over the cycle itself: from the first counted event to the last, both located in time by
+# the runner (to [run] slip_time_resolution), with every output read at those two instants.
+#
+#     rate of Q per km = (Q(t_last) - Q(t_first)) / ((x(t_last) - x(t_first)) / 1000)
+#
+# for any cumulative output Q (an event counter, a slip work, the motor energy): the events
+# after the first, up to and including the last, over the distance between them. For a
+# periodic cycle with its events at the same phase, this window spans whole periods, so the
+# rate is the cycle's exactly, whatever the horizon (up to the bracket's resolution: an error
+# of at most v * resolution in each end's position). A run with no counted event has no cycle:
+# its per-km values are over the whole run from rest, Q(end) / x(end) (0 events per km: no
+# event within the horizon). A run with one event, or with all of them inside one bracket, has
+# an event but no cycle to measure: NaN, lengthen the run.
+
+CYCLE_NOTE = "over the steady cycle, first to last slip (no slip: over the run; one slip: NaN)"
+
+
+def _total(values: dict[str, float], names: tuple[str, ...]) -> float:
+    return sum(float(values[n]) for n in names)
+
+
+def cycle_metrics(
+    final: dict[str, float], events: dict, counters: tuple[str, ...], position: str, per_km: dict[str, tuple[str, ...]]
+) -> dict[str, float | int]:
+    """The cycle's columns (first_slip_time, last_slip_time, cycle_slips, cycle_distance) and,
+    for each name of `per_km`, the per-km rate of the sum of its cumulative outputs, as
+    defined above. `final`: the outputs at the end; `events`: the runner's first and last
+    counted events (times and outputs at them)."""
+    a, b = events["at_first"], events["at_last"]
+    cycle_events = int(_total(b, counters) - _total(a, counters)) if a is not None else 0
+    distance = b[position] - a[position] if a is not None else math.nan
+    row: dict[str, float | int] = {
+        "first_slip_time": events["first_time"],
+        "last_slip_time": events["last_time"],
+        "cycle_slips": cycle_events,
+        "cycle_distance": distance if cycle_events > 0 else math.nan,
+    }
+    for name, names in per_km.items():
+        if a is None:  # no event: over the whole run from rest (a vehicle that did not move: NaN)
+            km = final[position] / 1000.0
+            row[name] = _total(final, names) / km if km > 0 else math.nan
+        elif cycle_events > 0 and distance > 0:
+            row[name] = (_total(b, names) - _total(a, names)) / (distance / 1000.0)
+        else:
+            row[name] = math.nan
+    return row
+
+
+def _cycle_metric_catalog(event: str) -> tuple[Metric, ...]:
+    return (
+        Metric("first_slip_time", "s", f"time of the first {event} (NaN: none)"),
+        Metric("last_slip_time", "s", f"time of the last {event} (NaN: none)"),
+        Metric("cycle_slips", "1", f"{event}s after the first, up to the last: the steady cycle's", integer=True),
+        Metric("cycle_distance", "m", f"distance from the first to the last {event} (NaN: fewer than two)"),
+    )
+
+
 # --- RailDrive ------------------------------------------------------------------------------
+
+_SLIP = "stick -> slip transition"
 
 _RAILDRIVE_METRICS = (
     Metric("M_peak", "N.m", "max of M12_peak and M13_peak", display_unit="kN.m", display_scale=1e-3),
     Metric("M12_peak", "N.m", "peak abs(M12) over the run", display_unit="kN.m", display_scale=1e-3),
     Metric("M13_peak", "N.m", "peak abs(M13) over the run", display_unit="kN.m", display_scale=1e-3),
-    Metric("first_slip_time", "s", "time of the first stick -> slip transition (NaN: none)"),
-    Metric("slips", "1", "stick -> slip transitions, both wheels", integer=True),
-    Metric("slips_2", "1", "stick -> slip transitions of wheel 2", integer=True),
-    Metric("slips_3", "1", "stick -> slip transitions of wheel 3", integer=True),
-    Metric("slips_per_km", "1/km", "slips / distance travelled"),
-    Metric("W_slip_per_km", "J/km", "slip work of both contacts per km", display_unit="kJ/km", display_scale=1e-3),
-    Metric("W_slip_2_per_km", "J/km", "slip work at contact 2 per km", display_unit="kJ/km", display_scale=1e-3),
-    Metric("W_slip_3_per_km", "J/km", "slip work at contact 3 per km", display_unit="kJ/km", display_scale=1e-3),
+    *_cycle_metric_catalog(_SLIP),
+    Metric("slips", "1", "stick -> slip transitions over the run, both wheels", integer=True),
+    Metric("slips_2", "1", "stick -> slip transitions of wheel 2 over the run", integer=True),
+    Metric("slips_3", "1", "stick -> slip transitions of wheel 3 over the run", integer=True),
+    Metric("slips_per_km", "1/km", f"slips per km {CYCLE_NOTE}"),
+    Metric("W_slip_per_km", "J/km", f"slip work of both contacts per km {CYCLE_NOTE}",
+           display_unit="kJ/km", display_scale=1e-3),
+    Metric("W_slip_2_per_km", "J/km", f"slip work at contact 2 per km {CYCLE_NOTE}",
+           display_unit="kJ/km", display_scale=1e-3),
+    Metric("W_slip_3_per_km", "J/km", f"slip work at contact 3 per km {CYCLE_NOTE}",
+           display_unit="kJ/km", display_scale=1e-3),
     Metric("W_slip_2", "J", "slip work at contact 2 over the run"),
     Metric("W_slip_3", "J", "slip work at contact 3 over the run"),
-    Metric("E_motor_per_km", "J/km", "motor work per km", display_unit="kJ/km", display_scale=1e-3),
+    Metric("E_motor_per_km", "J/km", f"motor work per km {CYCLE_NOTE}", display_unit="kJ/km", display_scale=1e-3),
     Metric("E_motor", "J", "motor work over the run"),
     Metric("distance", "m", "distance travelled (x at the end)"),
     Metric("final_speed", "m/s", "vehicle speed v at the end"),
 )
 
+_RAILDRIVE_COUNTERS = ("slips_2", "slips_3")
 
-def _raildrive_metrics(outputs: dict[str, float], first_slip_time: float) -> dict[str, float | int]:
-    """All RailDrive metrics of one run from its final outputs and its first-slip time.
+
+def _raildrive_metrics(outputs: dict[str, float], events: dict) -> dict[str, float | int]:
+    """All RailDrive metrics of one run from its final outputs and its first and last slips.
 
     The FMU integrates peaks, slip counts and energies exactly between communication
-    points, so the values at the end of the horizon are all a run needs. Per-km values
-    compare runs of different length and speed.
+    points, so the values at the end of the horizon and at the two slips are all a run
+    needs. Per-km values are over the steady cycle (cycle_metrics).
     """
-    km = outputs["x"] / 1000.0
-
-    def per_km(value: float) -> float:
-        # A vehicle that did not move has no per-km figures: NaN, not a division by zero.
-        return value / km if km > 0 else math.nan
-
-    slips = int(outputs["slips_2"]) + int(outputs["slips_3"])
+    cycle = cycle_metrics(outputs, events, _RAILDRIVE_COUNTERS, "x", {
+        "slips_per_km": _RAILDRIVE_COUNTERS,
+        "W_slip_per_km": ("W_slip_2", "W_slip_3"),
+        "W_slip_2_per_km": ("W_slip_2",),
+        "W_slip_3_per_km": ("W_slip_3",),
+        "E_motor_per_km": ("E_motor",),
+    })
     return {
         "M_peak": max(outputs["M12_peak"], outputs["M13_peak"]),
         "M12_peak": outputs["M12_peak"],
         "M13_peak": outputs["M13_peak"],
-        "first_slip_time": first_slip_time,
-        "slips": slips,
+        "slips": int(outputs["slips_2"]) + int(outputs["slips_3"]),
         "slips_2": int(outputs["slips_2"]),
         "slips_3": int(outputs["slips_3"]),
-        "slips_per_km": per_km(slips),
-        "W_slip_per_km": per_km(outputs["W_slip_2"] + outputs["W_slip_3"]),
-        "W_slip_2_per_km": per_km(outputs["W_slip_2"]),
-        "W_slip_3_per_km": per_km(outputs["W_slip_3"]),
         "W_slip_2": outputs["W_slip_2"],
         "W_slip_3": outputs["W_slip_3"],
-        "E_motor_per_km": per_km(outputs["E_motor"]),
         "E_motor": outputs["E_motor"],
         "distance": outputs["x"],
         "final_speed": outputs["v"],
+        **cycle,
     }
 
 
@@ -128,8 +195,8 @@ RAILDRIVE = Profile(
     build_hint="build it with `cargo run --release -p fmu-build` (writes target/fmu/RailDrive.fmu)",
     selector="mechanism",
     real_outputs=("M12_peak", "M13_peak", "W_slip_2", "W_slip_3", "E_motor", "x", "v"),
-    integer_outputs=("slips_2", "slips_3"),
-    counters=("slips_2", "slips_3"),
+    integer_outputs=_RAILDRIVE_COUNTERS,
+    counters=_RAILDRIVE_COUNTERS,
     event_time_key="slip_time_resolution",
     metrics={m.name: m for m in _RAILDRIVE_METRICS},
     key_metrics=("M_peak", "slips_per_km", "W_slip_per_km", "E_motor_per_km", "first_slip_time"),

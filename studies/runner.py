@@ -23,13 +23,18 @@ initialization and a few fmi2DoStep calls.
 
 A run advances the whole horizon in communication steps of `step` seconds: the FMU locates
 every event inside fmi2DoStep and integrates its peaks, event counters and energies as
-states, so the values read at the end are exact however long the steps are. The one
-time-resolved quantity, the time of the first event counted by `Settings.counters` (for
-RailDrive: the first slip), is bracketed: before each step the FMU state is saved; when a
-step ends with an event counted, the step is bisected from the saved state
+states, so the values read at the end are exact however long the steps are. Two instants
+are time-resolved, the first and the last event counted by `Settings.counters` (for
+RailDrive: the first and the last slip), so that rates can be measured over the cycle
+between them (profiles.py). Before each step the FMU state is saved; the start state of
+the latest step that counted an event is kept (two state handles swap roles, nothing is
+copied). The first event's step is bisected at once from its saved start state
 (fmi2SetFMUstate, shorter fmi2DoStep) down to `event_time_resolution`, then the state at
-the end of the step is restored and the run goes on. The reported time is the end of the
-final bracket: the event happened in (t - resolution, t].
+the end of the step is restored and the run goes on; after the final outputs are read,
+the last event's step is bisected the same way, for the instant the counters reach their
+final sum. The reported time of each is the end of its final bracket, t: the event
+happened in (t - resolution, t]; all outputs are also read at that t (`at_first`,
+`at_last`), which is where the cycle's cumulative values come from.
 """
 
 from __future__ import annotations
@@ -57,7 +62,7 @@ class Settings:
     selector: str  # Integer/Enumeration variable set from Job.selector_value (RailDrive: mechanism)
     real_outputs: tuple[str, ...]  # read once at the end of a run
     integer_outputs: tuple[str, ...]
-    counters: tuple[str, ...]  # Integer outputs whose first increase is bracketed in time
+    counters: tuple[str, ...]  # Integer outputs whose first and last increases are bracketed in time
 
 
 class Job(NamedTuple):
@@ -118,7 +123,7 @@ class FmuFiles:
         self._instances: dict[int, Instance] = {}
 
     def run_batch(self, jobs: list[Job], settings: Settings) -> list[dict]:
-        """One result row per job, never raises: {run_id, status, error, outputs, first_event}."""
+        """One result row per job, never raises: {run_id, status, error, outputs, events}."""
         return [self._run_one(job, settings) for job in jobs]
 
     def _run_one(self, job: Job, settings: Settings) -> dict:
@@ -130,12 +135,12 @@ class FmuFiles:
             instance = self._instances.get(thread)
             if instance is None:
                 instance = self._instances[thread] = Instance(self.path, self.workdir)
-            outputs, first_event = instance.run(job, settings)
+            outputs, events = instance.run(job, settings)
         except Exception as exc:  # an FMU error ends this run, not the study
             message = _error_message(exc, self._instances.get(thread))
             self._discard_if_broken(thread)
             return {**row, "status": "failed", "error": message}
-        return {**row, "status": "ok", "error": "", "outputs": outputs, "first_event": first_event}
+        return {**row, "status": "ok", "error": "", "outputs": outputs, "events": events}
 
     def _discard_if_broken(self, thread: int) -> None:
         """Keep an instance that fmi2Reset can recover; free one that cannot be reset."""
@@ -182,9 +187,12 @@ class Instance:
         )
         self._slave.instantiate(callbacks=self._callbacks)
         self._fresh = True
-        # Two FMU states, updated in place: the start and the end of the current step.
+        # FMU states, updated in place: the start and the end of the current step, the start
+        # of the latest step that counted an event, and the bisection's lower end.
         self._state_start = fmi2FMUstate()
         self._state_end = fmi2FMUstate()
+        self._state_last = fmi2FMUstate()
+        self._state_scratch = fmi2FMUstate()
         atexit.register(self.close)
 
     def _make_callbacks(self):
@@ -208,8 +216,10 @@ class Instance:
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         return callbacks
 
-    def run(self, job: Job, settings: Settings) -> tuple[dict[str, float], float]:
-        """Simulate one run; return the final outputs and the first-event time (NaN: none)."""
+    def run(self, job: Job, settings: Settings) -> tuple[dict[str, float], dict]:
+        """Simulate one run; return the final outputs and the counted events: a dict with
+        `first_time`, `last_time` (NaN: no event) and `at_first`, `at_last` (all outputs at
+        those instants; None: no event)."""
         from ctypes import byref
 
         s = self._slave
@@ -227,37 +237,67 @@ class Instance:
 
         # Step ends at k * step and exactly at the stop time: no drift, no sliver of a last step.
         n_steps = max(1, math.ceil(settings.stop_time / settings.step - 1e-9))
-        t, first_event = 0.0, math.nan
+        resolution = settings.event_time_resolution
+        t, seen = 0.0, 0  # seen: the counters' sum at t
+        first = last_step = None  # (time, outputs) of the first event; (lo, hi) of the last event's step
         for k in range(1, n_steps + 1):
             h = (settings.stop_time if k == n_steps else k * settings.step) - t
-            if counters and math.isnan(first_event):
+            if counters:
                 s.fmi2GetFMUstate(s.component, byref(self._state_start))
             s.doStep(t, h)
-            if counters and math.isnan(first_event) and sum(s.getInteger(counters)) > 0:
-                first_event = self._bracket_first_event(counters, t, t + h, settings.event_time_resolution)
+            if counters:
+                count = sum(s.getInteger(counters))
+                if count > seen:
+                    if first is None:
+                        s.fmi2GetFMUstate(s.component, byref(self._state_end))
+                        first = self._locate(counters, self._state_start, t, t + h, 1, resolution, settings)
+                        s.fmi2SetFMUstate(s.component, self._state_end)
+                    # Keep this step's start state: the handles swap, the old one is reused.
+                    self._state_start, self._state_last = self._state_last, self._state_start
+                    last_step, seen = (t, t + h), count
             t += h
+        outputs = self._outputs(settings)
+        last = first
+        if last_step is not None and seen > 1:
+            last = self._locate(counters, self._state_last, *last_step, seen, resolution, settings)
+        s.terminate()
+        events = {
+            "first_time": first[0] if first else math.nan,
+            "last_time": last[0] if last else math.nan,
+            "at_first": first[1] if first else None,
+            "at_last": last[1] if last else None,
+        }
+        return outputs, events
+
+    def _outputs(self, settings: Settings) -> dict[str, float]:
+        s = self._slave
         outputs = dict(zip(settings.real_outputs, s.getReal([self._vr[n] for n in settings.real_outputs])))
         outputs.update(zip(settings.integer_outputs, s.getInteger([self._vr[n] for n in settings.integer_outputs])))
-        s.terminate()
-        return outputs, first_event
+        return outputs
 
-    def _bracket_first_event(self, counters: list[int], lo: float, hi: float, resolution: float) -> float:
-        """Bisect (lo, hi] for the first event; leave the instance at the end of the step."""
+    def _locate(self, counters: list[int], start, lo: float, hi: float, target: int, resolution: float,
+                settings: Settings) -> tuple[float, dict[str, float]]:
+        """Bisect (lo, hi] for the instant the counters' sum reaches `target`, from the FMU
+        state `start` at lo (left unchanged); return the end t of the final bracket and the
+        outputs at t. Leaves the instance at t: the caller restores the state it needs."""
         from ctypes import byref
 
         s = self._slave
-        s.fmi2GetFMUstate(s.component, byref(self._state_end))
+        at, at_hi = start, False  # the state at lo; whether the instance is at hi
         while hi - lo > resolution:
             h = 0.5 * (hi - lo)
-            s.fmi2SetFMUstate(s.component, self._state_start)
+            s.fmi2SetFMUstate(s.component, at)
             s.doStep(lo, h)
-            if sum(s.getInteger(counters)) > 0:
-                hi = lo + h
+            if sum(s.getInteger(counters)) >= target:
+                hi, at_hi = lo + h, True
             else:
                 lo += h  # the FMU's time after the step, to the last bit
-                s.fmi2GetFMUstate(s.component, byref(self._state_start))
-        s.fmi2SetFMUstate(s.component, self._state_end)
-        return hi
+                s.fmi2GetFMUstate(s.component, byref(self._state_scratch))
+                at, at_hi = self._state_scratch, False
+        if not at_hi:
+            s.fmi2SetFMUstate(s.component, at)
+            s.doStep(lo, hi - lo)
+        return hi, self._outputs(settings)
 
     def recover(self) -> bool:
         """After a failed run: fmi2Reset (allowed after fmi2Error); False if that fails too."""
@@ -277,7 +317,7 @@ class Instance:
             return
         slave, self._slave = self._slave, None
         try:
-            for state in (self._state_start, self._state_end):
+            for state in (self._state_start, self._state_end, self._state_last, self._state_scratch):
                 if state:
                     slave.fmi2FreeFMUstate(slave.component, byref(state))
             slave.freeInstance()

@@ -32,7 +32,11 @@ DISTRIBUTIONS = {
 RESERVED_COLUMNS = ("run_id", "case", "mechanism", "status", "error")
 
 DEFAULT_STEP = 1.0  # s: communication step; cost is per run, not per step (see runner.py)
-DEFAULT_EVENT_TIME_RESOLUTION = 1e-3  # s (RailDrive: [run] slip_time_resolution)
+# s (RailDrive: [run] slip_time_resolution). 0.1 ms: the rates over the cycle read the
+# cumulative outputs at the bracket's end, and a slip's work grows as the square of the time
+# since its onset, so at 0.1 ms each end of the cycle is off by about 0.01 J (at 1 ms: 1 J,
+# of about 450 J per RailDrive slip). A bracket costs one fmi2DoStep per halving.
+DEFAULT_EVENT_TIME_RESOLUTION = 1e-4
 
 
 class StudyError(ValueError):

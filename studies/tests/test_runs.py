@@ -151,20 +151,41 @@ def test_derived_error_is_recorded(model):
 
 def test_communication_step_changes_nothing_but_cost(model):
     """The FMU locates events inside fmi2DoStep: the step (here 0.1 s, 1 s, and 7 s, which
-    does not divide the 30 s horizon) moves no metric, and the first-slip bracket stays
-    within its resolution."""
+    does not divide the 30 s horizon) moves no end-of-run metric, the first- and last-slip
+    brackets stay within their resolution, and so the rates over the cycle between them
+    move by no more than the brackets allow (v * 0.1 ms at each end of a 1.2 m cycle)."""
     tables = []
     for step in (0.1, 1.0, 7.0):
         text = f"[study]\nstop_time = 30.0\nmechanisms = ['rigid_axle']\n[run]\nstep = {step}\n" \
                "[parameters]\nr2 = 0.4985\nr3 = 0.5015\n"
         tables.append(run_study(parse_study(text, model), model, scheduler="serial").to_pylist()[0])
     reference = tables[0]
-    assert reference["slips"] > 0
+    assert reference["slips"] > 1 and reference["cycle_slips"] == reference["slips"] - 1
     for row in tables[1:]:
-        for name in ["M_peak", "W_slip_per_km", "E_motor", "distance", "final_speed"]:
+        for name in ["M_peak", "W_slip_2", "W_slip_3", "E_motor", "distance", "final_speed"]:
             assert row[name] == pytest.approx(reference[name], rel=1e-9), name
-        assert row["slips"] == reference["slips"]
-        assert row["first_slip_time"] == pytest.approx(reference["first_slip_time"], abs=1e-3)
+        assert row["slips"] == reference["slips"] and row["cycle_slips"] == reference["cycle_slips"]
+        for name in ["first_slip_time", "last_slip_time"]:
+            assert row[name] == pytest.approx(reference[name], abs=1e-4), name
+        for name in ["slips_per_km", "W_slip_per_km", "E_motor_per_km", "cycle_distance"]:
+            assert row[name] == pytest.approx(reference[name], rel=1e-4), name
+
+
+def test_cycle_rates_do_not_depend_on_the_horizon(model):
+    """The stair effect: the paper case (2.2 mm) slips every 13.8 s, so 100 s and 120 s hold
+    6 and 7 whole slips, and counts / distance over the run differ by 2.7 %. The rates over
+    the steady cycle (first to last slip) agree to 1e-5 (they do to 3e-7)."""
+    rows = []
+    for stop in (100.0, 120.0):
+        text = f"[study]\nstop_time = {stop}\nmechanisms = ['rigid_axle']\n"
+        rows.append(run_study(parse_study(text, model), model, scheduler="serial").to_pylist()[0])
+    short, long = rows
+    window = [r["slips"] / (r["distance"] / 1000) for r in rows]
+    assert abs(window[0] / window[1] - 1) > 0.02, window  # the old definition's stairs
+    assert long["slips"] > short["slips"] > 2
+    for name in ["slips_per_km", "W_slip_per_km", "W_slip_2_per_km", "E_motor_per_km"]:
+        assert short[name] == pytest.approx(long[name], rel=1e-5), name
+    assert short["first_slip_time"] == long["first_slip_time"]
 
 
 @pytest.mark.parametrize("mechanism", [1, 2])
@@ -193,17 +214,32 @@ def test_metrics_agree_with_simulate_fmu(model, mechanism):
                               ("E_motor", end["E_motor"]), ("distance", end["x"]), ("final_speed", end["v"])]:
         assert ours[ours_name] == pytest.approx(theirs, rel=1e-6, abs=1e-9), ours_name
     assert ours["slips_2"] == end["slips_2"] and ours["slips_3"] == end["slips_3"]
-    km = end["x"] / 1000
-    assert ours["slips_per_km"] == pytest.approx((end["slips_2"] + end["slips_3"]) / km, rel=1e-9)
-    assert ours["E_motor_per_km"] == pytest.approx(end["E_motor"] / km, rel=1e-6)
-    slipped = trace["slips_2"] + trace["slips_3"] > 0
+    count = trace["slips_2"] + trace["slips_3"]
+    resolution = study.event_time_resolution  # ours lie in (t - resolution, t]
     if mechanism == 1:
-        assert slipped.any(), "the rigid-axle case must slip within 30 s"
-        t_sim = trace["time"][np.argmax(slipped)]  # the slip lies in (t_sim - 0.01, t_sim]
-        resolution = study.event_time_resolution  # ours lies in (t - resolution, t]
-        assert t_sim - 0.01 - 1e-9 < ours["first_slip_time"] <= t_sim + resolution + 1e-9
-    else:
-        assert not slipped.any() and math.isnan(ours["first_slip_time"])
+        # The trace's samples just after the first and the last slip.
+        first, last = np.argmax(count > 0), np.argmax(count == count[-1])
+        assert count[last] >= 2, "the rigid-axle case must slip twice within 30 s"
+        for ours_name, i in [("first_slip_time", first), ("last_slip_time", last)]:
+            t_sim = trace["time"][i]  # the slip lies in (t_sim - 0.01, t_sim]
+            assert t_sim - 0.01 - 1e-9 < ours[ours_name] <= t_sim + resolution + 1e-9, ours_name
+        assert ours["cycle_slips"] == count[last] - count[first]
+        # The cycle in the trace: x and E_motor (smooth) interpolated at our two slip times;
+        # the slip work at the samples just before the two slips (no slip in progress there,
+        # so W_slip then is the work of the whole cycles between them).
+        at = [ours["first_slip_time"], ours["last_slip_time"]]
+        km = np.diff(np.interp(at, trace["time"], trace["x"]))[0] / 1000
+        assert ours["cycle_distance"] == pytest.approx(km * 1000, rel=1e-5)
+        assert ours["slips_per_km"] == pytest.approx((count[last] - count[first]) / km, rel=1e-5)
+        work = (trace["W_slip_2"][last - 1] - trace["W_slip_2"][first - 1]) / km
+        assert ours["W_slip_2_per_km"] == pytest.approx(work, rel=1e-4)
+        energy = np.diff(np.interp(at, trace["time"], trace["E_motor"]))[0] / km
+        assert ours["E_motor_per_km"] == pytest.approx(energy, rel=1e-4)
+    else:  # no slip: the rates are over the whole run
+        km = end["x"] / 1000
+        assert not (count > 0).any() and math.isnan(ours["first_slip_time"]) and math.isnan(ours["last_slip_time"])
+        assert ours["slips_per_km"] == 0 and ours["cycle_slips"] == 0 and math.isnan(ours["cycle_distance"])
+        assert ours["E_motor_per_km"] == pytest.approx(end["E_motor"] / km, rel=1e-6)
 
 
 def test_cli_writes_results_and_figures(tmp_path, model, grid_serial):
