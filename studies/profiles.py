@@ -130,34 +130,89 @@ def _cycle_metric_catalog(event: str) -> tuple[Metric, ...]:
     )
 
 
-# --- RailDrive ------------------------------------------------------------------------------
+# --- the drive's metrics, shared by the FMUs built on RailDrive's drive -------------------------
+
+
+@dataclass(frozen=True)
+class DriveOutputs:
+    """The output names of an FMU built on RailDrive's drive (one drive group, or several):
+    what the drive metrics (peak branch moments, slips, slip work, motor work, over the run
+    and per km over the steady cycle) are read from. One catalog and one computation for
+    every such FMU; a profile adds what its model has beyond the drive."""
+
+    branch_peaks: tuple[str, ...]  # running peaks of abs(branch moment)
+    wheels: tuple[str, ...]  # wheel labels, for the descriptions
+    slips: tuple[str, ...]  # stick -> slip counters, one per wheel: the events of the cycle
+    slip_work: tuple[str, ...]  # slip work, one per wheel
+    energy: str = "E_motor"  # motor work
+    position: str = "x"
+    speed: str = "v"
+
+    def catalog(self, extra_per_km: tuple[Metric, ...] = ()) -> tuple[Metric, ...]:
+        kilo = {"display_scale": 1e-3}
+        peaks = " and ".join(self.branch_peaks) if len(self.branch_peaks) == 2 else ", ".join(self.branch_peaks)
+        return (
+            Metric("M_peak", "N.m", f"max of {peaks}", display_unit="kN.m", **kilo),
+            *(Metric(p, "N.m", f"peak abs({p.removesuffix('_peak')}) over the run", display_unit="kN.m", **kilo)
+              for p in self.branch_peaks),
+            *_cycle_metric_catalog(_SLIP),
+            Metric("slips", "1", f"{_SLIP}s over the run, all wheels", integer=True),
+            *(Metric(n, "1", f"{_SLIP}s of wheel {w} over the run", integer=True) for n, w in zip(self.slips, self.wheels)),
+            Metric("slips_per_km", "1/km", f"slips per km {CYCLE_NOTE}"),
+            *extra_per_km,
+            Metric("W_slip_per_km", "J/km", f"slip work of all contacts per km {CYCLE_NOTE}", display_unit="kJ/km", **kilo),
+            *(Metric(f"{n}_per_km", "J/km", f"slip work at contact {w} per km {CYCLE_NOTE}", display_unit="kJ/km", **kilo)
+              for n, w in zip(self.slip_work, self.wheels)),
+            *(Metric(n, "J", f"slip work at contact {w} over the run") for n, w in zip(self.slip_work, self.wheels)),
+            Metric("E_motor_per_km", "J/km", f"motor work per km {CYCLE_NOTE}", display_unit="kJ/km", **kilo),
+            Metric("E_motor", "J", "motor work over the run"),
+            Metric("distance", "m", f"distance travelled ({self.position} at the end)"),
+            Metric("final_speed", "m/s", f"vehicle speed {self.speed} at the end"),
+        )
+
+    def compute(self, outputs: dict[str, float], events: dict,
+                extra_per_km: dict[str, tuple[str, ...]] | None = None) -> dict[str, float | int]:
+        """The drive metrics of one run from its final outputs and its first and last slips
+        (extra_per_km: further per-km rates over the same cycle, name -> summed outputs)."""
+        cycle = cycle_metrics(outputs, events, self.slips, self.position, {
+            "slips_per_km": self.slips,
+            **(extra_per_km or {}),
+            "W_slip_per_km": self.slip_work,
+            **{f"{n}_per_km": (n,) for n in self.slip_work},
+            "E_motor_per_km": (self.energy,),
+        })
+        return {
+            "M_peak": max(outputs[p] for p in self.branch_peaks),
+            **{p: outputs[p] for p in self.branch_peaks},
+            "slips": sum(int(outputs[n]) for n in self.slips),
+            **{n: int(outputs[n]) for n in self.slips},
+            **{n: outputs[n] for n in self.slip_work},
+            "E_motor": outputs[self.energy],
+            "distance": outputs[self.position],
+            "final_speed": outputs[self.speed],
+            **cycle,
+        }
+
+    @property
+    def real_outputs(self) -> tuple[str, ...]:
+        return (*self.branch_peaks, *self.slip_work, self.energy, self.position, self.speed)
+
 
 _SLIP = "stick -> slip transition"
 
-_RAILDRIVE_METRICS = (
-    Metric("M_peak", "N.m", "max of M12_peak and M13_peak", display_unit="kN.m", display_scale=1e-3),
-    Metric("M12_peak", "N.m", "peak abs(M12) over the run", display_unit="kN.m", display_scale=1e-3),
-    Metric("M13_peak", "N.m", "peak abs(M13) over the run", display_unit="kN.m", display_scale=1e-3),
-    *_cycle_metric_catalog(_SLIP),
-    Metric("slips", "1", "stick -> slip transitions over the run, both wheels", integer=True),
-    Metric("slips_2", "1", "stick -> slip transitions of wheel 2 over the run", integer=True),
-    Metric("slips_3", "1", "stick -> slip transitions of wheel 3 over the run", integer=True),
-    Metric("slips_per_km", "1/km", f"slips per km {CYCLE_NOTE}"),
-    Metric("W_slip_per_km", "J/km", f"slip work of both contacts per km {CYCLE_NOTE}",
-           display_unit="kJ/km", display_scale=1e-3),
-    Metric("W_slip_2_per_km", "J/km", f"slip work at contact 2 per km {CYCLE_NOTE}",
-           display_unit="kJ/km", display_scale=1e-3),
-    Metric("W_slip_3_per_km", "J/km", f"slip work at contact 3 per km {CYCLE_NOTE}",
-           display_unit="kJ/km", display_scale=1e-3),
-    Metric("W_slip_2", "J", "slip work at contact 2 over the run"),
-    Metric("W_slip_3", "J", "slip work at contact 3 over the run"),
-    Metric("E_motor_per_km", "J/km", f"motor work per km {CYCLE_NOTE}", display_unit="kJ/km", display_scale=1e-3),
-    Metric("E_motor", "J", "motor work over the run"),
-    Metric("distance", "m", "distance travelled (x at the end)"),
-    Metric("final_speed", "m/s", "vehicle speed v at the end"),
-)
 
-_RAILDRIVE_COUNTERS = ("slips_2", "slips_3")
+def _ordered(metrics: tuple[Metric, ...]) -> dict[str, Metric]:
+    return {m.name: m for m in metrics}
+
+
+# --- RailDrive ------------------------------------------------------------------------------
+
+_RAILDRIVE = DriveOutputs(
+    branch_peaks=("M12_peak", "M13_peak"),
+    wheels=("2", "3"),
+    slips=("slips_2", "slips_3"),
+    slip_work=("W_slip_2", "W_slip_3"),
+)
 
 
 def _raildrive_metrics(outputs: dict[str, float], events: dict) -> dict[str, float | int]:
@@ -167,38 +222,18 @@ def _raildrive_metrics(outputs: dict[str, float], events: dict) -> dict[str, flo
     points, so the values at the end of the horizon and at the two slips are all a run
     needs. Per-km values are over the steady cycle (cycle_metrics).
     """
-    cycle = cycle_metrics(outputs, events, _RAILDRIVE_COUNTERS, "x", {
-        "slips_per_km": _RAILDRIVE_COUNTERS,
-        "W_slip_per_km": ("W_slip_2", "W_slip_3"),
-        "W_slip_2_per_km": ("W_slip_2",),
-        "W_slip_3_per_km": ("W_slip_3",),
-        "E_motor_per_km": ("E_motor",),
-    })
-    return {
-        "M_peak": max(outputs["M12_peak"], outputs["M13_peak"]),
-        "M12_peak": outputs["M12_peak"],
-        "M13_peak": outputs["M13_peak"],
-        "slips": int(outputs["slips_2"]) + int(outputs["slips_3"]),
-        "slips_2": int(outputs["slips_2"]),
-        "slips_3": int(outputs["slips_3"]),
-        "W_slip_2": outputs["W_slip_2"],
-        "W_slip_3": outputs["W_slip_3"],
-        "E_motor": outputs["E_motor"],
-        "distance": outputs["x"],
-        "final_speed": outputs["v"],
-        **cycle,
-    }
+    return _RAILDRIVE.compute(outputs, events)
 
 
 RAILDRIVE = Profile(
     name="RailDrive",
     build_hint="build it with `cargo run --release -p fmu-build` (writes target/fmu/RailDrive.fmu)",
     selector="mechanism",
-    real_outputs=("M12_peak", "M13_peak", "W_slip_2", "W_slip_3", "E_motor", "x", "v"),
-    integer_outputs=_RAILDRIVE_COUNTERS,
-    counters=_RAILDRIVE_COUNTERS,
+    real_outputs=_RAILDRIVE.real_outputs,
+    integer_outputs=_RAILDRIVE.slips,
+    counters=_RAILDRIVE.slips,
     event_time_key="slip_time_resolution",
-    metrics={m.name: m for m in _RAILDRIVE_METRICS},
+    metrics=_ordered(_RAILDRIVE.catalog()),
     key_metrics=("M_peak", "slips_per_km", "W_slip_per_km", "E_motor_per_km", "first_slip_time"),
     compute=_raildrive_metrics,
 )
