@@ -238,6 +238,64 @@ RAILDRIVE = Profile(
     compute=_raildrive_metrics,
 )
 
+# --- RailVehicle -----------------------------------------------------------------------------
+#
+# The whole machine (shared/spec VEHICLE.md): a rigid frame on four wheels A2, A3 (front
+# pair, drive group A), B2, B3 (rear, group B), two drive groups with RailDrive's drive, the
+# wheel loads from the frame resting on the track. Its drive metrics are the shared ones over
+# both groups; the supporting mechanism adds the loads and lift-offs.
+
+_VEHICLE_WHEELS = ("A2", "A3", "B2", "B3")
+
+_RAILVEHICLE = DriveOutputs(
+    branch_peaks=("A.M12_peak", "A.M13_peak", "B.M12_peak", "B.M13_peak"),
+    wheels=_VEHICLE_WHEELS,
+    slips=tuple(f"{w}.slips" for w in _VEHICLE_WHEELS),
+    slip_work=tuple(f"{w}.W_slip" for w in _VEHICLE_WHEELS),
+)
+_LIFT_OFFS = tuple(f"{w}.lift_offs" for w in _VEHICLE_WHEELS)
+_LOADS = tuple(f"{w}.{q}" for w in _VEHICLE_WHEELS for q in ("P", "P_min", "P_peak"))
+
+_KN = {"display_unit": "kN", "display_scale": 1e-3}
+_SUPPORT_METRICS = (
+    Metric("P_min", "N", "smallest load of any wheel over the run (0: a wheel lost contact)", **_KN),
+    Metric("P_peak", "N", "largest load of any wheel over the run (touch-down shocks included)", **_KN),
+    Metric("lift_offs", "1", "lift-offs over the run, all wheels", integer=True),
+    *(m for w in _VEHICLE_WHEELS for m in (
+        Metric(f"{w}.P", "N", f"load on wheel {w} at the end of the run (0: lifted)", **_KN),
+        Metric(f"{w}.P_min", "N", f"smallest load on wheel {w} over the run", **_KN),
+        Metric(f"{w}.P_peak", "N", f"largest load on wheel {w} over the run", **_KN),
+        Metric(f"{w}.lift_offs", "1", f"lift-offs of wheel {w} over the run", integer=True),
+    )),
+)
+_LIFT_OFFS_PER_KM = Metric("lift_offs_per_km", "1/km", f"lift-offs of all wheels per km {CYCLE_NOTE}")
+
+
+def _railvehicle_metrics(outputs: dict[str, float], events: dict) -> dict[str, float | int]:
+    """The drive metrics over both groups (shared with RailDrive), lift-offs per km over the
+    same steady cycle, and the loads: extremes over the run and the values at its end."""
+    row = _RAILVEHICLE.compute(outputs, events, {"lift_offs_per_km": _LIFT_OFFS})
+    row["P_min"] = min(outputs[f"{w}.P_min"] for w in _VEHICLE_WHEELS)
+    row["P_peak"] = max(outputs[f"{w}.P_peak"] for w in _VEHICLE_WHEELS)
+    row["lift_offs"] = sum(int(outputs[n]) for n in _LIFT_OFFS)
+    row.update({n: outputs[n] for n in _LOADS})
+    row.update({n: int(outputs[n]) for n in _LIFT_OFFS})
+    return row
+
+
+RAILVEHICLE = Profile(
+    name="RailVehicle",
+    build_hint="build it with `cargo run --release -p fmu-build` (writes target/fmu/RailVehicle.fmu)",
+    selector="mechanism",
+    real_outputs=(*_RAILVEHICLE.real_outputs, *_LOADS),
+    integer_outputs=(*_RAILVEHICLE.slips, *_LIFT_OFFS),
+    counters=_RAILVEHICLE.slips,
+    event_time_key="slip_time_resolution",
+    metrics=_ordered((*_RAILVEHICLE.catalog(extra_per_km=(_LIFT_OFFS_PER_KM,)), *_SUPPORT_METRICS)),
+    key_metrics=("P_min", "P_peak", "lift_offs_per_km", "M_peak", "slips_per_km", "first_slip_time"),
+    compute=_railvehicle_metrics,
+)
+
 # --- the registry ---------------------------------------------------------------------------
 
-PROFILES: dict[str, Profile] = {p.name: p for p in (RAILDRIVE,)}
+PROFILES: dict[str, Profile] = {p.name: p for p in (RAILDRIVE, RAILVEHICLE)}
