@@ -73,51 +73,102 @@ class Profile:
 # dividing by the distance measures the horizon as much as the cycle: a 120 s run holds whole
 # slips only, so the rate climbs in stairs of one slip per run distance, and the start-up
 # (rest to the first slip, with no slip at all) is averaged in. The rates here are measured
-# over the cycle itself: from the first counted event to the last, both located in time by
-# the runner (to [run] slip_time_resolution), with every output read at those two instants.
+# over the cycle itself. For each event counter c (a wheel's slips) the runner locates its
+# first and its last event in time (to [run] slip_time_resolution) and reads every output at
+# those two instants; the window of c is the distance between them, and
 #
-#     rate of Q per km = (Q(t_last) - Q(t_first)) / ((x(t_last) - x(t_first)) / 1000)
+#     rate of Q per km = (Q(t_last,c) - Q(t_first,c)) / ((x(t_last,c) - x(t_first,c)) / 1000)
 #
-# for any cumulative output Q (an event counter, a slip work, the motor energy): the events
-# after the first, up to and including the last, over the distance between them. For a
-# periodic cycle with its events at the same phase, this window spans whole periods, so the
-# rate is the cycle's exactly, whatever the horizon (up to the bracket's resolution: an error
-# of at most v * resolution in each end's position). A run with no counted event has no cycle:
-# its per-km values are over the whole run from rest, Q(end) / x(end) (0 events per km: no
-# event within the horizon). A run with one event, or with all of them inside one bracket, has
-# an event but no cycle to measure: NaN, lengthen the run.
+# for a cumulative output Q paired with c (its own events; the slip work at its wheel): the
+# events after the first, up to and including the last, over the distance between them. For a
+# periodic wheel this window spans whole periods, so the rate is its cycle's exactly, whatever
+# the horizon (up to the bracket's resolution: at most v * resolution in each end's position).
+# Rates over several wheels are the sums of the wheels' rates, each over its own window, so
+# two drive groups that slip with different periods (RailVehicle with a warp) are each
+# measured exactly. Outputs paired with no wheel (motor work, lift-offs) are measured over the
+# longest window of a wheel in its cycle (the cycle_distance column): exact when the whole
+# machine is periodic, otherwise off by at most one period's fluctuation over that window.
+#
+# Events that die out are no cycle. A periodic wheel's next event comes within one period of
+# its last, so a wheel whose run goes on after its last event for longer than T (the longer of
+# the time from the start to its first event and its mean interval) has left its events
+# behind, a start-up transient (RailVehicle: a wheel that touches at zero load slips at once,
+# and a warped frame rocks onto its diagonal); its steady state is the tail after its last
+# event, and its rates are over that tail, (Q(end) - Q(t_last)) / (x(end) - x(t_last)): 0 events
+# per km. A wheel with no event is the same with the tail from rest: Q(end) / x(end) (0 events
+# per km: none within the horizon). When no wheel is in its cycle, the unpaired outputs are over
+# the run after the last event of any wheel (`slips_stopped` = 1), or over the whole run if
+# nothing slipped. A wheel with one event, or with all of them inside one bracket, whose tail
+# is not that long, has an event but no cycle to measure: NaN, lengthen the run. A cycle
+# longer than the run cannot be seen in it. A vehicle at rest at the end (v = 0: it did not
+# move, or it stalled, like an open differential with a lifted wheel on each axle) has no
+# steady motion to measure per km: NaN.
 
-CYCLE_NOTE = "over the steady cycle, first to last slip (no slip: over the run; one slip: NaN)"
+CYCLE_NOTE = ("over the steady cycle, first to last slip (no slip, or slips that died out: over the run after the "
+              "last; one slip, or at rest at the end: NaN)")
 
 
 def _total(values: dict[str, float], names: tuple[str, ...]) -> float:
     return sum(float(values[n]) for n in names)
 
 
+def _window(final: dict[str, float], event: dict | None, counter: str, end_time: float):
+    """Counter c's window as (start outputs, end outputs, cycle events, in_cycle), None: no cycle
+    to measure. No event: the whole run from rest; events that died out: the tail after the last."""
+    if event is None:
+        return None, final, 0, False
+    a, b = event["at_first"], event["at_last"]
+    n = int(b[counter] - a[counter])
+    interval = max(event["first_time"], (event["last_time"] - event["first_time"]) / max(n, 1))
+    if end_time - event["last_time"] > interval:
+        return b, final, n, False  # died out
+    if n > 0:
+        return a, b, n, True
+    return None
+
+
+def _per_km(start: dict | None, end: dict, names: tuple[str, ...], position: str) -> float:
+    start = start or {}
+    km = (end[position] - start.get(position, 0.0)) / 1000.0
+    return (_total(end, names) - sum(float(start.get(n, 0.0)) for n in names)) / km if km > 0 else math.nan
+
+
 def cycle_metrics(
-    final: dict[str, float], events: dict, counters: tuple[str, ...], position: str, per_km: dict[str, tuple[str, ...]]
+    final: dict[str, float], events: dict, counters: tuple[str, ...], position: str, speed: str,
+    paired: dict[str, dict[str, str]], unpaired: dict[str, tuple[str, ...]],
 ) -> dict[str, float | int]:
-    """The cycle's columns (first_slip_time, last_slip_time, cycle_slips, cycle_distance) and,
-    for each name of `per_km`, the per-km rate of the sum of its cumulative outputs, as
-    defined above. `final`: the outputs at the end; `events`: the runner's first and last
-    counted events (times and outputs at them)."""
-    a, b = events["at_first"], events["at_last"]
-    cycle_events = int(_total(b, counters) - _total(a, counters)) if a is not None else 0
-    distance = b[position] - a[position] if a is not None else math.nan
+    """The cycle's columns (first_slip_time, last_slip_time, cycle_slips, cycle_distance,
+    slips_stopped) and the per-km rates defined above: `paired` name -> {counter: output},
+    the outputs' rates summed, each over its counter's own window; `unpaired`
+    name -> outputs summed, over the longest window in a cycle. `final`: the outputs at the
+    end; `events`: the runner's (end time, and per counter that fired the first and last
+    event's times and outputs)."""
+    by_counter = events["counters"]
+    windows = {c: _window(final, by_counter.get(c), c, events["end_time"]) for c in counters}
+    cycles = [w for w in windows.values() if w is not None and w[3]]
+    longest = max(cycles, key=lambda w: w[1][position] - w[0][position], default=None)
+    fired = [by_counter[c] for c in counters if c in by_counter]
     row: dict[str, float | int] = {
-        "first_slip_time": events["first_time"],
-        "last_slip_time": events["last_time"],
-        "cycle_slips": cycle_events,
-        "cycle_distance": distance if cycle_events > 0 else math.nan,
+        "first_slip_time": min((e["first_time"] for e in fired), default=math.nan),
+        "last_slip_time": max((e["last_time"] for e in fired), default=math.nan),
+        "cycle_slips": sum(w[2] for w in cycles),
+        "cycle_distance": longest[1][position] - longest[0][position] if longest else math.nan,
+        "slips_stopped": int(bool(fired) and all(w is not None and not w[3] for w in windows.values())),
     }
-    for name, names in per_km.items():
-        if a is None:  # no event: over the whole run from rest (a vehicle that did not move: NaN)
-            km = final[position] / 1000.0
-            row[name] = _total(final, names) / km if km > 0 else math.nan
-        elif cycle_events > 0 and distance > 0:
-            row[name] = (_total(b, names) - _total(a, names)) / (distance / 1000.0)
-        else:
-            row[name] = math.nan
+    at_rest = final[speed] == 0  # at rest at the end: no steady motion
+    for name, terms in paired.items():
+        rates = [math.nan if windows[c] is None else _per_km(windows[c][0], windows[c][1], (q,), position)
+                 for c, q in terms.items()]
+        row[name] = math.nan if at_rest else sum(rates)
+    if longest is not None:
+        start, end = longest[0], longest[1]
+    elif any(w is None for w in windows.values()):
+        start = end = None
+    else:  # every wheel without events, or with events that died out: after the last of them
+        last = max(fired, key=lambda e: e["last_time"], default=None)
+        start, end = (last["at_last"] if last else None), final
+    for name, outputs in unpaired.items():
+        row[name] = math.nan if at_rest or end is None else _per_km(start, end, outputs, position)
     return row
 
 
@@ -127,6 +178,8 @@ def _cycle_metric_catalog(event: str) -> tuple[Metric, ...]:
         Metric("last_slip_time", "s", f"time of the last {event} (NaN: none)"),
         Metric("cycle_slips", "1", f"{event}s after the first, up to the last: the steady cycle's", integer=True),
         Metric("cycle_distance", "m", f"distance from the first to the last {event} (NaN: fewer than two)"),
+        Metric("slips_stopped", "1", f"1: the {event}s died out (none for n times the longest interval; the "
+               "rates are over the run after the last)", integer=True),
     )
 
 
@@ -174,13 +227,11 @@ class DriveOutputs:
                 extra_per_km: dict[str, tuple[str, ...]] | None = None) -> dict[str, float | int]:
         """The drive metrics of one run from its final outputs and its first and last slips
         (extra_per_km: further per-km rates over the same cycle, name -> summed outputs)."""
-        cycle = cycle_metrics(outputs, events, self.slips, self.position, {
-            "slips_per_km": self.slips,
-            **(extra_per_km or {}),
-            "W_slip_per_km": self.slip_work,
-            **{f"{n}_per_km": (n,) for n in self.slip_work},
-            "E_motor_per_km": (self.energy,),
-        })
+        cycle = cycle_metrics(outputs, events, self.slips, self.position, self.speed, paired={
+            "slips_per_km": dict(zip(self.slips, self.slips)),
+            "W_slip_per_km": dict(zip(self.slips, self.slip_work)),
+            **{f"{w}_per_km": {c: w} for c, w in zip(self.slips, self.slip_work)},
+        }, unpaired={**(extra_per_km or {}), "E_motor_per_km": (self.energy,)})
         return {
             "M_peak": max(outputs[p] for p in self.branch_peaks),
             **{p: outputs[p] for p in self.branch_peaks},

@@ -23,16 +23,16 @@ initialization and a few fmi2DoStep calls.
 
 A run advances the whole horizon in communication steps of `step` seconds: the FMU locates
 every event inside fmi2DoStep and integrates its peaks, event counters and energies as
-states, so the values read at the end are exact however long the steps are. Two instants
-are time-resolved, the first and the last event counted by `Settings.counters` (for
-RailDrive: the first and the last slip), so that rates can be measured over the cycle
-between them (profiles.py). Before each step the FMU state is saved; the start state of
-the latest step that counted an event is kept (two state handles swap roles, nothing is
-copied). The first event's step is bisected at once from its saved start state
-(fmi2SetFMUstate, shorter fmi2DoStep) down to `event_time_resolution`, then the state at
-the end of the step is restored and the run goes on; after the final outputs are read,
-the last event's step is bisected the same way, for the instant the counters reach their
-final sum. The reported time of each is the end of its final bracket, t: the event
+states, so the values read at the end are exact however long the steps are. The instants
+that are time-resolved are each counter's (`Settings.counters`: RailDrive's wheels' slips)
+first and last event, so that rates can be measured over each wheel's cycle between them
+(profiles.py). Before each step the FMU state is saved; when a step counts an event, its
+start state is kept for that counter (one state handle per counter, refilled from the saved
+start), and a counter's first event is bisected at once from that start state
+(fmi2SetFMUstate, shorter fmi2DoStep) down to `event_time_resolution`; then the state at
+the end of the step is restored and the run goes on. After the final outputs are read, each
+counter's last event step is bisected the same way, for the instant the counter reaches its
+final value. The reported time of each is the end of its final bracket, t: the event
 happened in (t - resolution, t]; all outputs are also read at that t (`at_first`,
 `at_last`), which is where the cycle's cumulative values come from.
 """
@@ -191,7 +191,7 @@ class Instance:
         # of the latest step that counted an event, and the bisection's lower end.
         self._state_start = fmi2FMUstate()
         self._state_end = fmi2FMUstate()
-        self._state_last = fmi2FMUstate()
+        self._state_last: dict = {}  # counter index -> fmi2FMUstate
         self._state_scratch = fmi2FMUstate()
         atexit.register(self.close)
 
@@ -218,8 +218,8 @@ class Instance:
 
     def run(self, job: Job, settings: Settings) -> tuple[dict[str, float], dict]:
         """Simulate one run; return the final outputs and the counted events: a dict with
-        `first_time`, `last_time` (NaN: no event) and `at_first`, `at_last` (all outputs at
-        those instants; None: no event)."""
+        `end_time` and `counters`: for each counter that counted an event, its `first_time`,
+        `last_time` and `at_first`, `at_last` (all outputs at those instants)."""
         from ctypes import byref
 
         s = self._slave
@@ -238,36 +238,48 @@ class Instance:
         # Step ends at k * step and exactly at the stop time: no drift, no sliver of a last step.
         n_steps = max(1, math.ceil(settings.stop_time / settings.step - 1e-9))
         resolution = settings.event_time_resolution
-        t, seen = 0.0, 0  # seen: the counters' sum at t
-        first = last_step = None  # (time, outputs) of the first event; (lo, hi) of the last event's step
+        t = 0.0
+        seen = [0] * len(counters)  # each counter's value at t
+        first: dict[int, tuple[float, dict]] = {}  # counter -> (time, outputs) of its first event
+        last_step: dict[int, tuple[float, float]] = {}  # counter -> (lo, hi) of its last event's step
         for k in range(1, n_steps + 1):
             h = (settings.stop_time if k == n_steps else k * settings.step) - t
             if counters:
                 s.fmi2GetFMUstate(s.component, byref(self._state_start))
             s.doStep(t, h)
             if counters:
-                count = sum(s.getInteger(counters))
-                if count > seen:
-                    if first is None:
-                        s.fmi2GetFMUstate(s.component, byref(self._state_end))
-                        first = self._locate(counters, self._state_start, t, t + h, 1, resolution, settings)
-                        s.fmi2SetFMUstate(s.component, self._state_end)
-                    # Keep this step's start state: the handles swap, the old one is reused.
-                    self._state_start, self._state_last = self._state_last, self._state_start
-                    last_step, seen = (t, t + h), count
+                values = s.getInteger(counters)
+                fired = [i for i, value in enumerate(values) if value > seen[i]]
+                if fired:
+                    s.fmi2GetFMUstate(s.component, byref(self._state_end))
+                    for i in fired:
+                        # Keep this step's start as counter i's latest event step.
+                        s.fmi2SetFMUstate(s.component, self._state_start)
+                        s.fmi2GetFMUstate(s.component, byref(self._last_state(i)))
+                        if i not in first:
+                            first[i] = self._locate([counters[i]], self._state_start, t, t + h, 1, resolution,
+                                                    settings)
+                        last_step[i], seen[i] = (t, t + h), values[i]
+                    s.fmi2SetFMUstate(s.component, self._state_end)
             t += h
         outputs = self._outputs(settings)
-        last = first
-        if last_step is not None and seen > 1:
-            last = self._locate(counters, self._state_last, *last_step, seen, resolution, settings)
+        events = {}
+        for i, name in enumerate(settings.counters):
+            if i not in first:
+                continue
+            last = first[i]
+            if seen[i] > 1:
+                last = self._locate([counters[i]], self._state_last[i], *last_step[i], seen[i], resolution, settings)
+            events[name] = {"first_time": first[i][0], "last_time": last[0], "at_first": first[i][1],
+                            "at_last": last[1]}
         s.terminate()
-        events = {
-            "first_time": first[0] if first else math.nan,
-            "last_time": last[0] if last else math.nan,
-            "at_first": first[1] if first else None,
-            "at_last": last[1] if last else None,
-        }
-        return outputs, events
+        return outputs, {"end_time": t, "counters": events}
+
+    def _last_state(self, i: int):
+        """The FMU state handle of counter i's latest event step (made on first use)."""
+        from fmpy.fmi2 import fmi2FMUstate
+
+        return self._state_last.setdefault(i, fmi2FMUstate())
 
     def _outputs(self, settings: Settings) -> dict[str, float]:
         s = self._slave
@@ -317,7 +329,7 @@ class Instance:
             return
         slave, self._slave = self._slave, None
         try:
-            for state in (self._state_start, self._state_end, self._state_last, self._state_scratch):
+            for state in (self._state_start, self._state_end, *self._state_last.values(), self._state_scratch):
                 if state:
                     slave.fmi2FreeFMUstate(slave.component, byref(state))
             slave.freeInstance()

@@ -9,7 +9,7 @@ import pytest
 
 from studies.expressions import Expression, ExpressionError
 from studies.sampling import cases, draw, expand
-from studies.schema import StudyError, load_study, parse_study
+from studies.schema import StudyError, load_study, parse_study, study_profile
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -21,7 +21,8 @@ def problems(text: str, model) -> str:
 
 
 @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
-def test_shipped_examples_are_valid(path, model):
+def test_shipped_examples_are_valid(path, model, vehicle):
+    model = {m.profile.name: m for m in (model, vehicle)}[study_profile(path).name]
     study = load_study(path, model)
     assert study.name == path.stem
     assert expand(study, model.mechanisms)
@@ -187,9 +188,9 @@ def test_study_names_its_fmu(tmp_path, model, capsys):
     assert study_profile(good) is RAILDRIVE
     assert parse_study(good.read_text(), model).profile is RAILDRIVE
     bad = tmp_path / "bad.toml"
-    bad.write_text('[study]\nfmu = "RailVehicle"\n')
+    bad.write_text('[study]\nfmu = "RailCar"\n')
     assert main(["check", str(bad)]) == 2
-    assert "[study] fmu: unknown FMU 'RailVehicle'; known: RailDrive" in capsys.readouterr().err
+    assert "[study] fmu: unknown FMU 'RailCar'; known: RailDrive, RailVehicle" in capsys.readouterr().err
 
 
 def test_fmu_path_from_the_environment(monkeypatch, tmp_path):
