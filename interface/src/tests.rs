@@ -100,7 +100,7 @@ fn fmi3_writes_a_string_start_element_escaped() {
         might_return_early_from_do_step: true,
         can_return_early_after_intermediate_update: true,
     };
-    let xml = fmi3::model_description(&PROBE, &cs).xml;
+    let xml = fmi3::model_description(&PROBE, &cs, None, &[]).xml;
     assert!(
         xml.contains("<String name=\"path\" valueReference=\"0\" description=\"a file's path\""),
         "{xml}"
