@@ -267,15 +267,16 @@ pub fn decide(
         Some(Fired::Rest(side)) => (apply(base, Var::Vehicle, side), Some(Var::Vehicle)),
         _ => (base, None),
     };
-    let mut seen = Vec::with_capacity(MAX_FIXES);
+    // The modes visited, on the stack: a decision at an event allocates nothing.
+    let mut seen = [candidate; MAX_FIXES];
     let mut mode = candidate;
     for fixes in 0..MAX_FIXES {
         let Some((var, value)) = violation(seg, mode, t, y, &zero, fiat) else {
             return Ok(mode);
         };
-        seen.push(mode);
+        seen[fixes] = mode;
         mode = apply(mode, var, value);
-        if seen.contains(&mode) {
+        if seen[..=fixes].contains(&mode) {
             return Err(Unsettled {
                 mode,
                 fixes: fixes + 1,

@@ -172,15 +172,15 @@ pub(super) fn first_crossing(
 }
 
 /// Decides the mode at (t, y) after `fired`, then every function of the old mode still
-/// negative in the new one, in turn; projects, books the changes in `tally` and appends them
-/// to `changes`.
+/// negative in the new one, in turn; projects, books the changes in `tally` and passes each
+/// to `report` as it is decided.
 pub(super) fn settle(
     seg: &mut Segment,
     fired: Option<Fired>,
     t: f64,
     y: &mut Vector,
     tally: &mut Tally,
-    changes: &mut Vec<ModeChange>,
+    report: &mut dyn FnMut(&ModeChange),
 ) -> Result<(), RunError> {
     let mut next = fired;
     let at_stop = seg.evaluate(t, y);
@@ -197,7 +197,7 @@ pub(super) fn settle(
         }
         seg.mode = new;
         if new != old {
-            changes.push(ModeChange { time: t, old, new });
+            report(&ModeChange { time: t, old, new });
             tally.book(&old, &new, &at_stop.support.d, kv);
         }
         let h = switching(seg, y, &seg.evaluate(t, y));

@@ -337,19 +337,15 @@ impl Vehicle {
     ) -> Result<(), AdvanceError> {
         self.burst.count(self.t)?;
         let mut seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
-        let mut changes = Vec::new();
         let result = settle(
             &mut seg,
             fired,
             self.t,
             &mut self.y,
             &mut self.tally,
-            &mut changes,
+            on_event,
         );
         (self.mode, self.axle) = (seg.mode, seg.axle);
-        for change in &changes {
-            on_event(change);
-        }
         result.map_err(|e| chattering(e, self.t))?;
         self.restart_here();
         Ok(())

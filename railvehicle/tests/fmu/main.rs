@@ -1,9 +1,15 @@
 //! The RailVehicle FMU's integration tests, in one test binary (one link of the release
 //! profile's fat LTO instead of one per file): the committed descriptions against the
 //! generated ones, and the packaged binary through its C API (`common`): RailVehicle's rows of
-//! the bad-input rules and parallel instances.
+//! the bad-input rules and parallel instances; and the library's own exports in-process
+//! (`direct`): no allocation per step (`alloc`, under the counting global allocator).
 
+mod alloc;
 mod bad_input;
 mod common;
+#[path = "../../../tests/support/counting.rs"]
+mod counting;
+#[path = "../support/direct.rs"]
+mod direct;
 mod model_description;
 mod threads;
