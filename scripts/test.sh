@@ -77,6 +77,27 @@ valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
     "$memdir/memcheck_driver" "$so" "$guid" "$token" 200
 step "resident memory over 10,000 cycles of each version (growth at most 1024 kB)"
 "$memdir/memcheck_driver" "$so" "$guid" "$token" 10000 1024
+# RailVehicle: its binary, GUID, token and the value references the driver sets and reads.
+read -r guid token vrs < <(.venv/bin/python - "$RAILVEHICLE_FMU" "$RAILVEHICLE_FMU3" "$memdir" <<'PY'
+import sys, zipfile
+import xml.etree.ElementTree as ET
+with zipfile.ZipFile(sys.argv[1]) as fmu, zipfile.ZipFile(sys.argv[2]) as fmu3:
+    fmu.extract("binaries/linux64/RailVehicle.so", sys.argv[3])
+    md = ET.fromstring(fmu.read("modelDescription.xml"))
+    md3 = ET.fromstring(fmu3.read("modelDescription.xml"))
+    vr = {v.get("name"): v.get("valueReference") for v in md.iter("ScalarVariable")}
+    reals = [v.get("valueReference") for v in md.iter("ScalarVariable")
+             if v.get("causality") == "output" and v.find("Real") is not None]
+    vrs = ",".join([vr["track"], vr["kv"], vr["motor.a"], *reals])
+    print(md.get("guid"), md3.get("instantiationToken"), vrs)
+PY
+)
+vehicle=(--vehicle validation/tracks/drop_left.csv "$vrs" "$memdir/binaries/linux64/RailVehicle.so" "$guid" "$token")
+step "memcheck: valgrind over RailVehicle's FMI 2.0 and 3.0 co-simulation cycles through lift-offs"
+valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
+    --errors-for-leak-kinds=definite,indirect,possible "$memdir/memcheck_driver" "${vehicle[@]}" 30
+step "resident memory over 1,000 RailVehicle cycles of each version (growth at most 1024 kB)"
+"$memdir/memcheck_driver" "${vehicle[@]}" 1000 1024
 rm -rf "$memdir"
 
 # Fuzzing (fuzz/, README "Robustness"): cargo-fuzz on the stable toolchain, whose nightly

@@ -19,7 +19,16 @@
  * serialized, deserialized and restored, refused calls, free. Any
  * unexpected status fails. With MAX_RSS_GROWTH_KB, a tenth of the cycles (at least 100) warm
  * up first, then the resident set size must not grow by more than that over the CYCLES
- * cycles. The value references are the FMU's (README "Variables"). */
+ * cycles. The value references are the FMU's (README "Variables").
+ *
+ *   memcheck_driver --vehicle TRACK VRS RailVehicle.so GUID TOKEN CYCLES [MAX_RSS_GROWTH_KB]
+ *
+ * runs RailVehicle's cycles instead, with the value references VRS its model description
+ * gives (track, kv, motor.a, then every Real output): FMI 2.0 co-simulation over TRACK
+ * through lift-offs and touch-downs, an FMU state taken, serialized, deserialized and
+ * restored, refused calls (a String set after initialization, a missing track file, kv < 0),
+ * resets and the perfect track; and FMI 3.0 co-simulation with early return at every event
+ * and an FMU state. */
 
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -58,6 +67,7 @@ static struct {
                                           const int *, const double *);
     fmi2Status (*DoStep)(fmi2Component, double, double, int);
     fmi2Status (*GetRealStatus)(fmi2Component, int, double *);
+    fmi2Status (*SetString)(fmi2Component, const fmi2ValueReference *, size_t, const char *const *);
     fmi2Status (*GetFMUstate)(fmi2Component, fmi2FMUstate *);
     fmi2Status (*SetFMUstate)(fmi2Component, fmi2FMUstate);
     fmi2Status (*FreeFMUstate)(fmi2Component, fmi2FMUstate *);
@@ -112,6 +122,8 @@ static struct {
                              size_t);
     fmi2Status (*GetFloat64)(fmi3Instance, const fmi2ValueReference *, size_t, double *, size_t);
     fmi2Status (*GetInt32)(fmi3Instance, const fmi2ValueReference *, size_t, int *, size_t);
+    fmi2Status (*SetString)(fmi3Instance, const fmi2ValueReference *, size_t, const char *const *,
+                            size_t);
     fmi2Status (*GetFMUState)(fmi3Instance, fmi3FMUState *);
     fmi2Status (*SetFMUState)(fmi3Instance, fmi3FMUState);
     fmi2Status (*FreeFMUState)(fmi3Instance, fmi3FMUState *);
@@ -514,6 +526,126 @@ static void cycle_me3(int i) {
     fmi3.FreeInstance(c);
 }
 
+/* RailVehicle (--vehicle TRACK VRS): the value references come from its model description,
+ * VRS = "track,kv,motor.a,REAL_OUTPUT,...". The vehicle with the fast motor (motor.a 40 kN m)
+ * runs over TRACK (a drop under one rail) far enough for lift-offs and touch-downs. */
+
+#define MAX_VEHICLE_REALS 128
+static const char *vehicle_track;
+static fmi2ValueReference vehicle_track_vr, vehicle_kv_vr, vehicle_motor_vr;
+static fmi2ValueReference vehicle_reals[MAX_VEHICLE_REALS];
+static size_t vehicle_nreals;
+
+static void parse_vehicle_vrs(const char *list) {
+    fmi2ValueReference vrs[MAX_VEHICLE_REALS + 3];
+    size_t n = 0;
+    for (const char *p = list; *p && n < sizeof vrs / sizeof vrs[0]; n++) {
+        char *end;
+        vrs[n] = (fmi2ValueReference)strtoul(p, &end, 10);
+        if (end == p || (*end && *end != ',')) {
+            fprintf(stderr, "VRS: not a comma-separated list of value references: %s\n", list);
+            exit(2);
+        }
+        p = *end ? end + 1 : end;
+    }
+    if (n < 4) {
+        fprintf(stderr, "VRS: track, kv, motor.a and at least one Real output\n");
+        exit(2);
+    }
+    vehicle_track_vr = vrs[0], vehicle_kv_vr = vrs[1], vehicle_motor_vr = vrs[2];
+    vehicle_nreals = n - 3;
+    memcpy(vehicle_reals, vrs + 3, vehicle_nreals * sizeof vrs[0]);
+}
+
+static void vehicle_steps(fmi2Component c, double *t, int n, double h) {
+    double values[MAX_VEHICLE_REALS];
+    for (int k = 0; k < n; k++, *t += h) {
+        EXPECT(fmi.DoStep(c, *t, h, 1), OK);
+        EXPECT(fmi.GetReal(c, vehicle_reals, vehicle_nreals, values), OK);
+    }
+}
+
+/* Initialization with `track` and the fast motor; `want` is the status of the exit. */
+static void vehicle_start(fmi2Component c, const char *track, fmi2Status want) {
+    double fast = 40000.0;
+    EXPECT(fmi.SetupExperiment(c, 1, 1e-8, 0.0, 1, 100.0), OK);
+    EXPECT(fmi.EnterInitializationMode(c), OK);
+    EXPECT(fmi.SetString(c, &vehicle_track_vr, 1, &track), OK);
+    EXPECT(fmi.SetReal(c, &vehicle_motor_vr, 1, &fast), OK);
+    EXPECT(fmi.ExitInitializationMode(c), want);
+}
+
+static void cycle_vehicle(int i) {
+    fmi2Component c = fmi.Instantiate("memcheck vehicle", 1, guid, "", &callbacks, 0, i % 2);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate failed\n");
+        exit(1);
+    }
+    double t = 0.0, negative = -1.0;
+    const char *missing = "/nonexistent/track.csv";
+    vehicle_start(c, vehicle_track, OK);
+    vehicle_steps(c, &t, 12, 0.1); /* through the drop's lift-offs and touch-downs */
+
+    fmi2FMUstate state = NULL, copy = NULL;
+    size_t size = 0;
+    EXPECT(fmi.GetFMUstate(c, &state), OK);
+    EXPECT(fmi.SerializedFMUstateSize(c, state, &size), OK);
+    char *blob = malloc(size);
+    EXPECT(fmi.SerializeFMUstate(c, state, blob, size), OK);
+    EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &copy), OK);
+    EXPECT(fmi.DeSerializeFMUstate(c, blob, size / 2, &copy), ERROR);
+    free(blob);
+    vehicle_steps(c, &t, 3, 0.1);
+    EXPECT(fmi.SetFMUstate(c, copy), OK);
+    t -= 0.3;
+    vehicle_steps(c, &t, 3, 0.1);
+    EXPECT(fmi.FreeFMUstate(c, &state), OK);
+    EXPECT(fmi.FreeFMUstate(c, &copy), OK);
+    EXPECT(fmi.SetString(c, &vehicle_track_vr, 1, &missing), ERROR); /* after initialization */
+
+    EXPECT(fmi.Reset(c), OK);
+    vehicle_start(c, missing, ERROR); /* the track file is read, and refused, here */
+    EXPECT(fmi.Reset(c), OK);
+    EXPECT(fmi.EnterInitializationMode(c), OK);
+    /* kv < 0 is refused where it is set or at the exit of initialization */
+    if (fmi.SetReal(c, &vehicle_kv_vr, 1, &negative) == OK)
+        EXPECT(fmi.ExitInitializationMode(c), ERROR);
+    EXPECT(fmi.Reset(c), OK);
+    vehicle_start(c, "", OK); /* the perfect track */
+    t = 0.0;
+    vehicle_steps(c, &t, 2, 0.05);
+    EXPECT(fmi.Terminate(c), OK);
+    fmi.FreeInstance(c);
+}
+
+/* FMI 3.0 co-simulation of RailVehicle with early return at every event. */
+static void cycle_vehicle3(int i) {
+    fmi3Instance c = fmi3.InstantiateCoSimulation("memcheck vehicle3", token, "", false,
+                                                  i % 3 == 0, false, true, NULL, 0, NULL, log3,
+                                                  NULL);
+    if (!c) {
+        fprintf(stderr, "fmi3InstantiateCoSimulation failed\n");
+        exit(1);
+    }
+    double t = 0.0, fast = 40000.0, values[MAX_VEHICLE_REALS];
+    EXPECT(fmi3.EnterInitializationMode(c, true, 1e-8, 0.0, true, 100.0), OK);
+    EXPECT(fmi3.SetString(c, &vehicle_track_vr, 1, &vehicle_track, 1), OK);
+    EXPECT(fmi3.SetFloat64(c, &vehicle_motor_vr, 1, &fast, 1), OK);
+    EXPECT(fmi3.ExitInitializationMode(c), OK);
+    while (t < 1.4) {
+        bool event, terminate, early;
+        EXPECT(fmi3.DoStep(c, t, 0.1, true, &event, &terminate, &early, &t), OK);
+        EXPECT(fmi3.GetFloat64(c, vehicle_reals, vehicle_nreals, values, vehicle_nreals), OK);
+        early_returns += early;
+    }
+    fmi3FMUState state = NULL;
+    EXPECT(fmi3.GetFMUState(c, &state), OK);
+    EXPECT(fmi3.SetFMUState(c, state), OK);
+    EXPECT(fmi3.FreeFMUState(c, &state), OK);
+    EXPECT(fmi3.Terminate(c), OK);
+    fmi3.FreeInstance(c);
+}
+
 static long resident_kb(void) {
     long pages = 0, resident = 0;
     FILE *f = fopen("/proc/self/statm", "r");
@@ -525,10 +657,28 @@ static long resident_kb(void) {
     return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
+/* One cycle of every version and interface the run covers. */
+static void run_cycle(bool vehicle, int i) {
+    if (vehicle) {
+        cycle_vehicle(i), cycle_vehicle3(i);
+    } else {
+        cycle(i), cycle3(i), cycle_me(i), cycle_me3(i);
+    }
+}
+
 int main(int argc, char **argv) {
+    bool vehicle = argc > 1 && strcmp(argv[1], "--vehicle") == 0;
+    if (vehicle) {
+        if (argc < 4) argc = 0;
+        else {
+            vehicle_track = argv[2];
+            parse_vehicle_vrs(argv[3]);
+            argc -= 3, argv += 3;
+        }
+    }
     if (argc != 5 && argc != 6) {
-        fprintf(stderr, "usage: %s RailDrive.so GUID TOKEN CYCLES [MAX_RSS_GROWTH_KB]\n",
-                argv[0]);
+        fprintf(stderr, "usage: %s [--vehicle TRACK VRS] FMU.so GUID TOKEN CYCLES "
+                "[MAX_RSS_GROWTH_KB]\n", argv[0]);
         return 2;
     }
     void *so = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
@@ -548,6 +698,7 @@ int main(int argc, char **argv) {
         SYMBOL(CompletedIntegratorStep), SYMBOL(SetTime), SYMBOL(SetContinuousStates),
         SYMBOL(GetDerivatives), SYMBOL(GetEventIndicators), SYMBOL(GetContinuousStates),
         SYMBOL(GetNominalsOfContinuousStates), SYMBOL(GetDirectionalDerivative),
+        SYMBOL(SetString),
     };
     struct { const char *name; void **slot; } symbols3[] = {
 #define SYMBOL3(f) {"fmi3" #f, (void **)&fmi3.f}
@@ -562,6 +713,7 @@ int main(int argc, char **argv) {
         SYMBOL3(SetContinuousStates), SYMBOL3(GetContinuousStateDerivatives),
         SYMBOL3(GetEventIndicators), SYMBOL3(GetContinuousStates),
         SYMBOL3(GetNominalsOfContinuousStates), SYMBOL3(GetDirectionalDerivative),
+        SYMBOL3(SetString),
     };
     for (size_t i = 0; i < sizeof symbols / sizeof symbols[0]; i++) {
         if (!(*symbols[i].slot = dlsym(so, symbols[i].name))) {
@@ -581,13 +733,13 @@ int main(int argc, char **argv) {
     long before = 0;
     if (argc == 6) {
         int warm_up = cycles / 10 > 100 ? cycles / 10 : 100;
-        for (int i = 0; i < warm_up; i++) cycle(i), cycle3(i), cycle_me(i), cycle_me3(i);
+        for (int i = 0; i < warm_up; i++) run_cycle(vehicle, i);
         before = resident_kb();
     }
-    for (int i = 0; i < cycles; i++) cycle(i), cycle3(i), cycle_me(i), cycle_me3(i);
+    for (int i = 0; i < cycles; i++) run_cycle(vehicle, i);
     printf("%d cycles of each version and interface, %lu messages logged, %lu intermediate "
            "updates, %lu early returns\n", cycles, messages, updates, early_returns);
-    if (!updates || !early_returns) {
+    if (!early_returns || (!vehicle && !updates)) {
         fprintf(stderr, "the FMI 3.0 cycles met no event\n");
         return 1;
     }
