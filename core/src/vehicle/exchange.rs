@@ -9,7 +9,7 @@ use super::decision::Fired;
 use super::events::ModeChange;
 use super::model::{Vehicle, tracked};
 use super::rhs::{DIM, Vector, VehicleInputs};
-use super::switching::{COUNT, switching};
+use super::switching::{AXLES, COUNT, switching};
 use crate::boundary::{AdvanceError, DiscreteUpdate, InputRamp};
 use crate::solver::Rhs as _;
 
@@ -31,7 +31,16 @@ impl Vehicle {
 
     pub(super) fn exchange_indicators(&self) -> [f64; COUNT] {
         let seg = self.segment();
-        switching(&seg, &self.y, &seg.evaluate(self.t, &self.y))
+        let mut h = switching(&seg, &self.y, &seg.evaluate(self.t, &self.y));
+        // An axle's knot beyond the track's ends is at infinity (its function +inf): it is
+        // never crossed, so the importer gets +1, as for an unused slot (the FMI glue
+        // refuses an indicator that is not finite).
+        for v in &mut h[AXLES..] {
+            if *v == f64::INFINITY {
+                *v = 1.0;
+            }
+        }
+        h
     }
 
     /// The error scales of the internal solver where it controls a component; 1 for the
@@ -193,6 +202,18 @@ mod tests {
             let along = v.exchange_tangent(&speed, &VehicleInputs::ZERO);
             assert!((along[ix::X] - 1.0).abs() <= 1e-9, "{}", along[ix::X]);
         }
+    }
+
+    /// Every event indicator is finite on the perfect track, whose one interval is
+    /// unbounded on both sides (the axles' knots at infinity give +1).
+    #[test]
+    fn the_event_indicators_are_finite_on_an_unbounded_track() {
+        let mut v = at(VehicleParams::default(), 0.0);
+        v.hand_over_integration();
+        let mut z = [0.0; COUNT];
+        v.event_indicators(&mut z);
+        assert!(z.iter().all(|h| h.is_finite() && *h >= 0.0), "{z:?}");
+        assert_eq!(z[AXLES..], [1.0; 4]);
     }
 
     /// Shafts twisted by the importer far beyond the rolling capacity at rest: an event
