@@ -280,11 +280,14 @@ def reference_contact_events(ref):
     return [e for e in ref.events if e[2] in ("lift_off", "touch_down", "contact")]
 
 
-def check_contact_sequence(name, ref, res):
+def check_contact_sequence(name, ref, res, tol=EVENT_TIME_TOL, t_stop=None):
     """Per wheel, the FMU's sequence of contact events (lift-offs, touch-downs, contact-mode
-    changes with old and new mode) is the reference's, each within EVENT_TIME_TOL."""
+    changes with old and new mode) is the reference's, each within tol (the reference's
+    events up to t_stop if given)."""
     fmu_events = logged_contact_events(res.log)
     ref_events = reference_contact_events(ref)
+    if t_stop is not None:
+        ref_events = [e for e in ref_events if e[0] <= t_stop]
     problems = []
     if not fmu_events and any(e[2] == "contact" for e in ref_events):
         problems.append("%s: the FMU logged no contact events (logEvents)" % name)
@@ -297,11 +300,11 @@ def check_contact_sequence(name, ref, res):
                 [(round(e[0], 5),) + e[2:] for e in b]))
             continue
         for ea, eb in zip(a, b):
-            if abs(ea[0] - eb[0]) > EVENT_TIME_TOL:
+            if abs(ea[0] - eb[0]) > tol:
                 problems.append("%s: wheel %s: %s %s at t = %.6f s, the reference's at %.6f s: "
                                 "%.2f ms apart (limit %.1f ms)" % (
                                     name, j, ea[2], ea[3:], ea[0], eb[0],
-                                    1e3 * abs(ea[0] - eb[0]), 1e3 * EVENT_TIME_TOL))
+                                    1e3 * abs(ea[0] - eb[0]), 1e3 * tol))
     return problems
 
 
@@ -503,6 +506,165 @@ def test_model_exchange_against_reference(name):
 
 
 # --------------------------------------------------------------------------------------------
+# model exchange driven by hand: fmpy's CVode on FMU2Model, the inputs exact
+#
+# fmpy's simulate_fmu cannot feed these inputs exactly in model exchange: its CVode right-hand
+# side (fmpy/sundials CVodeSolver.f) sets only time and states, the inputs are set by
+# Input.apply in the root function and after each output step (so the derivatives see the
+# value from the last root-function call, not the value at their own time), and only a
+# repeated time in the input table (a step) becomes a time event; the kinks of a ramp do not.
+# Here every evaluation (derivatives and event indicators) sets the inputs at its own time
+# from the piecewise-linear signal, every breakpoint is a time event (CVode stops there:
+# CVodeSetStopTime; event mode; the right-limit values set; fmi2NewDiscreteStates), and a
+# step's left and right values are each used on their own side.
+
+
+class MEInputs:
+    """The case's inputs on one segment between consecutive breakpoints, linear there."""
+
+    def __init__(self, fmu, vars_, inputs, names):
+        self.fmu, self.inputs, self.names = fmu, inputs, names
+        self.vrs = [vars_[n].valueReference for n in names]
+        self.breaks = sorted(inputs.breakpoints())
+        self.segment(0.0)
+
+    def segment(self, t):
+        """The segment starting at t (right limit at t, left limit at the next breakpoint)."""
+        nxt = [b for b in self.breaks if b > t + 1e-12]
+        self.ta = t
+        self.tb = nxt[0] if nxt else float("inf")
+        sigs = [self.inputs.signals[n] for n in self.names]
+        self.va = np.array([s.right(t) for s in sigs], float)
+        if np.isfinite(self.tb):
+            vb = np.array([s.left(self.tb) for s in sigs], float)
+            self.slope = (vb - self.va) / (self.tb - self.ta)
+        else:
+            self.slope = np.zeros_like(self.va)
+
+    def apply(self, t):
+        self.fmu.setReal(self.vrs, list(self.va + self.slope * (t - self.ta)))
+
+
+def me_simulate(name, rtol, t_stop, names, dt=FINE):
+    """A case in the FMI 2.0 archive's model exchange to t_stop, integrated by fmpy's CVode
+    (rtol, absolute tolerance rtol times the nominals, as fmpy's), the inputs exact; the named
+    outputs every dt: Result (its log the FMU's messages, with logEvents)."""
+    from ctypes import byref, c_int, c_void_p
+    from fmpy.fmi2 import FMU2Model, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+    from fmpy.fmi2 import defaultCallbacks
+    from fmpy.sundials import CVodeSolver
+    from fmpy.sundials.libraries import sundials_cvode
+    from fmpy.sundials.sundials_types import sunrealtype
+    set_stop = sundials_cvode.CVodeSetStopTime
+    set_stop.argtypes, set_stop.restype = [c_void_p, sunrealtype], c_int
+
+    c = VEHICLE_CASES[name]
+    d, md = unzipped()
+    vars_ = {v.name: v for v in md.modelVariables}
+    log = []
+
+    def logger(env, instance_name, status, category, message):
+        log.append((int(status), (category or b"").decode("utf-8", "replace"),
+                    (message or b"").decode("utf-8", "replace")))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory, cb.freeMemory = defaultCallbacks.allocateMemory, defaultCallbacks.freeMemory
+    try:
+        from fmpy.logging import addLoggerProxy
+        addLoggerProxy(byref(cb))
+    except ImportError:
+        pass
+    f = FMU2Model(guid=md.guid, unzipDirectory=d,
+                  modelIdentifier=md.modelExchange.modelIdentifier, instanceName=name)
+    f.instantiate(callbacks=cb, loggingOn=True)
+    in_names = [v.name for v in md.modelVariables if v.causality == "input"]
+    inp = MEInputs(f, vars_, c["inputs"], in_names)
+    out_vrs = [vars_[n].valueReference for n in names]
+    out_types = [vars_[n].type for n in names]
+    completed = md.modelExchange.needsCompletedIntegratorStep
+
+    def sample():
+        row = []
+        for vr, ty in zip(out_vrs, out_types):
+            get = {"Real": f.getReal, "Integer": f.getInteger, "Boolean": f.getBoolean}[ty]
+            row.append(float(get([vr])[0]))
+        return row
+
+    def event_iteration():
+        while True:
+            need, terminate, _, _, defined, t_next = f.newDiscreteStates()
+            assert not terminate, "%s: the FMU asked to terminate" % name
+            if not need:
+                return t_next if defined else float("inf")
+
+    try:
+        f.setupExperiment(tolerance=rtol, startTime=0.0, stopTime=c["t_end"])
+        for k, value in c["params"].to_fmu().items():
+            if k == "track" and value == "":
+                continue
+            v = vars_[k]
+            {"Real": lambda: f.setReal([v.valueReference], [float(value)]),
+             "String": lambda: f.setString([v.valueReference], [str(value)]),
+             }.get(v.type, lambda: f.setInteger([v.valueReference], [int(value)]))()
+        f.enterInitializationMode()
+        inp.apply(0.0)
+        f.exitInitializationMode()
+        t_fmu = event_iteration()
+        f.enterContinuousTimeMode()
+
+        state = {"t": 0.0}
+
+        def set_time(t):
+            state["t"] = t
+            f.setTime(t)
+
+        def get_dx(p, n):
+            inp.apply(state["t"])
+            f.getDerivatives(p, n)
+
+        solver = CVodeSolver(nx=md.numberOfContinuousStates, nz=md.numberOfEventIndicators,
+                             get_x=f.getContinuousStates, set_x=f.setContinuousStates,
+                             get_dx=get_dx, get_z=f.getEventIndicators,
+                             get_nominals=f.getNominalsOfContinuousStates, set_time=set_time,
+                             input=inp, startTime=0.0, maxStep=c["t_end"] / 50.0,
+                             relativeTolerance=rtol, maxNumSteps=100000)
+        n = int(round(t_stop / dt))
+        grid = dt * np.arange(n + 1)
+        rows, k, t = [sample()], 1, 0.0
+        while k <= n:
+            t_event = min(inp.tb, t_fmu)
+            target = min(grid[k], t_event)
+            set_stop(solver.cvode_mem, target)      # no step beyond a breakpoint
+            root, _, t = solver.step(t, target)
+            set_time(t)
+            inp.apply(t)
+            f.setContinuousStates(solver.px, solver.nx)
+            step_event = completed and f.completedIntegratorStep()[0]
+            time_event = abs(t - t_event) <= 1e-12 and not root
+            if root or time_event or step_event:
+                f.enterEventMode()
+                if abs(t - inp.tb) <= 1e-12:
+                    inp.segment(inp.tb)
+                    t = inp.ta
+                    set_time(t)
+                    inp.apply(t)
+                t_fmu = event_iteration()
+                f.enterContinuousTimeMode()
+                solver.reset(t)
+            if abs(t - grid[k]) <= 1e-9:
+                rows.append(sample())
+                k += 1
+        f.terminate()
+    except Exception as e:
+        raise AssertionError("%s: model exchange failed (%s); the FMU's errors: %s" % (
+            name, e, [x for x in log if x[0] != 0][:5]))
+    finally:
+        f.freeInstance()
+    return Result(grid, list(names), np.array(rows), log)
+
+
+# --------------------------------------------------------------------------------------------
 # FMU state, paths, track-file errors
 
 
@@ -598,3 +760,75 @@ def test_track_file_errors_at_initialization(tmp_path, file, content, message):
             "no error naming %r at fmi2ExitInitializationMode; the log: %s" % (wanted, v.log)
     finally:
         v.fmu.freeInstance()
+
+
+ME_INPUT_CASES = [n for n in CASES if VEHICLE_CASES[n]["inputs"].breakpoints()]
+ME_EVENT_TIME_TOL = 1e-3       # s, a contact change in model exchange against the reference
+ME_RTOL, ME_ENERGY_RTOL = 1e-8, 1e-10
+ME_STATES = tuple(f"{j}.{k}" for j in WHEELS for k in ("contact", "mode"))
+
+
+# rail_ramps in model exchange: the contact events come 1.3 to 5 ms after the reference's
+# (A2's first slip and lift-off 5.0 ms, B3's 4.7 to 5.0 ms), the moments differ by up to
+# 10 % of their peak and the loads by 9 % around them, and the energy balance is off by 2.4
+# times the energy put in (W_rail). friction_patch, with inputs applied the same way (values
+# exact at every evaluation, breakpoints as time events), agrees. The rail-height inputs
+# enter through their rate as well (the damper force dv d' and W_rail take zr'), which a
+# model-exchange importer cannot hand over in FMI 2.0 (fmi2SetRealInputDerivatives is
+# co-simulation's; set here anyway it changes nothing): the FMU's model exchange appears to
+# take zr' = 0. Co-simulation, given the slopes, agrees with the reference
+# (test_moments_loads_and_counters). Not settled here: in the model (core/src/vehicle), e.g.
+# zr' as a state-like quantity or a declared limitation of model exchange.
+ME_ZR_RATE_MISSING = {"rail_ramps"}
+
+
+def me_params(cases):
+    return [pytest.param(n, marks=pytest.mark.xfail(
+        strict=True, reason="model exchange does not see the rail-height rate zr' "
+        "(ME_ZR_RATE_MISSING)")) if n in ME_ZR_RATE_MISSING else n for n in cases]
+
+
+
+@functools.lru_cache(maxsize=None)
+def me_run(name, rtol, t_stop, names):
+    return me_simulate(name, rtol, t_stop, names)
+
+
+@pytest.mark.parametrize("name", me_params(ME_INPUT_CASES))
+def test_model_exchange_with_inputs_against_reference(name):
+    """The cases with inputs in model exchange (fmpy's CVode at rtol 1e-8, driven by hand,
+    the inputs exact: me_simulate) over their whole run: the contact events of the reference
+    within 1 ms, the sampled contact states, moments and loads within 0.5 % of their peak
+    away from events, the final counters."""
+    c = VEHICLE_CASES[name]
+    ref = reference(name)
+    res = me_run(name, ME_RTOL, c["t_end"], MOMENTS + LOADS + COUNTERS + ME_STATES)
+    n = len(res.t)
+    assert n == len(ref.t) and np.allclose(res.t, ref.t, atol=1e-9)
+    events = reference_event_times(ref)
+    problems = check_contact_sequence(name, ref, res, ME_EVENT_TIME_TOL)
+    problems += check_sampled_states(name, ref, res, events)
+    problems += compare_signals(name, "model exchange against reference", res.t, res.out,
+                                ref.out, MOMENTS + LOADS, SIGNAL_TOL, events)
+    for k in COUNTERS:
+        if res.out[k][-1] != ref.out[k][-1]:
+            problems.append("%s: model exchange: final %s is %d, the reference's %d" % (
+                name, k, res.out[k][-1], ref.out[k][-1]))
+    bad = [x for x in res.log if x[0] != 0]
+    if bad:
+        problems.append("%s: model exchange: %d log messages above OK; first: %s" % (
+            name, len(bad), bad[:3]))
+    report(problems)
+
+
+ME_ENERGY_STOP = 1.5
+
+
+@pytest.mark.parametrize("name", me_params(CASES))
+def test_model_exchange_energy_balance(name):
+    """Model exchange at rtol 1e-10 (me_simulate) over the first 1.5 s of every case: the
+    energy balance of test_energy_balance within 1e-6 of the energy put in."""
+    res = me_run(name, ME_ENERGY_RTOL, ME_ENERGY_STOP, ENERGY_IN + ENERGY_OUT)
+    r = energy_residual(res.out)
+    assert r <= ENERGY_TOL, "%s: model exchange: energy balance residual %.3g of the energy " \
+        "put in (limit %g)" % (name, r, ENERGY_TOL)
