@@ -25,7 +25,12 @@ communication point), every output read after every step. Per case:
 
 Model exchange (the FMI 2.0 archive's, fmpy's CVode at rtol 1e-8) on the cases without
 inputs over their first 1.5 s: moments and loads within 0.5 % of their peak away from events,
-the counters.
+the counters. The cases with inputs in model exchange over their whole run through a loop of
+our own on fmpy's FMU2Model and CVode (me_simulate: the inputs exact at every evaluation,
+their breakpoints time events): the contact events within 1 ms, the sampled contact states,
+moments and loads within 0.5 %, the counters (rail_ramps an expected failure:
+ME_ZR_RATE_MISSING). The energy balance in model exchange at rtol 1e-10 over the first 1.5 s
+of every case within 1e-6.
 
 Besides: fmpy.validation.validate_fmu, FMU state get/set and serialization (bitwise), a track
 path with spaces (bitwise the same run), and the track-file errors at initialization
