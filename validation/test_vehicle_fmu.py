@@ -780,7 +780,8 @@ ME_STATES = tuple(f"{j}.{k}" for j in WHEELS for k in ("contact", "mode"))
 # exact at every evaluation, breakpoints as time events), agrees. The rail-height inputs
 # enter through their rate as well (the damper force dv d' and W_rail take zr'), which a
 # model-exchange importer cannot hand over in FMI 2.0 (fmi2SetRealInputDerivatives is
-# co-simulation's; set here anyway it changes nothing): the FMU's model exchange appears to
+# co-simulation's; a trial call of it in model exchange, its status unchecked, changed
+# nothing): the FMU's model exchange appears to
 # take zr' = 0. Co-simulation, given the slopes, agrees with the reference
 # (test_moments_loads_and_counters). Not settled here: in the model (core/src/vehicle), e.g.
 # zr' as a state-like quantity or a declared limitation of model exchange.
