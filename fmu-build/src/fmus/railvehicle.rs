@@ -113,10 +113,35 @@ fn kilo(v: &[f64]) -> Vec<f64> {
 
 const COLORS: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"];
 
-/// Two plots of the default experiment: the four wheel loads and the four branch moments.
-fn figure(_root: &Path, results: Option<&Results>) -> Result<Figure> {
+/// The committed figure of a wheel losing its rail (validation/vehicle_figure.py, drawn from
+/// this FMU), embedded as a file.
+const LIFT_OFF_FIGURE: &str = "validation/figures/vehicle_lift_off.png";
+
+/// The figure of a wheel losing its rail, when it is committed, and two plots of the default
+/// experiment: the four wheel loads and the four branch moments.
+fn figure(root: &Path, results: Option<&Results>) -> Result<Figure> {
+    let png = root.join(LIFT_OFF_FIGURE);
+    let (lift_off, file) = if png.is_file() {
+        let html = "<figure><img src=\"vehicle_lift_off.png\" alt=\"a wheel losing its rail\" \
+             style=\"max-width:100%\"><figcaption>A wheel losing its rail (this FMU, fmpy, 1 ms \
+             steps; the independent reference dashed). Left: the rail under A2 drops 40 mm and \
+             comes back 27 cm later; A2 lifts off, and its touch-down load peaks at 4.4 times \
+             the static M g / 4 while the unsprung frame bounces. Right: a dip of the same depth \
+             with 40 cm ramps rocks the frame onto its diagonal A3-B2 instead (A2 and B3 lift), \
+             with gentle touch-downs. Rows: the four wheel loads, the branch moments of drive \
+             group A, the slip velocity of A2.</figcaption></figure>\n";
+        (html, Some(("vehicle_lift_off.png", std::fs::read(png)?)))
+    } else {
+        ("", None)
+    };
     let Some(r) = results else {
-        return Ok(docs::figure_pending());
+        return Ok(match file {
+            Some(file) => Figure {
+                html: lift_off.into(),
+                file: Some(file),
+            },
+            None => docs::figure_pending(),
+        });
     };
     let plot_of = |names: &[&'static str; 4], y_label: &str| {
         let values: Vec<Vec<f64>> = names.iter().map(|n| kilo(r.series(n))).collect();
@@ -138,7 +163,7 @@ fn figure(_root: &Path, results: Option<&Results>) -> Result<Figure> {
     let summary = docs::html_escape(&summary_of(r, false));
     Ok(Figure {
         html: format!(
-            "<figure>{loads}<figcaption>Wheel loads in the default experiment (perfect track, \
+            "{lift_off}<figure>{loads}<figcaption>Wheel loads in the default experiment (perfect track, \
              centred load): M g / 4 each at rest; as the vehicle starts, the traction's weight \
              transfer h F_total loads the rear axle (B) and relieves the front one (A), with a \
              pitch oscillation of the frame that dies out; the transfer shrinks as the \
@@ -147,7 +172,7 @@ fn figure(_root: &Path, results: Option<&Results>) -> Result<Figure> {
              run: the rigid axles wind up as the unequal radii roll.</figcaption></figure>\n\
              <pre>{summary}</pre>"
         ),
-        file: None,
+        file,
     })
 }
 
