@@ -15,7 +15,7 @@
 //! A blob that fails any check (or whose decoded state is inconsistent) is refused with a
 //! message; nothing is ever taken from it half-way.
 
-use super::fmu_state::{FmuState, Interface, non_finite_output};
+use super::fmu_state::{FmuState, Interface};
 use super::phase::Phase;
 use super::{Error, Result, Version};
 use crate::boundary::Model;
@@ -175,10 +175,11 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
             if model.params() != &s.params {
                 return Err("the model's parameters differ from the instance's".into());
             }
+            // Its outputs are not checked: an instance can hold a state whose outputs
+            // overflow while its state is finite (inputs set in Event Mode, a discarded
+            // step), and what fmi*GetFMUState gives must restore; reading such an output
+            // is refused after the restore as before it.
             model.validate().map_err(|e| format!("model: {e}"))?;
-            if let Some((name, x)) = non_finite_output(model) {
-                return Err(format!("output {name} = {x} is not finite"));
-            }
             // The step limit bounds the time of every fmi2DoStep: a blob must not raise it.
             if model.settings() != &s.settings() {
                 return Err(format!(
