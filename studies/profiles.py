@@ -291,7 +291,7 @@ RAILDRIVE = Profile(
 
 # --- RailVehicle -----------------------------------------------------------------------------
 #
-# The whole machine (shared/spec VEHICLE.md): a rigid frame on four wheels A2, A3 (front
+# The whole machine (docs/vehicle.md): a rigid frame on four wheels A2, A3 (front
 # pair, drive group A), B2, B3 (rear, group B), two drive groups with RailDrive's drive, the
 # wheel loads from the frame resting on the track. Its drive metrics are the shared ones over
 # both groups; the supporting mechanism adds the loads and lift-offs.
