@@ -147,7 +147,7 @@ fn model_exchange(c: &mut Criterion) {
     let mut g = c.benchmark_group("model_exchange");
     g.sample_size(20);
     let inst = direct::me_instance(&[]);
-    let mut at = direct::Euler::new(inst, 0.0);
+    let mut at = direct::Euler::new(direct::Calls(inst), 0.0);
     at.run_to(20.0, 1e-3);
     g.bench_function("evaluation", |b| {
         b.iter(|| {
@@ -159,7 +159,7 @@ fn model_exchange(c: &mut Criterion) {
     g.bench_function("paper_60s_euler_1ms", |b| {
         b.iter(|| {
             let inst = direct::me_instance(&[]);
-            let mut m = direct::Euler::new(inst, 0.0);
+            let mut m = direct::Euler::new(direct::Calls(inst), 0.0);
             m.run_to(60.0, 1e-3);
             free(inst);
             black_box(m.events)

@@ -154,7 +154,7 @@ fn model_exchange(c: &mut Criterion) {
     let mut g = c.benchmark_group("model_exchange_fmi3_vs_fmi2");
     g.sample_size(20);
     let inst3 = direct3::me_instance(&[]);
-    let mut at3 = direct3::Euler3::new(inst3, 0.0);
+    let mut at3 = direct3::Euler3::new(direct3::Calls(inst3), 0.0);
     at3.run_to(20.0, 1e-3);
     g.bench_function("fmi3_evaluation", |b| {
         b.iter(|| {
@@ -164,7 +164,7 @@ fn model_exchange(c: &mut Criterion) {
     });
     direct3::free(inst3);
     let inst2 = direct::me_instance(&[]);
-    let mut at2 = direct::Euler::new(inst2, 0.0);
+    let mut at2 = direct::Euler::new(direct::Calls(inst2), 0.0);
     at2.run_to(20.0, 1e-3);
     g.bench_function("fmi2_evaluation", |b| {
         b.iter(|| {
@@ -176,7 +176,7 @@ fn model_exchange(c: &mut Criterion) {
     g.bench_function("fmi3_paper_60s_euler_1ms", |b| {
         b.iter(|| {
             let inst = direct3::me_instance(&[]);
-            let mut m = direct3::Euler3::new(inst, 0.0);
+            let mut m = direct3::Euler3::new(direct3::Calls(inst), 0.0);
             m.run_to(60.0, 1e-3);
             direct3::free(inst);
             black_box(m.events)

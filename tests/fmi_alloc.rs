@@ -105,7 +105,7 @@ fn model_exchange_evaluations_and_events_allocate_nothing() {
     // after it are events): fmi2SetTime, fmi2SetContinuousStates, fmi2GetDerivatives,
     // fmi2GetEventIndicators, fmi2CompletedIntegratorStep and the event iterations.
     let c = direct::me_instance(&[]);
-    let mut master = direct::Euler::new(c, 0.0);
+    let mut master = direct::Euler::new(direct::Calls(c), 0.0);
     let allocations = counting::allocations_in(|| master.run_to(30.0, 1e-3));
     assert_eq!(allocations, 0);
     assert!(
@@ -124,7 +124,7 @@ fn fmi3_model_exchange_evaluations_and_events_allocate_nothing() {
     // and the event iterations (fmi3EnterEventMode, fmi3UpdateDiscreteStates,
     // fmi3EnterContinuousTimeMode).
     let c = direct3::me_instance(&[]);
-    let mut master = direct3::Euler3::new(c, 0.0);
+    let mut master = direct3::Euler3::new(direct3::Calls(c), 0.0);
     let allocations = counting::allocations_in(|| master.run_to(30.0, 1e-3));
     assert_eq!(allocations, 0);
     assert!(master.events >= 3, "{} events", master.events);

@@ -9,7 +9,7 @@ mod direct;
 /// The state bits and event count after 30 s with the external torque `500 k` N.m.
 fn run(k: usize) -> (Vec<u64>, usize) {
     let c = direct::me_instance(&[("tau_ext", 500.0 * k as f64)]);
-    let mut m = direct::Euler::new(c, 0.0);
+    let mut m = direct::Euler::new(direct::Calls(c), 0.0);
     m.run_to(30.0, 1e-3);
     direct::free(c);
     (m.x.iter().map(|v| v.to_bits()).collect(), m.events)

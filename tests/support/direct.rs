@@ -167,95 +167,61 @@ pub fn event_iteration(c: fmi2Component) -> bool {
     }
 }
 
-/// A minimal model-exchange master: forward Euler with step `h`, the event indicators checked
-/// after every step. One evaluation is fmi2SetTime + fmi2SetContinuousStates +
-/// fmi2GetDerivatives + fmi2GetEventIndicators. Holds the instance's time and states.
-pub struct Euler {
-    pub c: fmi2Component,
-    pub t: f64,
-    pub x: [f64; NX],
-    pub dx: [f64; NX],
-    pub z: [f64; NZ],
-    /// Times of the events the indicators showed.
-    pub events: usize,
-}
+#[path = "euler.rs"]
+pub mod euler;
 
-impl Euler {
-    /// A master over an instance of [`me_instance`], at its current time `t`.
-    pub fn new(c: fmi2Component, t: f64) -> Euler {
-        let mut e = Euler {
-            c,
-            t,
-            x: [0.0; NX],
-            dx: [0.0; NX],
-            z: [0.0; NZ],
-            events: 0,
-        };
-        // SAFETY: a live instance in continuous-time mode and arrays of their lengths.
-        unsafe {
-            assert_eq!(fmi2GetContinuousStates(c, e.x.as_mut_ptr(), NX), fmi2OK);
-            assert_eq!(fmi2GetEventIndicators(c, e.z.as_mut_ptr(), NZ), fmi2OK);
-        }
-        e.evaluate();
-        e
+/// The FMI 2.0 model-exchange calls of an instance, for the [`euler::Euler`] master.
+pub struct Calls(pub fmi2Component);
+
+impl euler::Calls for Calls {
+    fn get_states(&self, x: &mut [f64]) {
+        // SAFETY: a live instance and an array of its length.
+        assert_eq!(
+            unsafe { fmi2GetContinuousStates(self.0, x.as_mut_ptr(), x.len()) },
+            fmi2OK
+        );
     }
 
-    /// One evaluation at (t, x): derivatives and event indicators.
+    fn get_indicators(&self, z: &mut [f64]) {
+        // SAFETY: a live instance and an array of its length.
+        assert_eq!(
+            unsafe { fmi2GetEventIndicators(self.0, z.as_mut_ptr(), z.len()) },
+            fmi2OK
+        );
+    }
+
     #[inline]
-    pub fn evaluate(&mut self) {
+    fn evaluate(&self, t: f64, x: &[f64], dx: &mut [f64], z: &mut [f64]) -> bool {
         // SAFETY: a live instance in continuous-time mode and arrays of their lengths.
         unsafe {
-            let ok = fmi2SetTime(self.c, self.t) == fmi2OK
-                && fmi2SetContinuousStates(self.c, self.x.as_ptr(), NX) == fmi2OK
-                && fmi2GetDerivatives(self.c, self.dx.as_mut_ptr(), NX) == fmi2OK
-                && fmi2GetEventIndicators(self.c, self.z.as_mut_ptr(), NZ) == fmi2OK;
-            assert!(ok, "an evaluation failed at t = {}", self.t);
+            fmi2SetTime(self.0, t) == fmi2OK
+                && fmi2SetContinuousStates(self.0, x.as_ptr(), x.len()) == fmi2OK
+                && fmi2GetDerivatives(self.0, dx.as_mut_ptr(), dx.len()) == fmi2OK
+                && fmi2GetEventIndicators(self.0, z.as_mut_ptr(), z.len()) == fmi2OK
         }
     }
 
-    /// One Euler step of `h`; at a sign change of an indicator, the event iteration at the
-    /// step's end.
-    pub fn step(&mut self, h: f64) {
-        let before = self.z;
-        for (x, dx) in self.x.iter_mut().zip(&self.dx) {
-            *x += h * dx;
-        }
-        self.t += h;
-        self.evaluate();
-        let mut enter = fmi2False;
-        let mut terminate = fmi2False;
+    fn completed_step(&self) -> bool {
+        let (mut enter, mut terminate) = (fmi2False, fmi2False);
         // SAFETY: a live instance in continuous-time mode, two flags to write.
-        unsafe {
-            assert_eq!(
-                fmi2CompletedIntegratorStep(self.c, fmi2True, &mut enter, &mut terminate),
-                fmi2OK
-            );
-        }
-        let crossed = before
-            .iter()
-            .zip(&self.z)
-            .any(|(a, b)| (*a > 0.0) != (*b > 0.0));
-        if crossed || enter != fmi2False {
-            self.events += 1;
-            // SAFETY: a live instance; the event iteration, then the states it projected.
-            unsafe {
-                assert_eq!(fmi2EnterEventMode(self.c), fmi2OK);
-                if event_iteration(self.c) {
-                    assert_eq!(
-                        fmi2GetContinuousStates(self.c, self.x.as_mut_ptr(), NX),
-                        fmi2OK
-                    );
-                }
-                assert_eq!(fmi2EnterContinuousTimeMode(self.c), fmi2OK);
-            }
-            self.evaluate();
-        }
+        let status =
+            unsafe { fmi2CompletedIntegratorStep(self.0, fmi2True, &mut enter, &mut terminate) };
+        assert_eq!(status, fmi2OK);
+        enter != fmi2False
     }
 
-    /// Steps of `h` until `t_end`.
-    pub fn run_to(&mut self, t_end: f64, h: f64) {
-        while self.t < t_end - 0.5 * h {
-            self.step(h);
+    fn handle_event(&self, x: &mut [f64]) {
+        // SAFETY: a live instance in continuous-time mode.
+        assert_eq!(unsafe { fmi2EnterEventMode(self.0) }, fmi2OK);
+        if event_iteration(self.0) {
+            euler::Calls::get_states(self, x);
         }
+        // SAFETY: a live instance in event mode.
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.0) }, fmi2OK);
     }
 }
+
+/// A minimal model-exchange master over an instance of [`me_instance`]: forward Euler, the
+/// event indicators checked after every step. One evaluation is fmi2SetTime +
+/// fmi2SetContinuousStates + fmi2GetDerivatives + fmi2GetEventIndicators.
+pub type Euler = euler::Euler<Calls, NX, NZ>;

@@ -1,5 +1,6 @@
 //! An FMI 3.0 instance driven through the exported `fmi3*` functions of the library itself
-//! (no loader), as a minimal master: shared by `tests/fmi_alloc.rs` and `benches/fmi3.rs`.
+//! (no loader), as a minimal master: shared by `tests/fmi_alloc.rs` and `benches/fmi3.rs`,
+//! which load `direct.rs` beside it (its model-exchange master is `direct::euler`).
 #![allow(dead_code)] // each user takes a different part
 
 use raildrive::fmi3::types::*;
@@ -158,93 +159,60 @@ pub fn me_event_iteration(c: fmi3Instance) -> bool {
     }
 }
 
-/// The FMI 3.0 twin of `direct::Euler`: forward Euler with step `h`, the event indicators
-/// checked after every step. One evaluation is fmi3SetTime + fmi3SetContinuousStates +
-/// fmi3GetContinuousStateDerivatives + fmi3GetEventIndicators.
-pub struct Euler3 {
-    pub c: fmi3Instance,
-    pub t: f64,
-    pub x: [f64; NX],
-    pub dx: [f64; NX],
-    pub z: [f64; NZ],
-    pub events: usize,
-}
+use super::direct::euler;
 
-impl Euler3 {
-    /// A master over an instance of [`me_instance`], at its current time `t`.
-    pub fn new(c: fmi3Instance, t: f64) -> Euler3 {
-        let mut e = Euler3 {
-            c,
-            t,
-            x: [0.0; NX],
-            dx: [0.0; NX],
-            z: [0.0; NZ],
-            events: 0,
-        };
-        // SAFETY: a live instance in Continuous-Time Mode and arrays of their lengths.
-        unsafe {
-            assert_eq!(fmi3GetContinuousStates(c, e.x.as_mut_ptr(), NX), fmi3OK);
-            assert_eq!(fmi3GetEventIndicators(c, e.z.as_mut_ptr(), NZ), fmi3OK);
-        }
-        e.evaluate();
-        e
+/// The FMI 3.0 model-exchange calls of an instance, for the [`euler::Euler`] master.
+pub struct Calls(pub fmi3Instance);
+
+impl euler::Calls for Calls {
+    fn get_states(&self, x: &mut [f64]) {
+        // SAFETY: a live instance and an array of its length.
+        assert_eq!(
+            unsafe { fmi3GetContinuousStates(self.0, x.as_mut_ptr(), x.len()) },
+            fmi3OK
+        );
     }
 
-    /// One evaluation at (t, x): derivatives and event indicators.
+    fn get_indicators(&self, z: &mut [f64]) {
+        // SAFETY: a live instance and an array of its length.
+        assert_eq!(
+            unsafe { fmi3GetEventIndicators(self.0, z.as_mut_ptr(), z.len()) },
+            fmi3OK
+        );
+    }
+
     #[inline]
-    pub fn evaluate(&mut self) {
+    fn evaluate(&self, t: f64, x: &[f64], dx: &mut [f64], z: &mut [f64]) -> bool {
         // SAFETY: a live instance in Continuous-Time Mode and arrays of their lengths.
         unsafe {
-            let ok = fmi3SetTime(self.c, self.t) == fmi3OK
-                && fmi3SetContinuousStates(self.c, self.x.as_ptr(), NX) == fmi3OK
-                && fmi3GetContinuousStateDerivatives(self.c, self.dx.as_mut_ptr(), NX) == fmi3OK
-                && fmi3GetEventIndicators(self.c, self.z.as_mut_ptr(), NZ) == fmi3OK;
-            assert!(ok, "an evaluation failed at t = {}", self.t);
+            fmi3SetTime(self.0, t) == fmi3OK
+                && fmi3SetContinuousStates(self.0, x.as_ptr(), x.len()) == fmi3OK
+                && fmi3GetContinuousStateDerivatives(self.0, dx.as_mut_ptr(), dx.len()) == fmi3OK
+                && fmi3GetEventIndicators(self.0, z.as_mut_ptr(), z.len()) == fmi3OK
         }
     }
 
-    /// One Euler step of `h`; at a sign change of an indicator, the event iteration at the
-    /// step's end.
-    pub fn step(&mut self, h: f64) {
-        let before = self.z;
-        for (x, dx) in self.x.iter_mut().zip(&self.dx) {
-            *x += h * dx;
-        }
-        self.t += h;
-        self.evaluate();
+    fn completed_step(&self) -> bool {
         let (mut enter, mut terminate) = (false, false);
         // SAFETY: a live instance in Continuous-Time Mode, two flags to write.
-        unsafe {
-            assert_eq!(
-                fmi3CompletedIntegratorStep(self.c, true, &mut enter, &mut terminate),
-                fmi3OK
-            );
-        }
-        let crossed = before
-            .iter()
-            .zip(&self.z)
-            .any(|(a, b)| (*a > 0.0) != (*b > 0.0));
-        if crossed || enter {
-            self.events += 1;
-            // SAFETY: a live instance; the event iteration, then the states it projected.
-            unsafe {
-                assert_eq!(fmi3EnterEventMode(self.c), fmi3OK);
-                if me_event_iteration(self.c) {
-                    assert_eq!(
-                        fmi3GetContinuousStates(self.c, self.x.as_mut_ptr(), NX),
-                        fmi3OK
-                    );
-                }
-                assert_eq!(fmi3EnterContinuousTimeMode(self.c), fmi3OK);
-            }
-            self.evaluate();
-        }
+        let status =
+            unsafe { fmi3CompletedIntegratorStep(self.0, true, &mut enter, &mut terminate) };
+        assert_eq!(status, fmi3OK);
+        enter
     }
 
-    /// Steps of `h` until `t_end`.
-    pub fn run_to(&mut self, t_end: f64, h: f64) {
-        while self.t < t_end - 0.5 * h {
-            self.step(h);
+    fn handle_event(&self, x: &mut [f64]) {
+        // SAFETY: a live instance in Continuous-Time Mode.
+        assert_eq!(unsafe { fmi3EnterEventMode(self.0) }, fmi3OK);
+        if me_event_iteration(self.0) {
+            euler::Calls::get_states(self, x);
         }
+        // SAFETY: a live instance in Event Mode.
+        assert_eq!(unsafe { fmi3EnterContinuousTimeMode(self.0) }, fmi3OK);
     }
 }
+
+/// The FMI 3.0 model-exchange master over an instance of [`me_instance`]: forward Euler, the
+/// event indicators checked after every step. One evaluation is fmi3SetTime +
+/// fmi3SetContinuousStates + fmi3GetContinuousStateDerivatives + fmi3GetEventIndicators.
+pub type Euler3 = euler::Euler<Calls, NX, NZ>;
