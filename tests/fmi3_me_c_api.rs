@@ -10,7 +10,8 @@ mod capi;
 mod capi3;
 mod packaged;
 
-use capi3::{ERROR, Flags, Fmu3, ME_PHASES, NX, NZ, OK, assert_refused, instantiate_me, lib};
+use capi::ME_PHASES;
+use capi3::{ERROR, Flags, Fmu3, NX, NZ, OK, assert_refused, instantiate_me, lib};
 use fmi_sys::fmi3 as sys;
 use packaged::vr;
 use raildrive::model::variables::RAILDRIVE;
@@ -18,29 +19,7 @@ use std::ptr::null_mut;
 
 type Call = fn(&Fmu3) -> u32;
 
-const ANY: &[&str] = &ME_PHASES;
-const NONE: &[&str] = &[];
-const READABLE: &[&str] = &[
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
-const SETTABLE: &[&str] = &[
-    "instantiated",
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-];
-const EVENT: &[&str] = &["event mode"];
-const CONTINUOUS: &[&str] = &["continuous-time mode"];
-const STEPPING: &[&str] = &["event mode", "continuous-time mode"];
-const NOMINALS: &[&str] = &[
-    "instantiated",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
+use capi::me_phases::{ANY, CONTINUOUS, EVENT, NOMINALS, NONE, READABLE, SETTABLE, STEPPING};
 
 fn update(f: &Fmu3) -> u32 {
     let mut b = [false; 5];

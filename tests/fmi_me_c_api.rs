@@ -12,29 +12,7 @@ use fmi_sys::fmi2 as sys;
 use packaged::{guid, vr};
 use std::ptr::null_mut;
 
-const ANY: &[&str] = &ME_PHASES;
-const NONE: &[&str] = &[];
-const READABLE: &[&str] = &[
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
-const SETTABLE: &[&str] = &[
-    "instantiated",
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-];
-const EVENT: &[&str] = &["event mode"];
-const CONTINUOUS: &[&str] = &["continuous-time mode"];
-const STEPPING: &[&str] = &["event mode", "continuous-time mode"];
-const NOMINALS: &[&str] = &[
-    "instantiated",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
+use capi::me_phases::{ANY, CONTINUOUS, EVENT, NOMINALS, NONE, READABLE, SETTABLE, STEPPING};
 
 /// The FMI 2.0 model-exchange functions and the co-simulation ones (allowed nowhere in a
 /// model-exchange instance), with valid arguments.

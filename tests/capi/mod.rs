@@ -416,6 +416,34 @@ pub const ME_PHASES: [&str; 5] = [
     "terminated",
 ];
 
+/// The model-exchange phases in which a function may be called, by what it does (the same
+/// sets in FMI 2.0 and 3.0): the rows of the ME state-machine tables.
+pub mod me_phases {
+    pub const ANY: &[&str] = &super::ME_PHASES;
+    pub const NONE: &[&str] = &[];
+    pub const READABLE: &[&str] = &[
+        "initialization mode",
+        "event mode",
+        "continuous-time mode",
+        "terminated",
+    ];
+    pub const SETTABLE: &[&str] = &[
+        "instantiated",
+        "initialization mode",
+        "event mode",
+        "continuous-time mode",
+    ];
+    pub const EVENT: &[&str] = &["event mode"];
+    pub const CONTINUOUS: &[&str] = &["continuous-time mode"];
+    pub const STEPPING: &[&str] = &["event mode", "continuous-time mode"];
+    pub const NOMINALS: &[&str] = &[
+        "instantiated",
+        "event mode",
+        "continuous-time mode",
+        "terminated",
+    ];
+}
+
 pub fn info() -> sys::fmi2EventInfo {
     sys::fmi2EventInfo {
         newDiscreteStatesNeeded: 0,

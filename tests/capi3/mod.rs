@@ -402,15 +402,6 @@ pub fn assert_refused(f: &Fmu3, function: &str, says: &[String], call: impl FnOn
 pub const NX: usize = 14;
 pub const NZ: usize = 8;
 
-/// The phases of an FMI 3.0 model-exchange instance, as [`Fmu3::me_in_phase`] names them.
-pub const ME_PHASES: [&str; 5] = [
-    "instantiated",
-    "initialization mode",
-    "event mode",
-    "continuous-time mode",
-    "terminated",
-];
-
 /// fmi3InstantiateModelExchange with this module's logger.
 pub fn instantiate_me(name: &str, token: &str, env: *mut c_void) -> fmi3Instance {
     let (n, t) = (CString::new(name).unwrap(), CString::new(token).unwrap());
@@ -452,7 +443,7 @@ impl Fmu3 {
         }
     }
 
-    /// A model-exchange instance in `phase` (one of [`ME_PHASES`]), after the initial event
+    /// A model-exchange instance in `phase` (one of [`crate::capi::ME_PHASES`], the same as FMI 2.0's), after the initial event
     /// iteration when past initialization.
     pub fn me_in_phase(name: &str, phase: &str) -> Fmu3 {
         let f = Fmu3::me(name);
