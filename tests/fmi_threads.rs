@@ -5,6 +5,8 @@
 
 mod capi;
 mod packaged;
+#[path = "support/parallel.rs"]
+mod parallel;
 
 use capi::*;
 use fmu_interface::{Causality, FmiType};
@@ -85,21 +87,7 @@ fn run(k: usize) -> Record {
 
 #[test]
 fn parallel_instances_equal_serial_ones_bit_for_bit() {
-    let serial: Vec<Record> = (0..INSTANCES).map(run).collect();
-    let parallel: Vec<Record> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..INSTANCES).map(|k| s.spawn(move || run(k))).collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("a run"))
-            .collect()
+    parallel::assert_parallel_runs_equal_serial_ones(INSTANCES, run, |r: &Record| {
+        r.outputs.last().cloned()
     });
-    for (k, (a, b)) in serial.iter().zip(&parallel).enumerate() {
-        assert!(
-            a == b,
-            "instance {k} differs between serial and parallel runs"
-        );
-    }
-    // The runs differ from each other: the comparison above is not of eight equal runs.
-    let slips = |r: &Record| r.outputs.last().cloned();
-    assert!(serial.windows(2).all(|w| slips(&w[0]) != slips(&w[1])));
 }

@@ -12,4 +12,6 @@ mod counting;
 #[path = "../support/direct.rs"]
 mod direct;
 mod model_description;
+#[path = "../../../tests/support/parallel.rs"]
+mod parallel;
 mod threads;
