@@ -193,6 +193,29 @@ static void steps(fmi2Component c, double *t, int n, double h) {
     }
 }
 
+/* The FMI 2.0 FMU state of a co-simulation instance: taken (twice, the second in place),
+ * serialized, deserialized (a truncated copy refused), n steps of h with `step`, the copy
+ * restored and the same n steps again; both states freed. */
+static void state_round_trip(fmi2Component c, double *t, int n, double h,
+                             void (*step)(fmi2Component, double *, int, double)) {
+    fmi2FMUstate state = NULL, copy = NULL;
+    size_t size = 0;
+    EXPECT(fmi.GetFMUstate(c, &state), OK);
+    EXPECT(fmi.GetFMUstate(c, &state), OK); /* in place */
+    EXPECT(fmi.SerializedFMUstateSize(c, state, &size), OK);
+    char *blob = malloc(size);
+    EXPECT(fmi.SerializeFMUstate(c, state, blob, size), OK);
+    EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &copy), OK);
+    EXPECT(fmi.DeSerializeFMUstate(c, blob, size / 2, &copy), ERROR);
+    free(blob);
+    step(c, t, n, h);
+    EXPECT(fmi.SetFMUstate(c, copy), OK);
+    *t -= n * h;
+    step(c, t, n, h);
+    EXPECT(fmi.FreeFMUstate(c, &state), OK);
+    EXPECT(fmi.FreeFMUstate(c, &copy), OK);
+}
+
 static void cycle(int i) {
     fmi2Component c = fmi.Instantiate("memcheck", 1, guid, "", &callbacks, 0, i % 2);
     if (!c) {
@@ -209,22 +232,7 @@ static void cycle(int i) {
     EXPECT(fmi.ExitInitializationMode(c), OK);
     steps(c, &t, 4, 0.05);
 
-    fmi2FMUstate state = NULL, copy = NULL;
-    size_t size = 0;
-    EXPECT(fmi.GetFMUstate(c, &state), OK);
-    EXPECT(fmi.GetFMUstate(c, &state), OK); /* in place */
-    EXPECT(fmi.SerializedFMUstateSize(c, state, &size), OK);
-    char *blob = malloc(size);
-    EXPECT(fmi.SerializeFMUstate(c, state, blob, size), OK);
-    EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &copy), OK);
-    EXPECT(fmi.DeSerializeFMUstate(c, blob, size / 2, &copy), ERROR);
-    free(blob);
-    steps(c, &t, 2, 0.05);
-    EXPECT(fmi.SetFMUstate(c, copy), OK);
-    t -= 0.1;
-    steps(c, &t, 2, 0.05);
-    EXPECT(fmi.FreeFMUstate(c, &state), OK);
-    EXPECT(fmi.FreeFMUstate(c, &copy), OK);
+    state_round_trip(c, &t, 2, 0.05, steps);
 
     EXPECT(fmi.SetReal(c, &p2, 1, &bad), ERROR);
     EXPECT(fmi.SetReal(c, &j1, 1, &r3), ERROR); /* a parameter after initialization */
@@ -586,21 +594,7 @@ static void cycle_vehicle(int i) {
     vehicle_start(c, vehicle_track, OK);
     vehicle_steps(c, &t, 12, 0.1); /* through the drop's lift-offs and touch-downs */
 
-    fmi2FMUstate state = NULL, copy = NULL;
-    size_t size = 0;
-    EXPECT(fmi.GetFMUstate(c, &state), OK);
-    EXPECT(fmi.SerializedFMUstateSize(c, state, &size), OK);
-    char *blob = malloc(size);
-    EXPECT(fmi.SerializeFMUstate(c, state, blob, size), OK);
-    EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &copy), OK);
-    EXPECT(fmi.DeSerializeFMUstate(c, blob, size / 2, &copy), ERROR);
-    free(blob);
-    vehicle_steps(c, &t, 3, 0.1);
-    EXPECT(fmi.SetFMUstate(c, copy), OK);
-    t -= 0.3;
-    vehicle_steps(c, &t, 3, 0.1);
-    EXPECT(fmi.FreeFMUstate(c, &state), OK);
-    EXPECT(fmi.FreeFMUstate(c, &copy), OK);
+    state_round_trip(c, &t, 3, 0.1, vehicle_steps);
     EXPECT(fmi.SetString(c, &vehicle_track_vr, 1, &missing), ERROR); /* after initialization */
 
     EXPECT(fmi.Reset(c), OK);
