@@ -125,22 +125,9 @@ impl Drive {
         }
     }
 
+    /// The time the served segment reaches: its end, or the event that cut it.
     pub(super) fn seg_t_end(&self) -> f64 {
-        if self.seg_end == 1.0 {
-            self.seg.t1()
-        } else {
-            self.seg.t0 + self.seg_end * self.seg.h
-        }
-    }
-
-    /// State at θ of the segment; its end is the step's own end state (not re-interpolated).
-    fn state_at(&self, theta: f64) -> Vector {
-        if theta == 1.0 {
-            return self.seg.end();
-        }
-        let mut y = [0.0; DIM];
-        self.seg.eval(theta, &mut y);
-        y
+        self.seg.time_at(self.seg_end)
     }
 
     /// Makes time `t` (inside the segment) the present.
@@ -150,7 +137,7 @@ impl Drive {
         } else {
             self.seg.theta(t)
         };
-        self.y = self.state_at(theta);
+        self.y = self.seg.state_at(theta);
         self.t = t;
         self.now = evaluate(&self.params, &self.sys, &self.y, &self.inputs.at(t));
         for k in 0..2 {
@@ -250,7 +237,7 @@ impl Drive {
     /// Takes one accepted step from the end of the segment, cut at the first event in it.
     fn step(&mut self, steps: &mut u64) -> Result<(), AdvanceError> {
         let t0 = self.seg_t_end();
-        let y0 = self.state_at(self.seg_end);
+        let y0 = self.seg.state_at(self.seg_end);
         let h_max = self.stop_time.map_or(f64::INFINITY, |ts| ts - t0);
         let tiny = 1e-14 * t0.abs().max(1.0);
         let mut ctrl = match self.ctrl.take() {
@@ -326,7 +313,7 @@ impl Drive {
         for j in 0..8 {
             if h1[j] < 0.0 {
                 let f = |theta: f64| {
-                    let y = self.state_at(theta);
+                    let y = self.seg.state_at(theta);
                     let t = self.seg.t0 + theta * seg_len;
                     let ev = evaluate(&self.params, &self.sys, &y, &self.inputs.at(t));
                     switching(&self.sys, &ev)[j]

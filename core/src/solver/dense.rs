@@ -61,6 +61,21 @@ impl<const N: usize> Dense<N> {
         p
     }
 
+    /// The time at θ (θ = 1: t1).
+    pub fn time_at(&self, theta: f64) -> f64 {
+        self.t0 + theta * self.h
+    }
+
+    /// The state at θ; at θ = 1 the step's own end state, not re-interpolated.
+    pub fn state_at(&self, theta: f64) -> Vector<N> {
+        if theta == 1.0 {
+            return self.end();
+        }
+        let mut y = [0.0; N];
+        self.eval(theta, &mut y);
+        y
+    }
+
     /// The state at the end of the segment, exactly as the step computed it (r0 + r1 = y1).
     pub fn end(&self) -> Vector<N> {
         std::array::from_fn(|i| self.r[0][i] + self.r[1][i])

@@ -351,22 +351,9 @@ impl Vehicle {
         Ok(())
     }
 
+    /// The time the served segment reaches: its end, or the event that cut it.
     pub(super) fn seg_t_end(&self) -> f64 {
-        if self.seg_end == 1.0 {
-            self.seg.t1()
-        } else {
-            self.seg.t0 + self.seg_end * self.seg.h
-        }
-    }
-
-    /// State at θ of the segment; its end is the step's own end state (not re-interpolated).
-    fn state_at(&self, theta: f64) -> Vector {
-        if theta == 1.0 {
-            return self.seg.end();
-        }
-        let mut y = [0.0; DIM];
-        self.seg.eval(theta, &mut y);
-        y
+        self.seg.time_at(self.seg_end)
     }
 
     /// Makes time `t` (inside the segment) the present.
@@ -376,7 +363,7 @@ impl Vehicle {
         } else {
             self.seg.theta(t)
         };
-        self.y = self.state_at(theta);
+        self.y = self.seg.state_at(theta);
         self.t = t;
         self.peaks.serve(theta);
     }
@@ -419,7 +406,7 @@ impl Vehicle {
         Result<(Dense<DIM>, Option<(f64, usize)>, [[f64; 5]; TRACKED]), AdvanceError>,
     ) {
         let t0 = self.seg_t_end();
-        let y0 = self.state_at(self.seg_end);
+        let y0 = self.seg.state_at(self.seg_end);
         let seg = self.segment();
         let mut f = [0.0; DIM];
         seg.eval(t0, &y0, &mut f);
