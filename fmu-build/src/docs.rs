@@ -89,11 +89,25 @@ pub fn with_table(text: &str, file: &str, begin: &str, end: &str, table: &str) -
     Ok(format!("{}{}{}", &text[..body], table, &text[e..]))
 }
 
+/// The end marker of a committed variable table.
+const TABLE_END: &str = "<!-- variables:end -->";
+
 /// Every FMU's committed generated files, as they should be: (path, content).
 fn committed(root: &Path, fmus: &[&Fmu]) -> Result<Committed> {
     let mut all = Vec::new();
     for fmu in fmus {
-        all.extend((fmu.committed)(root)?);
+        let c = &fmu.committed;
+        let doc = std::fs::read_to_string(root.join(c.table_in))?;
+        let doc = with_table(
+            &doc,
+            c.table_in,
+            c.table_begin,
+            TABLE_END,
+            &(c.markdown_table)(),
+        )?;
+        all.push((c.description, (fmu.description)().xml));
+        all.push((c.description3, (fmu.description3)().xml));
+        all.push((c.table_in, doc));
     }
     Ok(all)
 }

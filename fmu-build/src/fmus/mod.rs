@@ -15,6 +15,18 @@ use std::path::Path;
 /// content).
 pub type Committed = Vec<(&'static str, String)>;
 
+/// Where an FMU's committed generated files are, from the workspace root: its two model
+/// descriptions, and the document that holds its variable table (as Markdown, between the
+/// marker `table_begin` and `<!-- variables:end -->`).
+pub struct CommittedFiles {
+    pub description: &'static str,
+    pub description3: &'static str,
+    pub table_in: &'static str,
+    pub table_begin: &'static str,
+    /// The variable table in Markdown (`fmu_interface::markdown::variable_table`).
+    pub markdown_table: fn() -> String,
+}
+
 /// One FMU.
 pub struct Fmu {
     /// `modelName` and `modelIdentifier`: the archive's and the binary's name.
@@ -36,8 +48,8 @@ pub struct Fmu {
     pub variable_table: fn() -> String,
     /// The documentation's figure, from the default experiment's results when there are any.
     pub figure: fn(&Path, Option<&Results>) -> Result<Figure>,
-    /// The committed files generated from the variable declarations: (path, content).
-    pub committed: fn(&Path) -> Result<Committed>,
+    /// The committed files generated from the variable declarations.
+    pub committed: CommittedFiles,
     /// What the default experiment records.
     pub plan: &'static Plan,
     /// The summary of the default experiment printed at the end.

@@ -1,6 +1,6 @@
 //! The RailDrive FMU (crate `raildrive` at the workspace root): the paper case.
 
-use super::{Committed, Fmu};
+use super::{CommittedFiles, Fmu};
 use crate::Result;
 use crate::docs::{self, Figure};
 use crate::experiment::{Plan, Results};
@@ -22,7 +22,13 @@ pub const RAILDRIVE: Fmu = Fmu {
     page: "docs/model.html",
     variable_table: || docs::variable_table(&INTERFACE),
     figure,
-    committed,
+    committed: CommittedFiles {
+        description: "modelDescription/modelDescription.xml",
+        description3: "modelDescription/fmi3/modelDescription.xml",
+        table_in: "README.md",
+        table_begin: "<!-- variables:begin (generated from core/src/model/variables.rs) -->\n",
+        markdown_table: || markdown_table(&INTERFACE),
+    },
     plan: &PLAN,
     summary,
 };
@@ -59,11 +65,6 @@ static PLAN: Plan = Plan {
 
 /// The figure another part of the project produces from the validation runs, if it is there.
 const PAPER_FIGURE: &str = "validation/figures/figure3.png";
-const COMMITTED_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
-const COMMITTED_DESCRIPTION_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
-const README: &str = "README.md";
-const TABLE_BEGIN: &str = "<!-- variables:begin (generated from core/src/model/variables.rs) -->\n";
-const TABLE_END: &str = "<!-- variables:end -->";
 
 /// The figure section: the project's figure if it exists, else a plot of the run, else a note.
 fn figure(root: &Path, results: Option<&Results>) -> Result<Figure> {
@@ -110,23 +111,6 @@ fn figure(root: &Path, results: Option<&Results>) -> Result<Figure> {
         ),
         file: None,
     })
-}
-
-/// The committed description files and README.md with its variable table.
-fn committed(root: &Path) -> Result<Committed> {
-    let readme = std::fs::read_to_string(root.join(README))?;
-    let readme = docs::with_table(
-        &readme,
-        README,
-        TABLE_BEGIN,
-        TABLE_END,
-        &markdown_table(&INTERFACE),
-    )?;
-    Ok(vec![
-        (COMMITTED_DESCRIPTION, (RAILDRIVE.description)().xml),
-        (COMMITTED_DESCRIPTION_FMI3, (RAILDRIVE.description3)().xml),
-        (README, readme),
-    ])
 }
 
 /// E_motor minus every energy it went into: zero to solver tolerance.

@@ -1,7 +1,7 @@
 //! The RailVehicle FMU (crate `railvehicle`): the whole vehicle, its default experiment the
 //! perfect track (docs/vehicle.md section 9, `perfect_track`).
 
-use super::{Committed, Fmu};
+use super::{CommittedFiles, Fmu};
 use crate::Result;
 use crate::docs::{self, Figure};
 use crate::experiment::{Plan, Results};
@@ -23,7 +23,13 @@ pub const RAILVEHICLE: Fmu = Fmu {
     page: "docs/vehicle.html",
     variable_table: || docs::variable_table(&INTERFACE),
     figure,
-    committed,
+    committed: CommittedFiles {
+        description: "modelDescription/RailVehicle/modelDescription.xml",
+        description3: "modelDescription/RailVehicle/fmi3/modelDescription.xml",
+        table_in: "docs/vehicle.md",
+        table_begin: "<!-- variables:begin (generated from core/src/vehicle/variables.rs) -->\n",
+        markdown_table: || markdown_table(&INTERFACE),
+    },
     plan: &PLAN,
     summary,
 };
@@ -100,13 +106,6 @@ static PLAN: Plan = Plan {
     ],
 };
 
-const COMMITTED_DESCRIPTION: &str = "modelDescription/RailVehicle/modelDescription.xml";
-const COMMITTED_DESCRIPTION_FMI3: &str = "modelDescription/RailVehicle/fmi3/modelDescription.xml";
-const VEHICLE_MD: &str = "docs/vehicle.md";
-const TABLE_BEGIN: &str =
-    "<!-- variables:begin (generated from core/src/vehicle/variables.rs) -->\n";
-const TABLE_END: &str = "<!-- variables:end -->";
-
 fn kilo(v: &[f64]) -> Vec<f64> {
     v.iter().map(|x| x / 1e3).collect()
 }
@@ -174,23 +173,6 @@ fn figure(root: &Path, results: Option<&Results>) -> Result<Figure> {
         ),
         file,
     })
-}
-
-/// The committed description files and docs/vehicle.md with its variable table.
-fn committed(root: &Path) -> Result<Committed> {
-    let doc = std::fs::read_to_string(root.join(VEHICLE_MD))?;
-    let doc = docs::with_table(
-        &doc,
-        VEHICLE_MD,
-        TABLE_BEGIN,
-        TABLE_END,
-        &markdown_table(&INTERFACE),
-    )?;
-    Ok(vec![
-        (COMMITTED_DESCRIPTION, (RAILVEHICLE.description)().xml),
-        (COMMITTED_DESCRIPTION_FMI3, (RAILVEHICLE.description3)().xml),
-        (VEHICLE_MD, doc),
-    ])
 }
 
 /// The energy balance's residual, largest over the run, relative to the largest energy put
