@@ -7,6 +7,7 @@
 //! other (`FmuState::require`). As in FMI 2.0, a refused call changes nothing, the phase
 //! included.
 
+use crate::glue::phase as fmi2;
 use crate::glue::phase::Phase::{self, *};
 
 /// Everything but Intermediate Update Mode (the importer's callback may only read).
@@ -52,15 +53,9 @@ pub const READABLE: &[Phase] = &[
     Error,
     IntermediateUpdate,
 ];
-/// `fmi3SetXXX`; each variable's causality narrows it further (parameters before
-/// `fmi3ExitInitializationMode`, inputs in Step, Event and Continuous-Time Mode too).
-pub const SETTABLE: &[Phase] = &[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-];
+/// `fmi3SetXXX` (FMI 2.0's set); each variable's causality narrows it further (parameters
+/// before `fmi3ExitInitializationMode`, inputs in Step, Event and Continuous-Time Mode too).
+pub const SETTABLE: &[Phase] = fmi2::SETTABLE;
 /// `fmi3GetOutputDerivatives` (co-simulation): once the model exists.
 pub const SIMULATED: &[Phase] = &[StepComplete, EventMode, StepFailed, Terminated, Error];
 /// `fmi3SetContinuousStates`, `fmi3CompletedIntegratorStep`.
@@ -70,21 +65,9 @@ pub const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode];
 /// `fmi3GetContinuousStateDerivatives`, `fmi3GetEventIndicators`, `fmi3GetContinuousStates`,
 /// `fmi3GetDirectionalDerivative` of model exchange: from Initialization Mode on (FMI 2.0's
 /// set).
-pub const EVALUABLE: &[Phase] = &[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-];
+pub const EVALUABLE: &[Phase] = fmi2::EVALUABLE;
 /// `fmi3GetNominalsOfContinuousStates`: from instantiation on (FMI 2.0's set).
-pub const NOMINALS: &[Phase] = &[
-    Instantiated,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-];
+pub const NOMINALS: &[Phase] = fmi2::NOMINALS;
 /// `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators`: constants, in every
 /// state but Intermediate Update Mode.
 pub const COUNTS: &[Phase] = ANY;
