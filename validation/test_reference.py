@@ -172,6 +172,22 @@ def test_lift_off_and_touch_down():
     assert res.out["F3"][i] == 0.0 or abs(res.out["F3"][i]) <= 0.15 * res.inputs.P3.right(5.03) + 1e-6
 
 
+@pytest.mark.parametrize("wheel", [2, 3])
+def test_a_lifted_wheel_at_rest_turns_from_the_start(wheel):
+    # P_i = 0 from t = 0: no friction, no rolling resistance, the wheel turns freely with
+    # its branch moment (J w' = M1i) while the other wheel holds the vehicle at rest
+    load = "P%d" % wheel
+    res = simulate(Params(), Inputs(**{load: PL.constant(0.0)}), t_end=0.01)
+    first = [e for e in res.events if e[1] == wheel][:2]
+    moved = next(e[0] for e in res.events if e[2] == "rest")
+    assert [e[2:] for e in first] == [("contact", 0, -1), ("rotation", 0, 1)]
+    assert first[1][0] < 1e-12 < 2e-3 < moved
+    i = 2                                             # t = 2 ms, at rest
+    w, m = res.out["w%d" % wheel][i], res.out["M1%d" % wheel][i]
+    assert res.out["at_rest"][i] == 1 and w > 1e-4 and m > 0
+    assert res.out["mode_%d" % wheel][i] == -1 and res.out["F%d" % wheel][i] == 0.0
+
+
 def test_less_loaded_wheel_slips():
     c = CASES["unequal_loads"]
     res = simulate(c["params"], c["inputs"], t_end=25.0)

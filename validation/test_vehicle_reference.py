@@ -257,6 +257,21 @@ def test_diagonal_rest_rocks_onto_the_rear_wheel_under_traction():
     assert first[0][1:3] == ("A3", "lift_off") and first[1][1:3] == ("B2", "touch_down")
 
 
+def test_a_zero_load_wheel_at_rest_spins_and_turns_from_the_start():
+    # A3 touches with zero load: friction and rolling limits 0, so the drive's moment slips
+    # it and turns it (J w' = M13) long before the vehicle moves off; the rest holds v, not
+    # a wheel whose limits cannot
+    res = run("warp_beyond")
+    assert abs(res.start["P"][1]) < 1e-9
+    a3 = [e for e in res.events if e[1] == "A3"][:2]
+    moved = next(e[0] for e in res.events if e[1:3] == ("vehicle", "rest"))
+    assert [e[2:] for e in a3] == [("contact", 0, -1), ("rotation", 0, 1)]
+    assert a3[1][0] < 1e-12 < 5e-3 < moved
+    i = 5                                             # t = 5 ms, at rest
+    assert res.out["at_rest"][i] == 1 and res.out["A3.w"][i] > 1e-3
+    assert res.out["A3.mode"][i] == -1 and abs(res.out["A3.F"][i]) < 1e-9   # P: rounding
+
+
 def test_dip_lifts_a_front_wheel_and_later_the_rear_one():
     res = run("dip_left")
     lifts = events_of(res, kind="lift_off")

@@ -35,7 +35,8 @@ positive while the mode is valid):
 
     stick wheel     f0_i P_i - F_i,  f0_i P_i + F_i          ('limit')
     slip wheel      c_i v_i0                                  ('slipzero')
-    slip wheel      s_i w_i  (turning),  k P_i -/+ R_i (held) ('rot' / 'hold'; not at rest)
+    slip wheel      s_i w_i  (turning; moving only: at rest w_i = -v_i0/r_i and 'slipzero'
+                    covers it) ('rot'),  k P_i -/+ R_i (held, moving or at rest) ('hold')
     moving vehicle  veh * v                                   ('vel')
     vehicle at rest Dk - N, Dk + N  (N = drive, Dk = capacity of the rolling resistance)
 
@@ -363,12 +364,13 @@ def _descriptors(mode: Mode):
             out.append(("limit", i, -1))
         else:
             out.append(("slipzero", i))
-            if mode.veh != 0:       # at rest w_i = -v_i0/r_i: 'slipzero' covers it
-                if mode.s[i] != 0:
-                    out.append(("rot", i))
-                else:
-                    out.append(("hold", i, 1))
-                    out.append(("hold", i, -1))
+            if mode.s[i] == 0:
+                # held, moving or at rest: the rest does not hold a wheel whose moment
+                # passes k P_i (a lifted wheel, P_i = 0, turns from the start)
+                out.append(("hold", i, 1))
+                out.append(("hold", i, -1))
+            elif mode.veh != 0:     # at rest w_i = -v_i0/r_i: 'slipzero' covers 'rot'
+                out.append(("rot", i))
     if mode.veh != 0:
         out.append(("vel",))
     else:

@@ -36,7 +36,9 @@ mode is valid, crossing downwards):
     wheel in contact   P_j + LIFT_MARGIN                              ('lift')
     wheel lifted       TOUCH_LEVEL - min(kv d_j, P_j)                 ('touch')
     wheel sticks       f0_j P_j (1 + REL) + ABS -/+ F_j               ('limit')
-    wheel slips        c_j v0_j; moving: s_j w_j, or held: k P_j (1 + REL) + ABS -/+ R_j
+    wheel slips        c_j v0_j ('slipzero'); turning, moving: s_j w_j ('rot'; at rest
+                       w_j = -v0_j / r_j, so 'slipzero' covers it); held, moving or at rest:
+                       k P_j (1 + REL) + ABS -/+ R_j ('hold')
     moving vehicle     veh v;  at rest: Dk (1 + REL) + ABS -/+ N
     axle at a knot     s_hi - s_axle (forward), s_axle - s_lo (backward) ('knot')
 
@@ -433,8 +435,12 @@ def _descriptors(ctx: Context):
             out += [("limit", j, 1), ("limit", j, -1)]
         else:
             out.append(("slipzero", j))
-            if mode.veh != 0:      # at rest w_j = -v0_j / r_j: 'slipzero' covers it
-                out += [("rot", j)] if mode.s[j] != 0 else [("hold", j, 1), ("hold", j, -1)]
+            if mode.s[j] == 0:
+                # held, moving or at rest: the rest does not hold a wheel whose moment
+                # passes k P_j (at zero load the drive's moment turns it from the start)
+                out += [("hold", j, 1), ("hold", j, -1)]
+            elif mode.veh != 0:    # at rest w_j = -v0_j / r_j: 'slipzero' covers 'rot'
+                out.append(("rot", j))
     out += [("vel",)] if mode.veh != 0 else [("rest", 1), ("rest", -1)]
     for axle, (lo, hi) in enumerate(ctx.bounds):
         if math.isfinite(hi):
