@@ -414,24 +414,7 @@ def test_contact_sequence(name):
            + check_sampled_states(name, ref, res, reference_event_times(ref)))
 
 
-# warp_beyond: at the start A3 sits at zero load with the drive's moment on it and spins at
-# once. In co-simulation the FMU lets it turn freely at once (its logEvents: "A3 contact 0 ->
-# -1, A3 rotation 0 -> 1" at t = 5e-13 s); the reference keeps a slipping wheel of a vehicle
-# at rest held at w = 0 whatever its branch moment (its rotation functions exist only while
-# the vehicle moves: reference/vehicle.py _descriptors) until the vehicle moves off at
-# 6.19 ms, and so does the FMU's own model exchange (test_model_exchange_against_reference:
-# warp_beyond within 1e-5 of the reference). The contact events agree (within 7
-# microseconds), but A.M13 differs by 8 % of its peak 14 ms in, and the difference carries
-# over into A.M12 (1.5 %) and B2's touch-down load (0.8 %). A difference between the FMU's
-# co-simulation start decision, its model exchange and the reference, to be settled in the
-# model (core/src/vehicle), not a tolerance to widen.
-MOMENTS_KNOWN_DIFFERENT = {"warp_beyond"}
-
-
-@pytest.mark.parametrize("name", [
-    pytest.param(n, marks=pytest.mark.xfail(
-        strict=True, reason="co-simulation turns the unloaded A3 at the start, the reference "
-        "and model exchange hold it (MOMENTS_KNOWN_DIFFERENT)")) if n in MOMENTS_KNOWN_DIFFERENT else n for n in CASES])
+@pytest.mark.parametrize("name", CASES)
 def test_moments_loads_and_counters(name):
     ref, res = reference(name), run(name)
     assert len(ref.t) == len(res.t) and np.allclose(ref.t, res.t, atol=1e-9)

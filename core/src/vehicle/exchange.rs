@@ -111,7 +111,7 @@ mod tests {
     use super::*;
     use crate::boundary::{Model as _, Settings};
     use crate::vehicle::VehicleParams;
-    use crate::vehicle::rhs::ix;
+    use crate::vehicle::rhs::{ix, speed_index};
 
     /// The vehicle of `p` advanced to `t` with the default inputs.
     fn at(p: VehicleParams, t: f64) -> Vehicle {
@@ -297,9 +297,14 @@ mod tests {
     }
 
     /// An importer's loop: fixed RK4 steps of `h`, a step whose end has an event indicator
-    /// below zero (that was not at its start) cut by bisection to 1e-12 s, then the
-    /// discrete-state update; returns the mode changes.
-    fn model_exchange_run(p: VehicleParams, t_end: f64, h: f64) -> Vec<ModeChange> {
+    /// below zero (that was not at its start) cut by bisection to `tol` s, then the
+    /// discrete-state update; returns the mode changes and the vehicle at `t_end`.
+    fn model_exchange_run(
+        p: VehicleParams,
+        t_end: f64,
+        h: f64,
+        tol: f64,
+    ) -> (Vec<ModeChange>, Vehicle) {
         let mut v = at(p, 0.0);
         v.hand_over_integration();
         let mut changes = Vec::new();
@@ -316,7 +321,7 @@ mod tests {
                 continue;
             }
             let (mut lo, mut hi) = (0.0, h);
-            while hi - lo > 1e-12 {
+            while hi - lo > tol {
                 let mid = 0.5 * (lo + hi);
                 rk4(&mut v, t, &y0, mid);
                 if crossed(&z0, &v.exchange_indicators()) {
@@ -330,7 +335,7 @@ mod tests {
             v.completed_step();
             v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
         }
-        changes
+        (changes, v)
     }
 
     /// warp_beyond's first 0.9 s through Model Exchange: A3 (at zero load) spins and lifts
@@ -353,7 +358,7 @@ mod tests {
                 .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
                 .collect()
         };
-        let me = contacts(&model_exchange_run(p.clone(), 0.9, 1e-5));
+        let me = contacts(&model_exchange_run(p.clone(), 0.9, 1e-5, 1e-12).0);
         let mut v = at(p, 0.0);
         let mut cs = Vec::new();
         let ramp = InputRamp {
@@ -368,5 +373,36 @@ mod tests {
             assert_eq!(a.1, b.1, "{me:?}\n{cs:?}");
             assert!((a.0 - b.0).abs() <= 1e-6, "{a:?} against {b:?}");
         }
+    }
+
+    /// warp_beyond's start: the frame rests on A2-B3 and A3 touches with zero load, so its
+    /// friction limit f0 P and its rolling limit k P are 0 and the drive's moment M13 turns
+    /// it from the start (J3 w' = M13), while the vehicle stays at rest (it moves off at
+    /// 6.19 ms). The same in co-simulation and in Model Exchange, whose importer here
+    /// locates the crossings to 1e-16 s: the limit is then met where M13 is still inside
+    /// A3's rolling margin (ABS = 1e-9 N m), the wheel starts held, and only its hold
+    /// function, which exists at rest too, turns it 6e-15 s later. At 5 ms both have A3
+    /// spinning and turning forwards with the same speed (within 1e-6; RK4 of 10 us).
+    #[test]
+    fn a_zero_load_wheel_at_rest_spins_from_the_start_in_co_simulation_and_model_exchange() {
+        let mut p = VehicleParams::default();
+        p.frame.e[0] = 0.03;
+        let t = 5e-3;
+        let cs = at(p.clone(), t);
+        let (_, me) = model_exchange_run(p, t, 1e-5, 1e-16);
+        let a3 = 1;
+        for (how, v) in [("co-simulation", &cs), ("model exchange", &me)] {
+            let w = v.mode.wheels[a3];
+            assert_eq!(v.mode.veh, 0, "{how}: the vehicle is still at rest");
+            assert!(w.on && w.c == -1 && w.s == 1, "{how}: A3 {w:?}");
+            let p_a3 = v.segment().evaluate(v.t, &v.y).support.loads[a3];
+            assert!(p_a3 <= 1e-6, "{how}: A3's load {p_a3} N");
+        }
+        let (w_cs, w_me) = (cs.y[speed_index(a3)], me.y[speed_index(a3)]);
+        assert!(w_cs > 1e-3, "A3 turns: w = {w_cs} rad/s");
+        assert!(
+            (w_me - w_cs).abs() <= 1e-6 * w_cs,
+            "A3's speed: model exchange {w_me}, co-simulation {w_cs} rad/s"
+        );
     }
 }

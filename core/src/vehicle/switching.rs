@@ -7,10 +7,15 @@
 //! | wheel j, 1 and 2 | sticking | f0_j P_j (1 + REL) + ABS - F_j and ... + F_j |
 //! | wheel j, 1 | slipping | c_j v0_j |
 //! | wheel j, 3 | slipping, turning, vehicle moving | s_j w_j |
-//! | wheel j, 3 and 4 | slipping, held, vehicle moving | k P_j (1 + REL) + ABS - R_j and ... + R_j |
+//! | wheel j, 3 and 4 | slipping, held (moving or at rest) | k P_j (1 + REL) + ABS - R_j and ... + R_j |
 //! | vehicle, 0 | moving | veh v |
 //! | vehicle, 0 and 1 | at rest | Dk (1 + REL) + ABS - N and ... + N |
 //! | axle a, 0 and 1 | on track interval [s_lo, s_hi] | s_hi - s_a and s_a - s_lo |
+//!
+//! A turning wheel of a vehicle at rest has no rotation function: there w_j = -v0_j / r_j,
+//! so its slip function c_j v0_j crosses where its rotation does. A held one has its two:
+//! the vehicle's rest does not hold a wheel whose rolling moment passes k P_j (a wheel at
+//! zero load with the drive's moment on it turns from the start, as a lifted one does).
 //!
 //! Slots a state does not use hold +1 (never crossed). REL and ABS keep a value exactly at
 //! its limit (the start, a projection) from firing; the mode decision's consistency tests
@@ -51,12 +56,11 @@ pub fn switching(seg: &Segment, y: &Vector, ev: &Evaluation) -> [f64; COUNT] {
             slot[2] = limit + f.f[j];
         } else {
             slot[1] = f64::from(w.c) * ev.v0[j];
-            // At rest w_j = -v0_j / r_j: the slip function covers the rotation.
-            if seg.mode.veh == 0 {
-                continue;
-            }
             if w.s != 0 {
-                slot[3] = f64::from(w.s) * y[speed_index(j)];
+                // At rest w_j = -v0_j / r_j: the slip function covers the rotation.
+                if seg.mode.veh != 0 {
+                    slot[3] = f64::from(w.s) * y[speed_index(j)];
+                }
             } else {
                 let limit = with_margin(seg.gear.k * loads[j]);
                 slot[3] = limit - f.rolling[j];
