@@ -148,6 +148,53 @@ def test_me_fmi_calls_return_ok(name, version):
 
 
 @pytest.mark.parametrize("version", VERSIONS)
+@pytest.mark.parametrize("wheel", [2, 3])
+def test_a_lifted_wheel_at_rest_turns_from_the_start_in_co_simulation_and_model_exchange(
+        wheel, version):
+    """P_i = 0 from t = 0 (docs/model.md 4.5): the wheel has no friction and no rolling
+    resistance and turns with its branch moment from the start while the other wheel holds
+    the vehicle at rest (until 3.70 ms). Co-simulation and model exchange (CVode, rtol
+    1e-10) both give the reference's M12, M13, w2, w3 over 0.3 s within 0.5 % of their
+    peaks at every 1 ms point (measured 5e-8), and at 2 ms the wheel spins, turning
+    forwards; model exchange once decided its rotation at t = 0 from the sign of a zero
+    force, "backward" (M12 41 % off)."""
+    from reference.model import Inputs, Params, PiecewiseLinear as PL, simulate
+    t_end, load = 0.3, "P%d" % wheel
+    ref = simulate(Params(), Inputs(**{load: PL.constant(0.0)}), t_end=t_end)
+    names = ("tau_ext", "f0_2", "f0_3", "P2", "P3")
+    row = tuple(0.0 if n in ("tau_ext", load) else (0.25 if n.startswith("f0") else 412e3)
+                for n in names)
+    table = np.array([(0.0,) + row, (t_end,) + row],
+                     dtype=[("time", float)] + [(n, float) for n in names])
+    case = fs.Case("lifted_%d" % wheel, 0.0, t_end, 1e-3, 1e-10, {}, table, [])
+    problems = []
+    for solver in (None, "CVode"):
+        how = "FMI %s %s" % (version, solver or "co-simulation")
+        # constant inputs: no input derivatives (FMI 3.0 co-simulation has none in fmpy)
+        r = fs.simulate(case, fmu(version), solver=solver, set_input_derivatives=False)
+        res = r.result
+        problems += ["%s: %s" % (how, c) for c in r.calls_not_ok[:3]]
+        if len(res["time"]) != len(ref.t):
+            problems.append("%s: %d samples, the reference %d" % (how, len(res["time"]),
+                                                                  len(ref.t)))
+            continue
+        for n in ("M12", "M13", "w2", "w3"):
+            dev = np.abs(np.asarray(res[n], float) - ref.out[n])
+            peak = np.max(np.abs(ref.out[n]))
+            i = int(np.argmax(dev))
+            if dev[i] > 5e-3 * peak:
+                problems.append("%s: %s deviates by %.3g %% of its peak at t = %.3f s" % (
+                    how, n, 100 * dev[i] / peak, res["time"][i]))
+        i = 2                                             # t = 2 ms, at rest
+        if not (res["w%d" % wheel][i] > 0 and res["mode_%d" % wheel][i] == -1
+                and res["at_rest"][i]):
+            problems.append("%s: at 2 ms w%d = %g, mode %d, at_rest %d" % (
+                how, wheel, res["w%d" % wheel][i], res["mode_%d" % wheel][i],
+                res["at_rest"][i]))
+    report(problems)
+
+
+@pytest.mark.parametrize("version", VERSIONS)
 def test_me_euler_smoke(version):
     c = case("paper_rigid")
     r = fs.simulate(c, fmu(version), solver="Euler", stop=30.0)

@@ -101,7 +101,8 @@ impl Drive {
             self.close_segment();
             if let Some(fired) = self.seg_event.take() {
                 self.serve(t_end);
-                self.on_event_at_now(fired, on_event)?;
+                let trend = self.now;
+                self.on_event_at_now(fired, &trend, on_event)?;
                 if t == self.t {
                     return Ok(Reached::Target);
                 }
@@ -179,7 +180,8 @@ impl Drive {
         let h = switching(&self.sys, &self.now);
         let fired: [bool; 4] = std::array::from_fn(|e| switches_of(e).iter().any(|&j| h[j] < 0.0));
         if fired.iter().any(|&f| f) {
-            self.on_event_at_now(fired, on_event)
+            let trend = self.now;
+            self.on_event_at_now(fired, &trend, on_event)
         } else {
             self.restart_here();
             Ok(())
@@ -187,16 +189,21 @@ impl Drive {
     }
 
     /// Decides the modes after the elements `fired` at the present, reports and counts the
-    /// changes, and restarts the integration.
+    /// changes, and restarts the integration. `trend` is the evaluation in the old modes
+    /// whose element forces give a fired stuck element its relieving direction -sign(λ_e):
+    /// the present's where the present is just past the crossing (co-simulation's located
+    /// events), one a little further along where the present may sit on the limit itself
+    /// (Model Exchange: at the start a lifted wheel's limit and force are both 0).
     pub(super) fn on_event_at_now(
         &mut self,
         fired: [bool; 4],
+        trend: &Eval,
         on_event: &mut dyn FnMut(&ModeEvent),
     ) -> Result<(), AdvanceError> {
         self.burst.count(self.t)?;
         let u = self.inputs.at(self.t);
         let old: Modes = self.sys.modes;
-        let decision = decide(&self.params, &u, &mut self.y, &old, &self.now, fired);
+        let decision = decide(&self.params, &u, &mut self.y, &old, trend, fired);
         for (e, (&was, &new)) in old.iter().zip(&decision.sys.modes).enumerate() {
             if new == was {
                 continue;
