@@ -2,9 +2,11 @@
 //! the FMU did with it and how long its step took, to read a finding (a timeout, say):
 //! `RUSTC_BOOTSTRAP=1 cargo run --release --example replay_state -- artifacts/deserialize_state/...`
 
-use raildrive::fmi::types::*;
-use raildrive::fmi::*;
-use raildrive_fuzz::{framed, header_prefix, instantiate, last_successful_time, take_messages};
+use raildrive_core::glue::exports::*;
+use raildrive_core::glue::types::*;
+use raildrive_fuzz::{
+    Drive, framed, header_prefix, instantiate, last_successful_time, take_messages,
+};
 use std::ptr::null_mut;
 use std::time::Instant;
 
@@ -17,32 +19,33 @@ fn main() -> std::io::Result<()> {
     };
     // The same framing as the target's: odd first byte, the rest gets a valid header.
     let blob = if form & 1 == 1 {
-        framed(&header_prefix(), rest)
+        framed(&header_prefix::<Drive>(), rest)
     } else {
         rest.to_vec()
     };
-    let c = instantiate("replay", true);
+    let c = instantiate::<Drive>("replay", true);
     let mut state: fmi2FMUstate = null_mut();
     // SAFETY: `blob` is readable for its length; `state` is an output slot holding NULL; the
     // instance is live throughout.
     unsafe {
-        let status = fmi2DeSerializeFMUstate(c, blob.as_ptr().cast(), blob.len(), &mut state);
+        let status =
+            fmi2DeSerializeFMUstate::<Drive>(c, blob.as_ptr().cast(), blob.len(), &mut state);
         println!("fmi2DeSerializeFMUstate: {status}");
         if status == fmi2OK {
-            println!("fmi2SetFMUstate: {}", fmi2SetFMUstate(c, state));
-            if let Some(t) = last_successful_time(c) {
+            println!("fmi2SetFMUstate: {}", fmi2SetFMUstate::<Drive>(c, state));
+            if let Some(t) = last_successful_time::<Drive>(c) {
                 let clock = Instant::now();
-                let status = fmi2DoStep(c, t, 1e-3, fmi2True);
+                let status = fmi2DoStep::<Drive>(c, t, 1e-3, fmi2True);
                 println!("fmi2DoStep from t = {t}: {status} in {:?}", clock.elapsed());
             }
-            fmi2FreeFMUstate(c, &mut state);
+            fmi2FreeFMUstate::<Drive>(c, &mut state);
         }
         let messages = take_messages();
         println!("{} messages; the last ten:", messages.len());
         for m in messages.iter().rev().take(10).rev() {
             println!("  {m:?}");
         }
-        fmi2FreeInstance(c);
+        fmi2FreeInstance::<Drive>(c);
     }
     Ok(())
 }

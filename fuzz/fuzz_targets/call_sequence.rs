@@ -5,19 +5,19 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use raildrive_fuzz::{ops, ops3};
+use raildrive_fuzz::{Drive, ops, ops3};
 
 fuzz_target!(|data: &[u8]| {
     raildrive_fuzz::take_messages();
     match data.split_first() {
         Some((&version, rest)) if version >= 0x80 => {
-            let mut session = ops3::Session3::default();
+            let mut session = ops3::Session3::<Drive>::default();
             for op in ops3::decode(rest) {
                 session.run(&op);
             }
         }
         _ => {
-            let mut session = ops::Session::default();
+            let mut session = ops::Session::<Drive>::default();
             for op in ops::decode(data) {
                 session.run(&op);
             }

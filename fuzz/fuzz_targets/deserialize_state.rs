@@ -9,22 +9,25 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use raildrive::fmi::types::*;
-use raildrive::fmi::*;
-use raildrive::fmi3::types::{fmi3Error, fmi3FMUState, fmi3Instance, fmi3OK, fmi3Status};
-use raildrive::fmi3::{
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::exports::*;
+use raildrive_core::glue::fmi3::exports::{
     fmi3DeserializeFMUState, fmi3DoStep, fmi3FreeFMUState, fmi3Reset, fmi3SetFMUState,
 };
+use raildrive_core::glue::fmi3::types::{
+    fmi3Error, fmi3FMUState, fmi3Instance, fmi3OK, fmi3Status,
+};
+use raildrive_core::glue::types::*;
 use raildrive_fuzz::fmi3::{self as v3, Flags};
 use raildrive_fuzz::{
-    checked, framed, header_prefix, instantiate, last_successful_time, message_count,
+    Drive, checked, framed, header_prefix, instantiate, last_successful_time, message_count,
     messages_since, read_reals,
 };
 use std::ptr::null_mut;
 use std::sync::LazyLock;
 
-/// One instance of each version for the whole run, as an importer keeps one, and the header
-/// each version writes.
+/// One instance of each version of a model for the whole run, as an importer keeps one, and
+/// the header each version writes.
 struct Fixture {
     c: usize,
     prefix: Vec<u8>,
@@ -32,36 +35,42 @@ struct Fixture {
     prefix3: Vec<u8>,
 }
 
-static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
-    let flags = Flags {
-        event_mode: true,
-        early_return: true,
-        ..Flags::default()
-    };
-    Fixture {
-        c: instantiate("deserialize", true) as usize,
-        prefix: header_prefix(),
-        c3: v3::instantiate("deserialize3", flags, null_mut()) as usize,
-        prefix3: v3::header_prefix(),
+impl Fixture {
+    fn new<M: Model>() -> Fixture {
+        let flags = Flags {
+            event_mode: true,
+            early_return: true,
+            ..Flags::default()
+        };
+        Fixture {
+            c: instantiate::<M>("deserialize", true) as usize,
+            prefix: header_prefix::<M>(),
+            c3: v3::instantiate::<M>("deserialize3", flags, null_mut()) as usize,
+            prefix3: v3::header_prefix::<M>(),
+        }
     }
-});
+}
+
+static FIXTURE: LazyLock<Fixture> = LazyLock::new(Fixture::new::<Drive>);
 
 /// Steps the restored instance once (if its phase allows) and returns its outputs.
-fn step_once(c: fmi2Component) -> Option<(fmi2Status, Vec<f64>)> {
-    let t = last_successful_time(c)?;
+fn step_once<M: Model>(c: fmi2Component) -> Option<(fmi2Status, Vec<f64>)> {
+    let t = last_successful_time::<M>(c)?;
     // SAFETY: a live instance.
-    let status = checked("fmi2DoStep", unsafe { fmi2DoStep(c, t, 1e-3, fmi2True) });
-    let outputs = read_reals(c).unwrap_or_default();
+    let status = checked("fmi2DoStep", unsafe {
+        fmi2DoStep::<M>(c, t, 1e-3, fmi2True)
+    });
+    let outputs = read_reals::<M>(c).unwrap_or_default();
     Some((status, outputs))
 }
 
 /// FMI 3.0: steps the restored instance once (if its phase allows) and returns its outputs.
-fn step_once3(c: fmi3Instance) -> Option<(fmi3Status, bool, Vec<f64>)> {
-    let t = v3::time(c)?;
+fn step_once3<M: Model>(c: fmi3Instance) -> Option<(fmi3Status, bool, Vec<f64>)> {
+    let t = v3::time::<M>(c)?;
     let (mut event, mut terminate, mut early, mut last) = (false, false, false, f64::NAN);
     // SAFETY: a live instance and four output slots.
     let status = unsafe {
-        fmi3DoStep(
+        fmi3DoStep::<M>(
             c,
             t,
             1e-3,
@@ -73,19 +82,19 @@ fn step_once3(c: fmi3Instance) -> Option<(fmi3Status, bool, Vec<f64>)> {
         )
     };
     let status = v3::checked("fmi3DoStep", status);
-    Some((status, early, v3::read_floats(c).unwrap_or_default()))
+    Some((status, early, v3::read_floats::<M>(c).unwrap_or_default()))
 }
 
 fn bits(values: &[f64]) -> Vec<u64> {
     values.iter().map(|x| x.to_bits()).collect()
 }
 
-fn fmi2(fixture: &Fixture, blob: &[u8]) {
+fn fmi2<M: Model>(fixture: &Fixture, blob: &[u8]) {
     let c = fixture.c as fmi2Component;
     let mut state: fmi2FMUstate = null_mut();
     // SAFETY: `blob` is readable for its length; `state` is an output slot holding NULL.
     let status =
-        unsafe { fmi2DeSerializeFMUstate(c, blob.as_ptr().cast(), blob.len(), &mut state) };
+        unsafe { fmi2DeSerializeFMUstate::<M>(c, blob.as_ptr().cast(), blob.len(), &mut state) };
     if checked("fmi2DeSerializeFMUstate", status) != fmi2OK {
         assert_eq!(status, fmi2Error);
         assert!(state.is_null(), "a refused state was stored");
@@ -94,7 +103,7 @@ fn fmi2(fixture: &Fixture, blob: &[u8]) {
     // SAFETY: the state just decoded, freed at the end.
     unsafe {
         let from = message_count();
-        let restored = fmi2SetFMUstate(c, state);
+        let restored = fmi2SetFMUstate::<M>(c, state);
         if restored != fmi2OK {
             // The one refusal of a decoded state: a model-exchange state into this
             // co-simulation instance (states of either interface decode; each is restored
@@ -107,30 +116,30 @@ fn fmi2(fixture: &Fixture, blob: &[u8]) {
                         .any(|m| m.text.contains("was saved by an instance for")),
                 "restoring an accepted state: status {restored}, {said:?}"
             );
-            assert_eq!(fmi2FreeFMUstate(c, &mut state), fmi2OK);
-            assert_eq!(fmi2Reset(c), fmi2OK);
+            assert_eq!(fmi2FreeFMUstate::<M>(c, &mut state), fmi2OK);
+            assert_eq!(fmi2Reset::<M>(c), fmi2OK);
             return;
         }
-        read_reals(c);
-        let first = step_once(c);
-        assert_eq!(fmi2SetFMUstate(c, state), fmi2OK, "restoring it again");
-        let again = step_once(c);
+        read_reals::<M>(c);
+        let first = step_once::<M>(c);
+        assert_eq!(fmi2SetFMUstate::<M>(c, state), fmi2OK, "restoring it again");
+        let again = step_once::<M>(c);
         let bits = |r: &Option<(fmi2Status, Vec<f64>)>| r.as_ref().map(|(s, v)| (*s, bits(v)));
         assert_eq!(
             bits(&first),
             bits(&again),
             "a restored state repeats its step bit for bit"
         );
-        assert_eq!(fmi2FreeFMUstate(c, &mut state), fmi2OK);
-        assert_eq!(fmi2Reset(c), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate::<M>(c, &mut state), fmi2OK);
+        assert_eq!(fmi2Reset::<M>(c), fmi2OK);
     }
 }
 
-fn fmi3(fixture: &Fixture, blob: &[u8]) {
+fn fmi3<M: Model>(fixture: &Fixture, blob: &[u8]) {
     let c = fixture.c3 as fmi3Instance;
     let mut state: fmi3FMUState = null_mut();
     // SAFETY: `blob` is readable for its length; `state` is an output slot holding NULL.
-    let status = unsafe { fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut state) };
+    let status = unsafe { fmi3DeserializeFMUState::<M>(c, blob.as_ptr(), blob.len(), &mut state) };
     if v3::checked("fmi3DeserializeFMUState", status) != fmi3OK {
         assert_eq!(status, fmi3Error);
         assert!(state.is_null(), "a refused state was stored");
@@ -143,7 +152,7 @@ fn fmi3(fixture: &Fixture, blob: &[u8]) {
         // interface decode (FMI 3.0 has model exchange too), each is restored only into an
         // instance of its own, and this one is for co-simulation.
         let from = message_count();
-        let restored = fmi3SetFMUState(c, state);
+        let restored = fmi3SetFMUState::<M>(c, state);
         if restored != fmi3OK {
             let said = messages_since(from);
             assert!(
@@ -153,14 +162,14 @@ fn fmi3(fixture: &Fixture, blob: &[u8]) {
                         .contains("was saved by an instance for model exchange")),
                 "restoring an accepted state: status {restored}, {said:?}"
             );
-            assert_eq!(fmi3FreeFMUState(c, &mut state), fmi3OK);
-            assert_eq!(fmi3Reset(c), fmi3OK);
+            assert_eq!(fmi3FreeFMUState::<M>(c, &mut state), fmi3OK);
+            assert_eq!(fmi3Reset::<M>(c), fmi3OK);
             return;
         }
-        v3::read_floats(c);
-        let first = step_once3(c);
-        assert_eq!(fmi3SetFMUState(c, state), fmi3OK, "restoring it again");
-        let again = step_once3(c);
+        v3::read_floats::<M>(c);
+        let first = step_once3::<M>(c);
+        assert_eq!(fmi3SetFMUState::<M>(c, state), fmi3OK, "restoring it again");
+        let again = step_once3::<M>(c);
         let bits = |r: &Option<(fmi3Status, bool, Vec<f64>)>| {
             r.as_ref().map(|(s, e, v)| (*s, *e, bits(v)))
         };
@@ -169,8 +178,8 @@ fn fmi3(fixture: &Fixture, blob: &[u8]) {
             bits(&again),
             "a restored state repeats its step bit for bit"
         );
-        assert_eq!(fmi3FreeFMUState(c, &mut state), fmi3OK);
-        assert_eq!(fmi3Reset(c), fmi3OK);
+        assert_eq!(fmi3FreeFMUState::<M>(c, &mut state), fmi3OK);
+        assert_eq!(fmi3Reset::<M>(c), fmi3OK);
     }
 }
 
@@ -192,8 +201,8 @@ fuzz_target!(|data: &[u8]| {
     };
     raildrive_fuzz::take_messages();
     if fmi3_state {
-        fmi3(fixture, &blob)
+        fmi3::<Drive>(fixture, &blob)
     } else {
-        fmi2(fixture, &blob)
+        fmi2::<Drive>(fixture, &blob)
     }
 });

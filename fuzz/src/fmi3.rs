@@ -4,10 +4,12 @@
 //! ask for an early return, and the checks every call must pass.
 
 use crate::Message;
-use fmu_interface::FmiType;
-use raildrive::fmi3::types::*;
-use raildrive::fmi3::*;
-use raildrive::model::variables::VARIABLES;
+use fmu_interface::fmi3::time_value_reference;
+use fmu_interface::{Causality, FmiType};
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::fmi3::exports::*;
+use raildrive_core::glue::fmi3::instantiation_token;
+use raildrive_core::glue::fmi3::types::*;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::ptr::{null, null_mut};
 
@@ -40,9 +42,9 @@ pub struct Updates {
     pub seen: usize,
 }
 
-/// Reads M12 from inside the callback (FMI 3.0 allows fmi3GetXXX there) and, if asked to,
-/// requests an early return at the update's time.
-unsafe extern "C" fn update(
+/// Reads `M`'s first Real output from inside the callback (FMI 3.0 allows fmi3GetXXX there)
+/// and, if asked to, requests an early return at the update's time.
+unsafe extern "C" fn update<M: Model>(
     environment: *mut c_void,
     time: f64,
     _set_requested: bool,
@@ -61,23 +63,32 @@ unsafe extern "C" fn update(
         "fmi3GetXXX is allowed at every update of this FMU"
     );
     let mut m12 = f64::NAN;
-    let vr = crate::vr("M12");
+    let vr = first_output::<M>();
     // SAFETY: re-entering the FMU for a read, as FMI 3.0 allows; then the FMU's output slots.
     unsafe {
-        let status = fmi3GetFloat64(u.instance, &vr, 1, &mut m12, 1);
+        let status = fmi3GetFloat64::<M>(u.instance, &vr, 1, &mut m12, 1);
         assert_eq!(
             status, fmi3OK,
             "fmi3GetFloat64 in the intermediate-update callback"
         );
         assert!(
             m12.is_finite(),
-            "M12 = {m12} in the intermediate-update callback"
+            "output {vr} = {m12} in the intermediate-update callback"
         );
         if u.ask && can_return_early {
             *early_return_requested = true;
             *early_return_time = time;
         }
     }
+}
+
+/// The value reference of `M`'s first Real output.
+fn first_output<M: Model>() -> u32 {
+    M::interface()
+        .of(Causality::Output)
+        .find(|(_, v)| v.fmi_type() == FmiType::Real)
+        .expect("a Real output")
+        .0
 }
 
 /// How an instance is made.
@@ -93,13 +104,13 @@ pub struct Flags {
 
 /// A new instance named `name`, whose messages this crate keeps; `updates` is its
 /// callback's environment. Valid arguments: it must succeed.
-pub fn instantiate(name: &str, flags: Flags, updates: *mut Updates) -> fmi3Instance {
+pub fn instantiate<M: Model>(name: &str, flags: Flags, updates: *mut Updates) -> fmi3Instance {
     let name = CString::new(name).expect("no NUL");
-    let token = CString::new(instantiation_token()).expect("no NUL");
+    let token = CString::new(instantiation_token::<M>()).expect("no NUL");
     if flags.model_exchange {
         // SAFETY: valid strings, callback and environment.
         let c = unsafe {
-            fmi3InstantiateModelExchange(
+            fmi3InstantiateModelExchange::<M>(
                 name.as_ptr(),
                 token.as_ptr(),
                 null(),
@@ -117,7 +128,7 @@ pub fn instantiate(name: &str, flags: Flags, updates: *mut Updates) -> fmi3Insta
     }
     // SAFETY: valid strings, callbacks and environment.
     let c = unsafe {
-        fmi3InstantiateCoSimulation(
+        fmi3InstantiateCoSimulation::<M>(
             name.as_ptr(),
             token.as_ptr(),
             null(),
@@ -129,7 +140,11 @@ pub fn instantiate(name: &str, flags: Flags, updates: *mut Updates) -> fmi3Insta
             0,
             updates.cast(),
             Some(keep),
-            if flags.callback { Some(update) } else { None },
+            if flags.callback {
+                Some(update::<M>)
+            } else {
+                None
+            },
         )
     };
     assert!(
@@ -150,47 +165,40 @@ pub fn checked(function: &str, status: fmi3Status) -> fmi3Status {
 }
 
 /// The serialized form of `state`; serializing a live state must succeed.
-pub fn serialize(c: fmi3Instance, state: fmi3FMUState) -> Vec<u8> {
+pub fn serialize<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> Vec<u8> {
     let mut size = 0;
     // SAFETY: a live state and an output slot, then a buffer of `size` bytes.
     unsafe {
-        let status = fmi3SerializedFMUStateSize(c, state, &mut size);
+        let status = fmi3SerializedFMUStateSize::<M>(c, state, &mut size);
         assert_eq!(status, fmi3OK, "fmi3SerializedFMUStateSize of a live state");
         let mut blob = vec![0u8; size];
-        let status = fmi3SerializeFMUState(c, state, blob.as_mut_ptr(), size);
+        let status = fmi3SerializeFMUState::<M>(c, state, blob.as_mut_ptr(), size);
         assert_eq!(status, fmi3OK, "fmi3SerializeFMUState of a live state");
         blob
     }
 }
 
 /// Everything `c` simulates, serialized; `None` where no FMU state can be taken.
-pub fn snapshot(c: fmi3Instance) -> Option<Vec<u8>> {
+pub fn snapshot<M: Model>(c: fmi3Instance) -> Option<Vec<u8>> {
     let mut state: fmi3FMUState = null_mut();
     // SAFETY: an output slot holding NULL.
-    if unsafe { fmi3GetFMUState(c, &mut state) } != fmi3OK {
+    if unsafe { fmi3GetFMUState::<M>(c, &mut state) } != fmi3OK {
         return None;
     }
-    let blob = serialize(c, state);
+    let blob = serialize::<M>(c, state);
     // SAFETY: the state just taken.
-    assert_eq!(unsafe { fmi3FreeFMUState(c, &mut state) }, fmi3OK);
+    assert_eq!(unsafe { fmi3FreeFMUState::<M>(c, &mut state) }, fmi3OK);
     Some(blob)
-}
-
-/// The value references of all Float64 variables but `time`.
-pub fn float_references() -> Vec<u32> {
-    (0..VARIABLES.len() as u32)
-        .filter(|&vr| VARIABLES[vr as usize].fmi_type() == FmiType::Real)
-        .collect()
 }
 
 /// Every Float64 variable of `c`, if it can be read now; when the read is OK, every value
 /// must be finite.
-pub fn read_floats(c: fmi3Instance) -> Option<Vec<f64>> {
-    let vrs = float_references();
+pub fn read_floats<M: Model>(c: fmi3Instance) -> Option<Vec<f64>> {
+    let vrs = crate::real_references::<M>();
     let mut values = vec![f64::NAN; vrs.len()];
     // SAFETY: arrays of vrs.len() elements.
     let status = unsafe {
-        fmi3GetFloat64(
+        fmi3GetFloat64::<M>(
             c,
             vrs.as_ptr(),
             vrs.len(),
@@ -202,7 +210,7 @@ pub fn read_floats(c: fmi3Instance) -> Option<Vec<f64>> {
         return None;
     }
     for (vr, x) in vrs.iter().zip(&values) {
-        let name = VARIABLES[*vr as usize].name;
+        let name = M::interface().variables[*vr as usize].name;
         assert!(
             x.is_finite(),
             "fmi3GetFloat64 returned OK with {name} = {x}"
@@ -212,10 +220,10 @@ pub fn read_floats(c: fmi3Instance) -> Option<Vec<f64>> {
 }
 
 /// The instance's time (the independent variable), if it can be read now.
-pub fn time(c: fmi3Instance) -> Option<f64> {
-    let (vr, mut t) = (VARIABLES.len() as u32, f64::NAN);
+pub fn time<M: Model>(c: fmi3Instance) -> Option<f64> {
+    let (vr, mut t) = (time_value_reference(M::interface()), f64::NAN);
     // SAFETY: one reference, one value.
-    let status = unsafe { fmi3GetFloat64(c, &vr, 1, &mut t, 1) };
+    let status = unsafe { fmi3GetFloat64::<M>(c, &vr, 1, &mut t, 1) };
     (checked("fmi3GetFloat64", status) == fmi3OK).then(|| {
         assert!(t.is_finite(), "time = {t}");
         t
@@ -224,10 +232,10 @@ pub fn time(c: fmi3Instance) -> Option<f64> {
 
 /// The serialized-state header of this binary's FMI 3.0 states (as
 /// [`crate::header_prefix`] for FMI 2.0: tagged with the instantiation token).
-pub fn header_prefix() -> Vec<u8> {
-    let c = instantiate("header3", Flags::default(), null_mut());
-    let blob = snapshot(c).expect("a new instance gives its state");
+pub fn header_prefix<M: Model>() -> Vec<u8> {
+    let c = instantiate::<M>("header3", Flags::default(), null_mut());
+    let blob = snapshot::<M>(c).expect("a new instance gives its state");
     // SAFETY: the instance just made.
-    unsafe { fmi3FreeInstance(c) };
+    unsafe { fmi3FreeInstance::<M>(c) };
     blob[..28].to_vec()
 }

@@ -1,6 +1,10 @@
-//! What the fuzz targets share: instances of the FMU driven through its exported `fmi2*`
-//! functions (and `fmi3*`, [`fmi3`]) in this process (the code the shipped binary has, built with the sanitizer), a
-//! logger that keeps every message, and the checks every call must pass.
+//! What the fuzz targets share: instances of a model `M` driven through the glue's `fmi2*`
+//! functions (and `fmi3*`, [`fmi3`]) in this process, a logger that keeps every message, and
+//! the checks every call must pass. The glue's functions are generic over the model; an FMU
+//! crate's exported symbols only forward to them for its one model (`export_fmi2!`,
+//! `export_fmi3!`), so calling `raildrive_core::glue::exports::fmi2DoStep::<M>` runs the code
+//! the shipped binary of `M` has, built with the sanitizer, and one fuzz binary holds both
+//! FMUs (two FMU crates could not be linked into one: each exports every `fmi2*` name).
 //!
 //! A panic inside the FMU aborts the fuzzer even where the FMU catches it at its boundary:
 //! libfuzzer-sys installs a panic hook that aborts. So a caught panic, which an importer only
@@ -11,6 +15,10 @@
 
 #![feature(c_variadic)] // the importer's logger is a C variadic function
 #![allow(non_upper_case_globals)] // the C API's constants, matched by name
+// The instances and states passed on are opaque handles the glue looks up in its registries
+// (a null, stale or foreign one is refused: the oracles pass such on purpose), not pointers
+// it dereferences unchecked.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod fmi3;
 pub mod me;
@@ -19,12 +27,17 @@ pub mod ops3;
 pub mod seeds;
 
 use fmu_interface::FmiType;
-use raildrive::fmi::types::*;
-use raildrive::fmi::*;
-use raildrive::model::variables::VARIABLES;
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::exports::*;
+use raildrive_core::glue::types::*;
 use std::cell::RefCell;
-use std::ffi::CStr;
-use std::ptr::null_mut;
+use std::ffi::{CStr, CString};
+use std::ptr::{null, null_mut};
+
+/// RailDrive's model.
+pub use raildrive_core::model::Drive;
+/// RailVehicle's model.
+pub use raildrive_core::vehicle::Vehicle;
 
 /// The 128-bit FNV-1a hash of the serialized state's header (the interface crate's).
 pub use fmu_interface::fnv::fnv1a_128;
@@ -86,9 +99,10 @@ pub(crate) fn keep_message(m: Message) {
     MESSAGES.with_borrow_mut(|all| all.push(m));
 }
 
-/// The value reference of the variable `name`.
-pub fn vr(name: &str) -> u32 {
-    raildrive::model::variables::by_name(name)
+/// The value reference of `M`'s variable `name`.
+pub fn vr<M: Model>(name: &str) -> u32 {
+    M::interface()
+        .by_name(name)
         .expect("a variable of the FMU")
         .0
 }
@@ -103,20 +117,40 @@ pub fn callbacks() -> fmi2CallbackFunctions {
     }
 }
 
-/// The tests' minimal master (instantiation through the exported functions).
-#[path = "../../tests/support/direct.rs"]
-mod direct;
-
-/// A new instance named `name`, whose messages this crate keeps.
-pub fn instantiate(name: &str, logging_on: bool) -> fmi2Component {
-    // SAFETY: the callbacks live for the call.
-    unsafe { direct::instantiate(name, &callbacks(), logging_on) }
+/// A new co-simulation instance of `M` named `name`, whose messages this crate keeps.
+pub fn instantiate<M: Model>(name: &str, logging_on: bool) -> fmi2Component {
+    instantiate_for::<M>(fmi2CoSimulation, name, logging_on)
 }
 
-/// A new model-exchange instance named `name`, whose messages this crate keeps.
-pub fn instantiate_me(name: &str, logging_on: bool) -> fmi2Component {
-    // SAFETY: the callbacks live for the call.
-    unsafe { direct::instantiate_for(fmi2ModelExchange, name, &callbacks(), logging_on) }
+/// A new model-exchange instance of `M` named `name`, whose messages this crate keeps.
+pub fn instantiate_me<M: Model>(name: &str, logging_on: bool) -> fmi2Component {
+    instantiate_for::<M>(fmi2ModelExchange, name, logging_on)
+}
+
+/// A new instance of `M` for the interface `kind`: valid arguments, so it must succeed.
+fn instantiate_for<M: Model>(kind: fmi2Type, name: &str, logging_on: bool) -> fmi2Component {
+    let name = CString::new(name).expect("no NUL in the name");
+    let guid = CString::new(guid::<M>()).expect("no NUL in the GUID");
+    let callbacks = callbacks();
+    // SAFETY: valid strings and callbacks for the duration of the call (the FMU copies them).
+    let c = unsafe {
+        fmi2Instantiate::<M>(
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            null(),
+            &callbacks,
+            fmi2False,
+            logging_on.into(),
+        )
+    };
+    assert!(!c.is_null(), "fmi2Instantiate with valid arguments failed");
+    c
+}
+
+/// The GUID of `M`'s FMI 2.0 model description.
+pub fn guid<M: Model>() -> &'static str {
+    raildrive_core::glue::guid::<M>()
 }
 
 /// Checks that `status` is one FMI 2.0 allows a co-simulation function to return here:
@@ -181,35 +215,36 @@ pub fn check_refusal<S>(
     );
 }
 
-/// The value references of all Real variables.
-pub fn real_references() -> Vec<u32> {
-    (0..VARIABLES.len() as u32)
-        .filter(|&vr| VARIABLES[vr as usize].fmi_type() == FmiType::Real)
+/// The value references of all of `M`'s Real variables.
+pub fn real_references<M: Model>() -> Vec<u32> {
+    let variables = M::interface().variables;
+    (0..variables.len() as u32)
+        .filter(|&vr| variables[vr as usize].fmi_type() == FmiType::Real)
         .collect()
 }
 
 /// Every Real variable of `c`, if it can be read now; when the read is OK, every value must be
 /// finite.
-pub fn read_reals(c: fmi2Component) -> Option<Vec<f64>> {
-    let vrs = real_references();
+pub fn read_reals<M: Model>(c: fmi2Component) -> Option<Vec<f64>> {
+    let vrs = real_references::<M>();
     let mut values = vec![f64::NAN; vrs.len()];
     // SAFETY: arrays of vrs.len() elements.
-    let status = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+    let status = unsafe { fmi2GetReal::<M>(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
     if checked("fmi2GetReal", status) != fmi2OK {
         return None;
     }
     for (vr, x) in vrs.iter().zip(&values) {
-        let name = VARIABLES[*vr as usize].name;
+        let name = M::interface().variables[*vr as usize].name;
         assert!(x.is_finite(), "fmi2GetReal returned OK with {name} = {x}");
     }
     Some(values)
 }
 
 /// `fmi2LastSuccessfulTime`, if it can be asked now; finite when the call is OK.
-pub fn last_successful_time(c: fmi2Component) -> Option<f64> {
+pub fn last_successful_time<M: Model>(c: fmi2Component) -> Option<f64> {
     let mut t = f64::NAN;
     // SAFETY: an output slot.
-    let status = unsafe { fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t) };
+    let status = unsafe { fmi2GetRealStatus::<M>(c, fmi2LastSuccessfulTime, &mut t) };
     (checked("fmi2GetRealStatus", status) == fmi2OK).then(|| {
         assert!(t.is_finite(), "fmi2LastSuccessfulTime = {t}");
         t
@@ -217,40 +252,40 @@ pub fn last_successful_time(c: fmi2Component) -> Option<f64> {
 }
 
 /// The serialized form of `state` (through `c`); serializing a live state must succeed.
-pub fn serialize(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
+pub fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
     let mut size = 0;
     // SAFETY: a live state and an output slot.
-    let status = unsafe { fmi2SerializedFMUstateSize(c, state, &mut size) };
+    let status = unsafe { fmi2SerializedFMUstateSize::<M>(c, state, &mut size) };
     assert_eq!(status, fmi2OK, "fmi2SerializedFMUstateSize of a live state");
     let mut blob = vec![0u8; size];
     // SAFETY: a buffer of `size` bytes.
-    let status = unsafe { fmi2SerializeFMUstate(c, state, blob.as_mut_ptr().cast(), size) };
+    let status = unsafe { fmi2SerializeFMUstate::<M>(c, state, blob.as_mut_ptr().cast(), size) };
     assert_eq!(status, fmi2OK, "fmi2SerializeFMUstate of a live state");
     blob
 }
 
 /// Everything `c` simulates, serialized: what a refused call must leave unchanged. `None` in
 /// a phase where no FMU state can be taken.
-pub fn snapshot(c: fmi2Component) -> Option<Vec<u8>> {
+pub fn snapshot<M: Model>(c: fmi2Component) -> Option<Vec<u8>> {
     let mut state: fmi2FMUstate = null_mut();
     // SAFETY: an output slot holding NULL (a new state).
-    if unsafe { fmi2GetFMUstate(c, &mut state) } != fmi2OK {
+    if unsafe { fmi2GetFMUstate::<M>(c, &mut state) } != fmi2OK {
         return None;
     }
-    let blob = serialize(c, state);
+    let blob = serialize::<M>(c, state);
     // SAFETY: the state just taken.
-    let status = unsafe { fmi2FreeFMUstate(c, &mut state) };
+    let status = unsafe { fmi2FreeFMUstate::<M>(c, &mut state) };
     assert_eq!(status, fmi2OK, "fmi2FreeFMUstate of a live state");
     Some(blob)
 }
 
-/// The serialized-state header of this binary (magic, format version, interface hash): the
+/// The serialized-state header of `M`'s binary (magic, format version, interface hash): the
 /// first 28 bytes of any blob it writes.
-pub fn header_prefix() -> Vec<u8> {
-    let c = instantiate("header", false);
-    let blob = snapshot(c).expect("a new instance gives its state");
+pub fn header_prefix<M: Model>() -> Vec<u8> {
+    let c = instantiate::<M>("header", false);
+    let blob = snapshot::<M>(c).expect("a new instance gives its state");
     // SAFETY: the instance just made.
-    unsafe { fmi2FreeInstance(c) };
+    unsafe { fmi2FreeInstance::<M>(c) };
     blob[..28].to_vec()
 }
 

@@ -4,13 +4,20 @@
 //! session runs it with its own function names and state machine (`ops`, `ops3`).
 
 use crate::ops::{Reader, Writer};
+use raildrive_core::boundary::Model;
 
 /// Op-code bytes from here on are model-exchange calls.
 pub const ME_CODE: u8 = 0xF0;
 
-/// The number of continuous states and event indicators of the model.
-pub const NX: usize = 14;
-pub const NZ: usize = 8;
+/// The number of continuous states of `M`.
+pub fn nx<M: Model>() -> usize {
+    M::STATES
+}
+
+/// The number of event indicators of `M`.
+pub fn nz<M: Model>() -> usize {
+    M::interface().event_indicators
+}
 
 /// One model-exchange call with its arguments.
 #[derive(Clone, Debug, PartialEq)]
@@ -21,8 +28,8 @@ pub enum MeCall {
     EnterContinuousTimeMode,
     CompletedIntegratorStep,
     SetTime(f64),
-    /// The instance's own continuous states with component `index` (modulo [`NX`]) replaced
-    /// by `value`.
+    /// The instance's own continuous states with component `index` (modulo their number,
+    /// [`nx`]) replaced by `value`.
     SetStates {
         index: u8,
         value: f64,
@@ -104,17 +111,17 @@ impl MeCall {
     }
 }
 
-/// Whether `vr` is a `der(...)` variable, and whether it is a continuous state or an input:
-/// the unknowns and knowns a directional derivative takes.
-pub fn is_derivative(vr: u32) -> bool {
-    raildrive::model::variables::RAILDRIVE
+/// Whether `vr` is a `der(...)` variable of `M`, and whether it is a continuous state or an
+/// input: the unknowns and knowns a directional derivative takes.
+pub fn is_derivative<M: Model>(vr: u32) -> bool {
+    M::interface()
         .continuous_states()
         .iter()
         .any(|&(_, d)| d == vr)
 }
 
-pub fn is_state_or_input(vr: u32) -> bool {
-    let m = &raildrive::model::variables::RAILDRIVE;
+pub fn is_state_or_input<M: Model>(vr: u32) -> bool {
+    let m = M::interface();
     m.continuous_states().iter().any(|&(s, _)| s == vr)
         || m.by_reference(vr)
             .is_some_and(|v| v.causality() == fmu_interface::Causality::Input)

@@ -22,17 +22,17 @@
 //! other interface is an error, an FMU state goes back only to an instance of its interface,
 //! and what the model-exchange getters return with fmi2OK is finite.
 
-use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
+use crate::me::{ME_CODE, MeCall, is_derivative, is_state_or_input, nx, nz};
 use crate::{
-    Naming, check_refusal, checked, instantiate, last_successful_time, message_count,
+    Naming, check_refusal, checked, guid, instantiate, last_successful_time, message_count,
     messages_since, read_reals, serialize, snapshot,
 };
-use fmu_interface::Variable;
-use fmu_interface::{Causality, FmiType};
-use raildrive::fmi::types::*;
-use raildrive::fmi::*;
-use raildrive::model::variables::{VARIABLES, by_reference};
+use fmu_interface::{Access, Causality, FmiType, Variable};
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::exports::*;
+use raildrive_core::glue::types::*;
 use std::ffi::{CString, c_char};
+use std::marker::PhantomData;
 use std::ptr::{null, null_mut};
 
 pub const SLOTS: usize = 2;
@@ -694,67 +694,97 @@ struct State {
     me: bool,
 }
 
-/// The instances and states of one input; dropping it frees them all.
-pub struct Session {
+/// The instances (of model `M`) and states of one input; dropping it frees them all.
+pub struct Session<M: Model> {
     slots: [Slot; SLOTS],
     states: [Option<State>; STATE_SLOTS],
     names: usize,
     steps: usize,
+    model: PhantomData<M>,
 }
 
-impl Default for Session {
+impl<M: Model> Default for Session<M> {
     fn default() -> Self {
         Session {
             slots: [Slot::Empty, Slot::Empty],
             states: [None, None, None],
             names: 0,
             steps: 0,
+            model: PhantomData,
         }
     }
 }
 
-fn variable(vr: u32) -> Option<&'static Variable<raildrive::model::Drive>> {
-    by_reference(vr)
+fn variable<M: Model>(vr: u32) -> Option<&'static Variable<M>> {
+    M::interface().by_reference(vr)
 }
 
-fn is_type(vr: u32, kind: Kind) -> bool {
-    variable(vr).is_some_and(|v| match (v.fmi_type(), kind) {
-        (FmiType::Real, Kind::Real) | (FmiType::Boolean, Kind::Boolean) => true,
-        (FmiType::Integer | FmiType::Enumeration, Kind::Integer) => true,
+fn is_type<M: Model>(vr: u32, kind: Kind) -> bool {
+    variable::<M>(vr).is_some_and(|v| {
+        matches!(
+            (v.fmi_type(), kind),
+            (FmiType::Real, Kind::Real)
+                | (FmiType::Boolean, Kind::Boolean)
+                | (FmiType::Integer | FmiType::Enumeration, Kind::Integer)
+                | (FmiType::String, Kind::String)
+        )
+    })
+}
+
+fn is_input<M: Model>(vr: u32) -> bool {
+    variable::<M>(vr).is_some_and(|v| v.causality() == Causality::Input)
+}
+
+/// A Real value the FMU must accept for `vr` in `phase`: finite, and for an input under its
+/// declared rule (the loads and friction coefficients not negative, docs/interface.md "Bad
+/// input"); parameters are checked only at fmi2ExitInitializationMode.
+fn real_accepted<M: Model>(vr: u32, x: f64, phase: Phase) -> bool {
+    let Some(v) = variable::<M>(vr) else {
+        return false;
+    };
+    let settable = match v.causality() {
+        Causality::Parameter => matches!(phase, Instantiated | Initialization),
+        Causality::Input => (v.rule.ok)(x),
+        _ => false,
+    };
+    v.fmi_type() == FmiType::Real && settable && x.is_finite()
+}
+
+/// An Integer value the FMU must accept for `vr` before initialization ends: an item of an
+/// Enumeration parameter, or an Integer parameter's value in its range.
+fn integer_accepted<M: Model>(vr: u32, x: i32) -> bool {
+    variable::<M>(vr).is_some_and(|v| match &v.access {
+        Access::EnumParameter { ty, .. } => ty.items.iter().any(|item| item.1 == x),
+        Access::IntegerParameter { min, max, .. } => (*min..=*max).contains(&x),
         _ => false,
     })
 }
 
-fn is_input(vr: u32) -> bool {
-    variable(vr).is_some_and(|v| v.causality() == Causality::Input)
-}
-
-/// A Real value the FMU must accept for `vr` in `phase`: finite, and for the loads and
-/// friction coefficients not negative (docs/interface.md "Bad input"); parameters are checked only
-/// at fmi2ExitInitializationMode.
-fn real_accepted(vr: u32, x: f64, phase: Phase) -> bool {
-    let Some(v) = variable(vr) else { return false };
-    let settable = match v.causality() {
-        Causality::Parameter => matches!(phase, Instantiated | Initialization),
-        Causality::Input => true,
-        _ => false,
-    };
-    let non_negative = matches!(v.name, "f0_2" | "f0_3" | "P2" | "P3");
-    v.fmi_type() == FmiType::Real && settable && x.is_finite() && (x >= 0.0 || !non_negative)
-}
-
-/// The range of an Integer or Boolean variable read with fmi2OK.
-pub(crate) fn in_range(vr: u32, x: i32) -> bool {
-    let name = VARIABLES[vr as usize].name;
-    match name {
-        "mechanism" => x == 1 || x == 2,
-        "mode_2" | "mode_3" => (-1..=1).contains(&x),
-        "slips_2" | "slips_3" => x >= 0,
+/// The range of an Integer or Boolean variable read with fmi2OK: a parameter's as
+/// [`integer_accepted`] (the only values a set lets in); a contact mode (an Integer output
+/// named `mode`) -1, 0 or +1; any other Integer output counts, from 0; a Boolean 0 or 1.
+pub(crate) fn in_range<M: Model>(vr: u32, x: i32) -> bool {
+    let v = &M::interface().variables[vr as usize];
+    match v.access {
+        Access::EnumParameter { .. } | Access::IntegerParameter { .. } => {
+            integer_accepted::<M>(vr, x)
+        }
+        Access::IntegerOutput(_) if v.name.contains("mode") => (-1..=1).contains(&x),
+        Access::IntegerOutput(_) => x >= 0,
         _ => x == fmi2False || x == fmi2True,
     }
 }
 
-impl Session {
+/// Whether `M` has a Boolean variable the importer can set (neither model has: every Boolean
+/// is an output).
+fn settable_boolean<M: Model>() -> bool {
+    M::interface()
+        .variables
+        .iter()
+        .any(|v| v.fmi_type() == FmiType::Boolean && v.causality() != Causality::Output)
+}
+
+impl<M: Model> Session<M> {
     fn live(&self, slot: u8) -> Option<&Instance> {
         match &self.slots[slot as usize % SLOTS] {
             Slot::Live(i) => Some(i),
@@ -826,7 +856,7 @@ impl Session {
             return status;
         };
         let (phase, errors_logged) = (instance.phase, instance.errors_logged);
-        let before = snapshot(c).expect("an instance outside the error state gives its state");
+        let before = snapshot::<M>(c).expect("an instance outside the error state gives its state");
         let logged = message_count();
         let status = checked(function, call(c));
         let legal = allowed.contains(&phase);
@@ -848,7 +878,7 @@ impl Session {
             naming,
             logged,
             &before,
-            || snapshot(c),
+            || snapshot::<M>(c),
         );
         status
     }
@@ -865,9 +895,9 @@ impl Session {
                 self.names += 1;
                 let name = format!("fuzz{}", self.names);
                 let c = if *me {
-                    crate::instantiate_me(&name, *logging_on)
+                    crate::instantiate_me::<M>(&name, *logging_on)
                 } else {
-                    instantiate(&name, *logging_on)
+                    instantiate::<M>(&name, *logging_on)
                 };
                 self.slots[*slot as usize % SLOTS] = Slot::Live(Instance {
                     c,
@@ -876,7 +906,7 @@ impl Session {
                     errors_logged: true,
                 });
             }
-            Op::InstantiateBad(bad) => instantiate_bad(*bad),
+            Op::InstantiateBad(bad) => instantiate_bad::<M>(*bad),
             Op::Free { slot } => self.free(*slot),
             Op::SetDebugLogging {
                 slot,
@@ -891,7 +921,7 @@ impl Session {
                 let listed = |name: &str| names.iter().any(|n| n.to_str() == Ok(name));
                 let valid = !listed("logBogus");
                 let status = self.guarded(*slot, "fmi2SetDebugLogging", ANY, valid, |c| unsafe {
-                    fmi2SetDebugLogging(c, (*on).into(), pointers.len(), pointers.as_ptr())
+                    fmi2SetDebugLogging::<M>(c, (*on).into(), pointers.len(), pointers.as_ptr())
                 });
                 if !valid {
                     assert_eq!(status, fmi2Error, "an unknown category");
@@ -919,7 +949,7 @@ impl Session {
                     &[Instantiated],
                     valid,
                     |c| unsafe {
-                        fmi2SetupExperiment(
+                        fmi2SetupExperiment::<M>(
                             c,
                             tolerance.is_some().into(),
                             tolerance.unwrap_or(f64::NAN),
@@ -934,21 +964,21 @@ impl Session {
             | Op::Exit { slot }
             | Op::Terminate { slot }
             | Op::Reset { slot } => {
-                type Call = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+                type Call = unsafe fn(fmi2Component) -> fmi2Status;
                 // (function, its phases, whether valid there, the phase it leads to). Exit is
                 // valid only if the parameters are, which is the FMU's to say.
                 let (function, call, allowed, valid, to): (&str, Call, &[Phase], bool, Phase) =
                     match op {
                         Op::Enter { .. } => (
                             "fmi2EnterInitializationMode",
-                            fmi2EnterInitializationMode,
+                            fmi2EnterInitializationMode::<M>,
                             &[Instantiated],
                             true,
                             Initialization,
                         ),
                         Op::Exit { .. } => (
                             "fmi2ExitInitializationMode",
-                            fmi2ExitInitializationMode,
+                            fmi2ExitInitializationMode::<M>,
                             &[Initialization],
                             false,
                             if self.is_me(*slot) {
@@ -959,12 +989,12 @@ impl Session {
                         ),
                         Op::Terminate { .. } => (
                             "fmi2Terminate",
-                            fmi2Terminate,
+                            fmi2Terminate::<M>,
                             &[StepComplete, StepFailed, EventMode, ContinuousTime],
                             true,
                             Terminated,
                         ),
-                        _ => ("fmi2Reset", fmi2Reset, ANY, true, Instantiated),
+                        _ => ("fmi2Reset", fmi2Reset::<M>, ANY, true, Instantiated),
                     };
                 let status = self.guarded(*slot, function, allowed, valid, |c| unsafe { call(c) });
                 self.transition(*slot, status, to);
@@ -973,9 +1003,9 @@ impl Session {
                 let n = vrs.len().min(values.len());
                 let phase = self.phase(*slot);
                 let valid =
-                    phase.is_some_and(|p| (0..n).all(|i| real_accepted(vrs[i], values[i], p)));
+                    phase.is_some_and(|p| (0..n).all(|i| real_accepted::<M>(vrs[i], values[i], p)));
                 let status = self.guarded(*slot, "fmi2SetReal", SETTABLE, valid, |c| unsafe {
-                    fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr())
+                    fmi2SetReal::<M>(c, vrs.as_ptr(), n, values.as_ptr())
                 });
                 if status == fmi2OK && phase != Some(Instantiated) {
                     self.read_back(*slot, &vrs[..n], &values[..n]);
@@ -984,37 +1014,35 @@ impl Session {
             Op::SetInteger { slot, vrs, values } => {
                 let n = vrs.len().min(values.len());
                 let before_init = matches!(self.phase(*slot), Some(Instantiated | Initialization));
-                let valid = before_init
-                    && (0..n).all(|i| {
-                        variable(vrs[i]).is_some_and(|v| v.name == "mechanism")
-                            && matches!(values[i], 1 | 2)
-                    });
+                let valid = before_init && (0..n).all(|i| integer_accepted::<M>(vrs[i], values[i]));
                 self.guarded(*slot, "fmi2SetInteger", SETTABLE, valid, |c| unsafe {
-                    fmi2SetInteger(c, vrs.as_ptr(), n, values.as_ptr())
+                    fmi2SetInteger::<M>(c, vrs.as_ptr(), n, values.as_ptr())
                 });
             }
             Op::SetBoolean { slot, vrs, values } => {
                 let n = vrs.len().min(values.len());
                 let status = self.guarded(*slot, "fmi2SetBoolean", SETTABLE, n == 0, |c| unsafe {
-                    fmi2SetBoolean(c, vrs.as_ptr(), n, values.as_ptr())
+                    fmi2SetBoolean::<M>(c, vrs.as_ptr(), n, values.as_ptr())
                 });
                 assert!(
-                    n == 0 || status == fmi2Error,
+                    n == 0 || settable_boolean::<M>() || status == fmi2Error,
                     "there is no settable Boolean"
                 );
             }
             Op::SetString { slot, vrs } => {
                 let values = vec![c"x".as_ptr(); vrs.len()];
+                let before_init = matches!(self.phase(*slot), Some(Instantiated | Initialization));
+                let strings = vrs.iter().all(|vr| is_type::<M>(*vr, Kind::String));
                 let status = self.guarded(
                     *slot,
                     "fmi2SetString",
                     SETTABLE,
-                    vrs.is_empty(),
-                    |c| unsafe { fmi2SetString(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+                    strings && (vrs.is_empty() || before_init),
+                    |c| unsafe { fmi2SetString::<M>(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
                 );
                 assert!(
-                    vrs.is_empty() || status == fmi2Error,
-                    "there is no String variable"
+                    strings || status == fmi2Error,
+                    "fmi2SetString of {vrs:?} accepted a variable that is not a String"
                 );
             }
             Op::Get { slot, kind, vrs } => self.get(*slot, *kind, vrs),
@@ -1027,14 +1055,15 @@ impl Session {
                 let n = vrs.len().min(orders.len()).min(values.len());
                 let me = self.is_me(*slot);
                 let valid = !me
-                    && (0..n).all(|i| is_input(vrs[i]) && orders[i] == 1 && values[i].is_finite());
+                    && (0..n)
+                        .all(|i| is_input::<M>(vrs[i]) && orders[i] == 1 && values[i].is_finite());
                 let status = self.guarded(
                     *slot,
                     "fmi2SetRealInputDerivatives",
                     SETTABLE,
                     valid,
                     |c| unsafe {
-                        fmi2SetRealInputDerivatives(
+                        fmi2SetRealInputDerivatives::<M>(
                             c,
                             vrs.as_ptr(),
                             n,
@@ -1054,7 +1083,7 @@ impl Session {
                     SIMULATED,
                     false,
                     |c| unsafe {
-                        fmi2GetRealOutputDerivatives(
+                        fmi2GetRealOutputDerivatives::<M>(
                             c,
                             vrs.as_ptr(),
                             n,
@@ -1091,7 +1120,7 @@ impl Session {
                 }
                 let mut s = self.state_pointer(*state);
                 let status = self.guarded(*slot, "fmi2GetFMUstate", ANY, true, |c| unsafe {
-                    fmi2GetFMUstate(c, &mut s)
+                    fmi2GetFMUstate::<M>(c, &mut s)
                 });
                 if status == fmi2OK {
                     let phase = self.phase(*slot).expect("OK on a live instance");
@@ -1108,7 +1137,7 @@ impl Session {
                 let same = self.state(*state).map(|s| s.me) == self.live(*slot).map(|i| i.me);
                 let valid = phase.is_some() && same;
                 let status = self.guarded(*slot, "fmi2SetFMUstate", ANY, valid, |c| unsafe {
-                    fmi2SetFMUstate(c, s)
+                    fmi2SetFMUstate::<M>(c, s)
                 });
                 if let Some(phase) = phase {
                     if !same && self.live(*slot).is_some() {
@@ -1123,7 +1152,7 @@ impl Session {
                 let k = *state as usize % STATE_SLOTS;
                 let mut s = self.state_pointer(*state);
                 let status = self.guarded(*slot, "fmi2FreeFMUstate", ANY, true, |c| unsafe {
-                    fmi2FreeFMUstate(c, &mut s)
+                    fmi2FreeFMUstate::<M>(c, &mut s)
                 });
                 if status == fmi2OK {
                     assert!(s.is_null(), "fmi2FreeFMUstate sets the pointer to NULL");
@@ -1146,12 +1175,14 @@ impl Session {
                         ANY,
                         false,
                         |c| unsafe {
-                            fmi2GetDirectionalDerivative(c, &known, 1, &known, 1, &1.0, &mut dv)
+                            fmi2GetDirectionalDerivative::<M>(
+                                c, &known, 1, &known, 1, &1.0, &mut dv,
+                            )
                         },
                     )
                 } else {
                     self.guarded(*slot, "fmi2CancelStep", ANY, false, |c| unsafe {
-                        fmi2CancelStep(c)
+                        fmi2CancelStep::<M>(c)
                     })
                 };
                 assert_eq!(status, fmi2Error, "unsupported functions are errors");
@@ -1174,7 +1205,7 @@ impl Session {
                     "fmi2EnterEventMode",
                     EVENT_OR_CONTINUOUS,
                     true,
-                    |c| unsafe { fmi2EnterEventMode(c) },
+                    |c| unsafe { fmi2EnterEventMode::<M>(c) },
                 );
                 self.transition(slot, status, EventMode);
                 status
@@ -1189,7 +1220,7 @@ impl Session {
                     nextEventTime: f64::NAN,
                 };
                 let status = self.guarded(slot, "fmi2NewDiscreteStates", EVENT, true, |c| unsafe {
-                    fmi2NewDiscreteStates(c, &mut info)
+                    fmi2NewDiscreteStates::<M>(c, &mut info)
                 });
                 if status == fmi2OK || status == fmi2Discard {
                     let flag = |b: fmi2Boolean| b == fmi2False || b == fmi2True;
@@ -1214,7 +1245,7 @@ impl Session {
                     "fmi2EnterContinuousTimeMode",
                     EVENT,
                     true,
-                    |c| unsafe { fmi2EnterContinuousTimeMode(c) },
+                    |c| unsafe { fmi2EnterContinuousTimeMode::<M>(c) },
                 );
                 self.transition(slot, status, ContinuousTime);
                 status
@@ -1227,7 +1258,7 @@ impl Session {
                     CONTINUOUS,
                     true,
                     |c| unsafe {
-                        fmi2CompletedIntegratorStep(c, fmi2True, &mut enter, &mut terminate)
+                        fmi2CompletedIntegratorStep::<M>(c, fmi2True, &mut enter, &mut terminate)
                     },
                 );
                 if status == fmi2OK {
@@ -1240,41 +1271,42 @@ impl Session {
                 "fmi2SetTime",
                 EVENT_OR_CONTINUOUS,
                 t.is_finite(),
-                |c| unsafe { fmi2SetTime(c, *t) },
+                |c| unsafe { fmi2SetTime::<M>(c, *t) },
             ),
             MeCall::SetStates { index, value } => {
-                let mut x = [0.0; NX];
+                let n = nx::<M>();
+                let mut x = vec![0.0; n];
                 if me && self.phase(slot) == Some(ContinuousTime) {
-                    // SAFETY: an array of NX.
-                    let status = unsafe { fmi2GetContinuousStates(c, x.as_mut_ptr(), NX) };
+                    // SAFETY: an array of n.
+                    let status = unsafe { fmi2GetContinuousStates::<M>(c, x.as_mut_ptr(), n) };
                     assert_eq!(status, fmi2OK, "the states in continuous-time mode");
                 }
-                x[*index as usize % NX] = *value;
+                x[*index as usize % n] = *value;
                 self.guarded(
                     slot,
                     "fmi2SetContinuousStates",
                     CONTINUOUS,
                     finite(&x),
-                    |c| unsafe { fmi2SetContinuousStates(c, x.as_ptr(), NX) },
+                    |c| unsafe { fmi2SetContinuousStates::<M>(c, x.as_ptr(), n) },
                 )
             }
             MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
                 // Not valid for sure anywhere: the initial model needs valid parameters, and
                 // states the importer set may overflow the derivatives.
-                let mut v = [f64::NAN; NX];
                 let (function, allowed, n) = match call {
-                    MeCall::Derivatives => ("fmi2GetDerivatives", EVALUABLE, NX),
-                    MeCall::Indicators => ("fmi2GetEventIndicators", EVALUABLE, NZ),
-                    MeCall::States => ("fmi2GetContinuousStates", EVALUABLE, NX),
-                    _ => ("fmi2GetNominalsOfContinuousStates", NOMINALS, NX),
+                    MeCall::Derivatives => ("fmi2GetDerivatives", EVALUABLE, nx::<M>()),
+                    MeCall::Indicators => ("fmi2GetEventIndicators", EVALUABLE, nz::<M>()),
+                    MeCall::States => ("fmi2GetContinuousStates", EVALUABLE, nx::<M>()),
+                    _ => ("fmi2GetNominalsOfContinuousStates", NOMINALS, nx::<M>()),
                 };
+                let mut v = vec![f64::NAN; n];
                 let status = self.guarded(slot, function, allowed, false, |c| unsafe {
                     let p = v.as_mut_ptr();
                     match call {
-                        MeCall::Derivatives => fmi2GetDerivatives(c, p, n),
-                        MeCall::Indicators => fmi2GetEventIndicators(c, p, n),
-                        MeCall::States => fmi2GetContinuousStates(c, p, n),
-                        _ => fmi2GetNominalsOfContinuousStates(c, p, n),
+                        MeCall::Derivatives => fmi2GetDerivatives::<M>(c, p, n),
+                        MeCall::Indicators => fmi2GetEventIndicators::<M>(c, p, n),
+                        MeCall::States => fmi2GetContinuousStates::<M>(c, p, n),
+                        _ => fmi2GetNominalsOfContinuousStates::<M>(c, p, n),
                     }
                 });
                 if status == fmi2OK {
@@ -1292,8 +1324,8 @@ impl Session {
             } => {
                 let mut dv = f64::NAN;
                 let valid = me
-                    && is_derivative(*unknown)
-                    && is_state_or_input(*known)
+                    && is_derivative::<M>(*unknown)
+                    && is_state_or_input::<M>(*known)
                     && seed.is_finite()
                     && self.phase(slot) != Some(Initialization);
                 // Co-simulation instances refuse it in every phase, not as a call sequence.
@@ -1304,7 +1336,7 @@ impl Session {
                     allowed,
                     valid,
                     |c| unsafe {
-                        fmi2GetDirectionalDerivative(c, unknown, 1, known, 1, seed, &mut dv)
+                        fmi2GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, &mut dv)
                     },
                 )
             }
@@ -1324,7 +1356,7 @@ impl Session {
         let k = slot as usize % SLOTS;
         let c = self.pointer(slot);
         // SAFETY: live, stale or null: the FMU must cope with each.
-        unsafe { fmi2FreeInstance(c) };
+        unsafe { fmi2FreeInstance::<M>(c) };
         if !matches!(self.slots[k], Slot::Empty) {
             self.slots[k] = Slot::Freed(c);
         }
@@ -1334,7 +1366,7 @@ impl Session {
         if let Some(mut state) = self.states[k].take() {
             let c = self.any_instance();
             // SAFETY: a live state.
-            assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut state.s) }, fmi2OK);
+            assert_eq!(unsafe { fmi2FreeFMUstate::<M>(c, &mut state.s) }, fmi2OK);
         }
     }
 
@@ -1360,7 +1392,7 @@ impl Session {
         let c = self.pointer(slot);
         let mut got = vec![f64::NAN; vrs.len()];
         // SAFETY: arrays of vrs.len() elements.
-        let status = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), got.as_mut_ptr()) };
+        let status = unsafe { fmi2GetReal::<M>(c, vrs.as_ptr(), vrs.len(), got.as_mut_ptr()) };
         assert_eq!(status, fmi2OK, "reading back what was set");
         for (i, vr) in vrs.iter().enumerate() {
             let last = vrs.iter().rposition(|v| v == vr).expect("present");
@@ -1370,7 +1402,7 @@ impl Session {
 
     fn get(&mut self, slot: u8, kind: Kind, vrs: &[u32]) {
         let n = vrs.len();
-        let typed = vrs.iter().all(|vr| is_type(*vr, kind));
+        let typed = vrs.iter().all(|vr| is_type::<M>(*vr, kind));
         // In initialization mode the outputs need valid parameters, which is the FMU's to say.
         let phase = self.phase(slot);
         let valid = typed
@@ -1389,7 +1421,7 @@ impl Session {
                     "fmi2GetReal",
                     READABLE,
                     valid && !after_discard && !me,
-                    |c| unsafe { fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr()) },
+                    |c| unsafe { fmi2GetReal::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr()) },
                 );
                 if status == fmi2OK {
                     assert!(
@@ -1414,11 +1446,11 @@ impl Session {
                 let mut v = vec![i32::MIN; n];
                 let status = if kind == Kind::Integer {
                     self.guarded(slot, "fmi2GetInteger", READABLE, valid, |c| unsafe {
-                        fmi2GetInteger(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                        fmi2GetInteger::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr())
                     })
                 } else {
                     self.guarded(slot, "fmi2GetBoolean", READABLE, valid, |c| unsafe {
-                        fmi2GetBoolean(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                        fmi2GetBoolean::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr())
                     })
                 };
                 ("fmi2GetInteger/Boolean", status, v)
@@ -1426,7 +1458,7 @@ impl Session {
             Kind::String => {
                 let mut v: Vec<fmi2String> = vec![null(); n];
                 let status = self.guarded(slot, "fmi2GetString", READABLE, valid, |c| unsafe {
-                    fmi2GetString(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                    fmi2GetString::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr())
                 });
                 ("fmi2GetString", status, vec![])
             }
@@ -1435,9 +1467,9 @@ impl Session {
             assert!(typed, "{function} of {vrs:?} accepted a wrong type");
             for (vr, x) in vrs.iter().zip(&ints) {
                 assert!(
-                    in_range(*vr, *x),
+                    in_range::<M>(*vr, *x),
                     "{function}: {} = {x}",
-                    VARIABLES[*vr as usize].name
+                    M::interface().variables[*vr as usize].name
                 );
             }
         }
@@ -1447,14 +1479,14 @@ impl Session {
         let c = self.pointer(slot);
         let now = self
             .live(slot)
-            .and_then(|_| last_successful_time(c))
+            .and_then(|_| last_successful_time::<M>(c))
             .unwrap_or(0.0);
         let t = match at {
             At::Now => now,
             At::Off(dt) => now + dt,
         };
         let status = self.guarded(slot, "fmi2DoStep", &[StepComplete], false, |c| unsafe {
-            fmi2DoStep(c, t, h, fmi2True)
+            fmi2DoStep::<M>(c, t, h, fmi2True)
         });
         let to = match status {
             fmi2OK => StepComplete,
@@ -1465,12 +1497,12 @@ impl Session {
             .expect("a step on a live instance")
             .phase = to;
         // After a discard, outputs that overflowed are refused rather than read.
-        let read = read_reals(c);
+        let read = read_reals::<M>(c);
         assert!(
             read.is_some() || status == fmi2Discard,
             "the outputs after a step"
         );
-        let reached = last_successful_time(c).expect("the time can be asked after a step");
+        let reached = last_successful_time::<M>(c).expect("the time can be asked after a step");
         assert!(
             reached >= now && reached <= t + h,
             "stepped from {now} by {h}, reached {reached}"
@@ -1486,7 +1518,7 @@ impl Session {
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
-        let mut blob = serialize(c, s);
+        let mut blob = serialize::<M>(c, s);
         if let Some(at) = corrupt {
             let i = at as usize % blob.len();
             blob[i] ^= 1 << (at >> 29);
@@ -1499,7 +1531,7 @@ impl Session {
             ANY,
             corrupt.is_none(),
             |c| unsafe {
-                fmi2DeSerializeFMUstate(c, blob.as_ptr().cast(), blob.len(), &mut target)
+                fmi2DeSerializeFMUstate::<M>(c, blob.as_ptr().cast(), blob.len(), &mut target)
             },
         );
         if corrupt.is_some() {
@@ -1512,7 +1544,7 @@ impl Session {
             me,
         });
         assert!(
-            serialize(c, target) == blob,
+            serialize::<M>(c, target) == blob,
             "a deserialized state serializes to the same bytes"
         );
     }
@@ -1528,7 +1560,7 @@ impl Session {
                     "fmi2GetRealStatus",
                     SIMULATED,
                     kind == fmi2LastSuccessfulTime && !me,
-                    |c| unsafe { fmi2GetRealStatus(c, kind, &mut t) },
+                    |c| unsafe { fmi2GetRealStatus::<M>(c, kind, &mut t) },
                 );
                 if status == fmi2OK {
                     assert!(
@@ -1545,7 +1577,7 @@ impl Session {
                     "fmi2GetBooleanStatus",
                     SIMULATED,
                     kind == fmi2Terminated && !me,
-                    |c| unsafe { fmi2GetBooleanStatus(c, kind, &mut b) },
+                    |c| unsafe { fmi2GetBooleanStatus::<M>(c, kind, &mut b) },
                 );
                 if status == fmi2OK {
                     assert!(
@@ -1558,13 +1590,13 @@ impl Session {
             Kind::Integer => {
                 let mut i = 0;
                 self.guarded(slot, "fmi2GetIntegerStatus", SIMULATED, known, |c| unsafe {
-                    fmi2GetIntegerStatus(c, kind, &mut i)
+                    fmi2GetIntegerStatus::<M>(c, kind, &mut i)
                 })
             }
             Kind::String => {
                 let mut s = null();
                 self.guarded(slot, "fmi2GetStringStatus", SIMULATED, known, |c| unsafe {
-                    fmi2GetStringStatus(c, kind, &mut s)
+                    fmi2GetStringStatus::<M>(c, kind, &mut s)
                 })
             }
         };
@@ -1577,7 +1609,7 @@ impl Session {
     }
 }
 
-impl Drop for Session {
+impl<M: Model> Drop for Session<M> {
     fn drop(&mut self) {
         for k in 0..STATE_SLOTS {
             self.free_state(k);
@@ -1590,10 +1622,10 @@ impl Drop for Session {
     }
 }
 
-/// `fmi2Instantiate` with one bad argument gives NULL.
-fn instantiate_bad(bad: BadInstantiate) {
+/// `fmi2Instantiate` of `M` with one bad argument gives NULL.
+fn instantiate_bad<M: Model>(bad: BadInstantiate) {
     let callbacks = crate::callbacks();
-    let guid = CString::new(guid()).expect("no NUL");
+    let guid = CString::new(guid::<M>()).expect("no NUL");
     let (mut name, mut kind, mut guid_p, mut cb) = (
         c"bad".as_ptr(),
         fmi2CoSimulation,
@@ -1610,7 +1642,7 @@ fn instantiate_bad(bad: BadInstantiate) {
         BadInstantiate::NullCallbacks => cb = null(),
     }
     // SAFETY: every pointer is null or valid for the call.
-    let c = unsafe { fmi2Instantiate(name, kind, guid_p, null(), cb, fmi2False, fmi2True) };
+    let c = unsafe { fmi2Instantiate::<M>(name, kind, guid_p, null(), cb, fmi2False, fmi2True) };
     assert!(c.is_null(), "fmi2Instantiate with {bad:?} gave an instance");
 }
 

@@ -25,12 +25,13 @@
 //! finite.
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
-use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
+use crate::me::{ME_CODE, MeCall, is_derivative, is_state_or_input, nx, nz};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
 use crate::{Naming, check_refusal, message_count, messages_since};
-use raildrive::fmi3::types::*;
-use raildrive::fmi3::*;
-use raildrive::model::variables::VARIABLES;
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::fmi3::exports::*;
+use raildrive_core::glue::fmi3::types::*;
+use std::marker::PhantomData;
 use std::ptr::null_mut;
 
 pub const SLOTS: usize = 2;
@@ -419,25 +420,27 @@ struct State {
 }
 
 /// The instances and states of one input; dropping it frees them all.
-pub struct Session3 {
+pub struct Session3<M: Model> {
     slots: [Slot; SLOTS],
     states: [Option<State>; STATE_SLOTS],
     names: usize,
     steps: usize,
+    model: PhantomData<M>,
 }
 
-impl Default for Session3 {
+impl<M: Model> Default for Session3<M> {
     fn default() -> Self {
         Session3 {
             slots: [Slot::Empty, Slot::Empty],
             states: [None, None],
             names: 0,
             steps: 0,
+            model: PhantomData,
         }
     }
 }
 
-impl Session3 {
+impl<M: Model> Session3<M> {
     fn live(&self, slot: u8) -> Option<&Instance> {
         match &self.slots[slot as usize % SLOTS] {
             Slot::Live(i) => Some(i),
@@ -490,7 +493,7 @@ impl Session3 {
             return status;
         };
         let phase = instance.phase;
-        let before = snapshot(c).expect("an instance outside the error state gives its state");
+        let before = snapshot::<M>(c).expect("an instance outside the error state gives its state");
         let logged = message_count();
         let status = checked(function, call(c));
         let legal = allowed.contains(&phase);
@@ -514,7 +517,7 @@ impl Session3 {
             naming,
             logged,
             &before,
-            || snapshot(c),
+            || snapshot::<M>(c),
         );
         status
     }
@@ -530,7 +533,7 @@ impl Session3 {
                     ask: *ask,
                     seen: 0,
                 });
-                let c = instantiate(&format!("fuzz3-{}", self.names), *flags, &mut *updates);
+                let c = instantiate::<M>(&format!("fuzz3-{}", self.names), *flags, &mut *updates);
                 updates.instance = c;
                 self.slots[*slot as usize % SLOTS] = Slot::Live(Instance {
                     c,
@@ -552,7 +555,7 @@ impl Session3 {
                     &[Instantiated],
                     false,
                     |c| unsafe {
-                        fmi3EnterInitializationMode(
+                        fmi3EnterInitializationMode::<M>(
                             c,
                             tolerance.is_some(),
                             tolerance.unwrap_or(0.0),
@@ -572,7 +575,7 @@ impl Session3 {
                     "fmi3ExitInitializationMode",
                     &[Initialization],
                     false,
-                    |c| unsafe { fmi3ExitInitializationMode(c) },
+                    |c| unsafe { fmi3ExitInitializationMode::<M>(c) },
                 );
                 if status != fmi3Error {
                     let event_mode = self
@@ -590,7 +593,7 @@ impl Session3 {
                     "fmi3EnterEventMode",
                     &[Step, ContinuousTime],
                     event_mode,
-                    |c| unsafe { fmi3EnterEventMode(c) },
+                    |c| unsafe { fmi3EnterEventMode::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(*slot, Event);
@@ -606,7 +609,7 @@ impl Session3 {
                     true,
                     |c| unsafe {
                         let [a, b, d, e, f] = &mut flags;
-                        fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut next)
+                        fmi3UpdateDiscreteStates::<M>(c, a, b, d, e, f, &mut next)
                     },
                 );
                 let [pending, terminate, nominals, _, next_defined] = flags;
@@ -627,7 +630,7 @@ impl Session3 {
             Op3::EnterStepMode { slot } => {
                 let me = self.is_me(*slot);
                 let status = self.guarded(*slot, "fmi3EnterStepMode", &[Event], !me, |c| unsafe {
-                    fmi3EnterStepMode(c)
+                    fmi3EnterStepMode::<M>(c)
                 });
                 assert!(!me || status == fmi3Error, "co-simulation's, refused in ME");
                 if status != fmi3Error {
@@ -656,7 +659,7 @@ impl Session3 {
                     allowed,
                     false,
                     |c| unsafe {
-                        fmi3GetOutputDerivatives(
+                        fmi3GetOutputDerivatives::<M>(
                             c,
                             vrs.as_ptr(),
                             n,
@@ -681,7 +684,7 @@ impl Session3 {
                 let k = *state as usize % STATE_SLOTS;
                 let mut s = self.states[k].as_ref().map_or(null_mut(), |s| s.s);
                 let status = self.guarded(*slot, "fmi3GetFMUState", ANY, true, |c| unsafe {
-                    fmi3GetFMUState(c, &mut s)
+                    fmi3GetFMUState::<M>(c, &mut s)
                 });
                 if status == fmi3OK {
                     let phase = self.live(*slot).expect("live").phase;
@@ -693,7 +696,7 @@ impl Session3 {
                     return;
                 };
                 let status = self.guarded(*slot, "fmi3SetFMUState", ANY, false, |c| unsafe {
-                    fmi3SetFMUState(c, s)
+                    fmi3SetFMUState::<M>(c, s)
                 });
                 if status == fmi3OK {
                     self.set_phase(*slot, phase);
@@ -706,7 +709,7 @@ impl Session3 {
                 }
                 let mut s = self.states[k].as_ref().map_or(null_mut(), |s| s.s);
                 let status = self.guarded(*slot, "fmi3FreeFMUState", ANY, true, |c| unsafe {
-                    fmi3FreeFMUState(c, &mut s)
+                    fmi3FreeFMUState::<M>(c, &mut s)
                 });
                 assert_eq!(status, fmi3OK);
                 assert!(s.is_null(), "fmi3FreeFMUState sets the pointer to NULL");
@@ -724,15 +727,16 @@ impl Session3 {
                     "fmi3Terminate",
                     &[Step, Event, StepDiscarded, ContinuousTime],
                     true,
-                    |c| unsafe { fmi3Terminate(c) },
+                    |c| unsafe { fmi3Terminate::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(*slot, Terminated);
                 }
             }
             Op3::Reset { slot } => {
-                let status =
-                    self.guarded(*slot, "fmi3Reset", ANY, true, |c| unsafe { fmi3Reset(c) });
+                let status = self.guarded(*slot, "fmi3Reset", ANY, true, |c| unsafe {
+                    fmi3Reset::<M>(c)
+                });
                 if status != fmi3Error {
                     self.set_phase(*slot, Instantiated);
                 }
@@ -762,7 +766,7 @@ impl Session3 {
                     "fmi3EnterEventMode",
                     &[Step, ContinuousTime],
                     me,
-                    |c| unsafe { fmi3EnterEventMode(c) },
+                    |c| unsafe { fmi3EnterEventMode::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(slot, Event);
@@ -779,7 +783,7 @@ impl Session3 {
             MeCall::EnterContinuousTimeMode => {
                 let status =
                     self.guarded(slot, "fmi3EnterContinuousTimeMode", EVENT, me, |c| unsafe {
-                        fmi3EnterContinuousTimeMode(c)
+                        fmi3EnterContinuousTimeMode::<M>(c)
                     });
                 if status != fmi3Error {
                     self.set_phase(slot, ContinuousTime);
@@ -793,7 +797,9 @@ impl Session3 {
                     "fmi3CompletedIntegratorStep",
                     CONTINUOUS,
                     true,
-                    |c| unsafe { fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate) },
+                    |c| unsafe {
+                        fmi3CompletedIntegratorStep::<M>(c, true, &mut enter, &mut terminate)
+                    },
                 );
                 if status == fmi3OK {
                     assert_eq!((enter, terminate), (false, false));
@@ -805,41 +811,44 @@ impl Session3 {
                 "fmi3SetTime",
                 EVENT_OR_CONTINUOUS,
                 me && t.is_finite(),
-                |c| unsafe { fmi3SetTime(c, *t) },
+                |c| unsafe { fmi3SetTime::<M>(c, *t) },
             ),
             MeCall::SetStates { index, value } => {
-                let mut x = [0.0; NX];
+                let n = nx::<M>();
+                let mut x = vec![0.0; n];
                 if me && self.live(slot).map(|i| i.phase) == Some(ContinuousTime) {
-                    // SAFETY: an array of NX.
-                    let status = unsafe { fmi3GetContinuousStates(c, x.as_mut_ptr(), NX) };
+                    // SAFETY: an array of n.
+                    let status = unsafe { fmi3GetContinuousStates::<M>(c, x.as_mut_ptr(), n) };
                     assert_eq!(status, fmi3OK, "the states in continuous-time mode");
                 }
-                x[*index as usize % NX] = *value;
+                x[*index as usize % n] = *value;
                 self.guarded(
                     slot,
                     "fmi3SetContinuousStates",
                     CONTINUOUS,
                     finite(&x),
-                    |c| unsafe { fmi3SetContinuousStates(c, x.as_ptr(), NX) },
+                    |c| unsafe { fmi3SetContinuousStates::<M>(c, x.as_ptr(), n) },
                 )
             }
             MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
                 // Not valid for sure anywhere: the initial model needs valid parameters, and
                 // states the importer set may overflow the derivatives.
-                let mut v = [f64::NAN; NX];
                 let (function, allowed, n) = match call {
-                    MeCall::Derivatives => ("fmi3GetContinuousStateDerivatives", EVALUABLE, NX),
-                    MeCall::Indicators => ("fmi3GetEventIndicators", EVALUABLE, NZ),
-                    MeCall::States => ("fmi3GetContinuousStates", EVALUABLE, NX),
-                    _ => ("fmi3GetNominalsOfContinuousStates", NOMINALS, NX),
+                    MeCall::Derivatives => {
+                        ("fmi3GetContinuousStateDerivatives", EVALUABLE, nx::<M>())
+                    }
+                    MeCall::Indicators => ("fmi3GetEventIndicators", EVALUABLE, nz::<M>()),
+                    MeCall::States => ("fmi3GetContinuousStates", EVALUABLE, nx::<M>()),
+                    _ => ("fmi3GetNominalsOfContinuousStates", NOMINALS, nx::<M>()),
                 };
+                let mut v = vec![f64::NAN; n];
                 let status = self.guarded(slot, function, allowed, false, |c| unsafe {
                     let p = v.as_mut_ptr();
                     match call {
-                        MeCall::Derivatives => fmi3GetContinuousStateDerivatives(c, p, n),
-                        MeCall::Indicators => fmi3GetEventIndicators(c, p, n),
-                        MeCall::States => fmi3GetContinuousStates(c, p, n),
-                        _ => fmi3GetNominalsOfContinuousStates(c, p, n),
+                        MeCall::Derivatives => fmi3GetContinuousStateDerivatives::<M>(c, p, n),
+                        MeCall::Indicators => fmi3GetEventIndicators::<M>(c, p, n),
+                        MeCall::States => fmi3GetContinuousStates::<M>(c, p, n),
+                        _ => fmi3GetNominalsOfContinuousStates::<M>(c, p, n),
                     }
                 });
                 if status == fmi3OK {
@@ -858,8 +867,8 @@ impl Session3 {
                 let mut dv = f64::NAN;
                 let phase = self.live(slot).map(|i| i.phase);
                 let valid = me
-                    && is_derivative(*unknown)
-                    && is_state_or_input(*known)
+                    && is_derivative::<M>(*unknown)
+                    && is_state_or_input::<M>(*known)
                     && seed.is_finite()
                     && phase != Some(Initialization);
                 // Co-simulation instances refuse it in every phase, not as a call sequence.
@@ -870,7 +879,9 @@ impl Session3 {
                     allowed,
                     valid,
                     |c| unsafe {
-                        fmi3GetDirectionalDerivative(c, unknown, 1, known, 1, seed, 1, &mut dv, 1)
+                        fmi3GetDirectionalDerivative::<M>(
+                            c, unknown, 1, known, 1, seed, 1, &mut dv, 1,
+                        )
                     },
                 )
             }
@@ -882,7 +893,7 @@ impl Session3 {
 
     fn step(&mut self, slot: u8, at: At, h: f64) {
         let c = self.pointer(slot);
-        let now = self.live(slot).and_then(|_| time(c)).unwrap_or(0.0);
+        let now = self.live(slot).and_then(|_| time::<M>(c)).unwrap_or(0.0);
         let t = match at {
             At::Now => now,
             At::Off(dt) => now + dt,
@@ -890,7 +901,7 @@ impl Session3 {
         let (mut event, mut terminate, mut early, mut reached) = (false, false, false, f64::NAN);
         let seen = self.live(slot).map_or(0, |i| i.updates.seen);
         let status = self.guarded(slot, "fmi3DoStep", &[Step], false, |c| unsafe {
-            fmi3DoStep(
+            fmi3DoStep::<M>(
                 c,
                 t,
                 h,
@@ -936,7 +947,7 @@ impl Session3 {
                 Step
             },
         );
-        let read = read_floats(c);
+        let read = read_floats::<M>(c);
         assert!(
             read.is_some() || status == fmi3Discard,
             "the outputs after a step"
@@ -954,25 +965,25 @@ impl Session3 {
             Kind::Float64 => (
                 "fmi3SetFloat64",
                 self.guarded(slot, "fmi3SetFloat64", SETTABLE, false, |c| unsafe {
-                    fmi3SetFloat64(c, vrs.as_ptr(), n, values.as_ptr(), n)
+                    fmi3SetFloat64::<M>(c, vrs.as_ptr(), n, values.as_ptr(), n)
                 }),
             ),
             Kind::Int32 => (
                 "fmi3SetInt32",
                 self.guarded(slot, "fmi3SetInt32", SETTABLE, false, |c| unsafe {
-                    fmi3SetInt32(c, vrs.as_ptr(), n, i32s.as_ptr(), n)
+                    fmi3SetInt32::<M>(c, vrs.as_ptr(), n, i32s.as_ptr(), n)
                 }),
             ),
             Kind::Int64 => (
                 "fmi3SetInt64",
                 self.guarded(slot, "fmi3SetInt64", SETTABLE, false, |c| unsafe {
-                    fmi3SetInt64(c, vrs.as_ptr(), n, ints.as_ptr(), n)
+                    fmi3SetInt64::<M>(c, vrs.as_ptr(), n, ints.as_ptr(), n)
                 }),
             ),
             Kind::Boolean => (
                 "fmi3SetBoolean",
                 self.guarded(slot, "fmi3SetBoolean", SETTABLE, false, |c| unsafe {
-                    fmi3SetBoolean(c, vrs.as_ptr(), n, bools.as_ptr(), n)
+                    fmi3SetBoolean::<M>(c, vrs.as_ptr(), n, bools.as_ptr(), n)
                 }),
             ),
         };
@@ -982,7 +993,7 @@ impl Session3 {
             let c = self.pointer(slot);
             let mut back = vec![f64::NAN; n];
             // SAFETY: arrays of n elements.
-            if unsafe { fmi3GetFloat64(c, vrs.as_ptr(), n, back.as_mut_ptr(), n) } == fmi3OK {
+            if unsafe { fmi3GetFloat64::<M>(c, vrs.as_ptr(), n, back.as_mut_ptr(), n) } == fmi3OK {
                 for (i, vr) in vrs[..n].iter().enumerate() {
                     let last = vrs[..n].iter().rposition(|v| v == vr).expect("present");
                     let (got, set) = (back[i], values[last]);
@@ -1002,7 +1013,7 @@ impl Session3 {
             Kind::Float64 => {
                 let mut v = vec![f64::NAN; n];
                 let status = self.guarded(slot, "fmi3GetFloat64", READABLE, false, |c| unsafe {
-                    fmi3GetFloat64(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+                    fmi3GetFloat64::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
                 });
                 if status == fmi3OK {
                     assert!(
@@ -1015,11 +1026,11 @@ impl Session3 {
                 let (mut v32, mut v64) = (vec![0i32; n], vec![0i64; n]);
                 let status = if kind == Kind::Int32 {
                     self.guarded(slot, "fmi3GetInt32", READABLE, false, |c| unsafe {
-                        fmi3GetInt32(c, vrs.as_ptr(), n, v32.as_mut_ptr(), n)
+                        fmi3GetInt32::<M>(c, vrs.as_ptr(), n, v32.as_mut_ptr(), n)
                     })
                 } else {
                     let s = self.guarded(slot, "fmi3GetInt64", READABLE, false, |c| unsafe {
-                        fmi3GetInt64(c, vrs.as_ptr(), n, v64.as_mut_ptr(), n)
+                        fmi3GetInt64::<M>(c, vrs.as_ptr(), n, v64.as_mut_ptr(), n)
                     });
                     v32 = v64
                         .iter()
@@ -1030,7 +1041,8 @@ impl Session3 {
                 if status == fmi3OK {
                     for (vr, x) in vrs.iter().zip(&v32) {
                         assert!(
-                            (*vr as usize) < VARIABLES.len() && in_range(*vr, *x),
+                            (*vr as usize) < M::interface().variables.len()
+                                && in_range::<M>(*vr, *x),
                             "value reference {vr} = {x}"
                         );
                     }
@@ -1039,7 +1051,7 @@ impl Session3 {
             Kind::Boolean => {
                 let mut v = vec![false; n];
                 self.guarded(slot, "fmi3GetBoolean", READABLE, false, |c| unsafe {
-                    fmi3GetBoolean(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+                    fmi3GetBoolean::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
                 });
             }
         }
@@ -1052,7 +1064,7 @@ impl Session3 {
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
-        let mut blob = serialize(c, s);
+        let mut blob = serialize::<M>(c, s);
         if let Some(at) = corrupt {
             let i = at as usize % blob.len();
             blob[i] ^= 1 << (at >> 29);
@@ -1064,7 +1076,7 @@ impl Session3 {
             "fmi3DeserializeFMUState",
             ANY,
             corrupt.is_none(),
-            |c| unsafe { fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut target) },
+            |c| unsafe { fmi3DeserializeFMUState::<M>(c, blob.as_ptr(), blob.len(), &mut target) },
         );
         if corrupt.is_some() {
             assert_eq!(status, fmi3Error, "a corrupted byte is refused");
@@ -1072,7 +1084,7 @@ impl Session3 {
         }
         self.states[k] = Some(State { s: target, phase });
         assert!(
-            serialize(c, target) == blob,
+            serialize::<M>(c, target) == blob,
             "a deserialized state serializes to the same bytes"
         );
     }
@@ -1082,14 +1094,14 @@ impl Session3 {
         let k = slot as usize % SLOTS;
         let c = self.pointer(slot);
         // SAFETY: live, stale or null: the FMU must cope with each.
-        unsafe { fmi3FreeInstance(c) };
+        unsafe { fmi3FreeInstance::<M>(c) };
         if !matches!(self.slots[k], Slot::Empty) {
             self.slots[k] = Slot::Freed(c);
         }
     }
 }
 
-impl Drop for Session3 {
+impl<M: Model> Drop for Session3<M> {
     /// The states belong to the binary, not to an instance: they are freed through a live
     /// instance (one is made if there is none), then the instances.
     fn drop(&mut self) {
@@ -1104,7 +1116,7 @@ impl Drop for Session3 {
                 }
                 let c = self.live(0).or(self.live(1)).expect("a live instance").c;
                 // SAFETY: a live state.
-                assert_eq!(unsafe { fmi3FreeFMUState(c, &mut state.s) }, fmi3OK);
+                assert_eq!(unsafe { fmi3FreeFMUState::<M>(c, &mut state.s) }, fmi3OK);
             }
         }
         for slot in 0..SLOTS as u8 {

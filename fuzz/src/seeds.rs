@@ -5,20 +5,20 @@ use crate::fmi3::{self, Flags};
 use crate::me::MeCall;
 use crate::ops::{At, Kind, Op, encode};
 use crate::ops3::{self, Kind as Kind3, Op3};
-use crate::{HEADER_LEN, instantiate, serialize};
-use raildrive::fmi::types::*;
-use raildrive::fmi::*;
-use raildrive::fmi3::types::fmi3OK;
-use raildrive::fmi3::{
+use crate::{Drive, HEADER_LEN, instantiate, serialize};
+use raildrive_core::glue::exports::*;
+use raildrive_core::glue::fmi3::exports::{
     fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3EnterInitializationMode,
     fmi3EnterStepMode, fmi3ExitInitializationMode, fmi3FreeInstance, fmi3SetTime, fmi3Terminate,
     fmi3UpdateDiscreteStates,
 };
-use raildrive::model::variables::by_name;
+use raildrive_core::glue::fmi3::types::fmi3OK;
+use raildrive_core::glue::types::*;
 use std::ptr::null_mut;
 
+/// A value reference of RailDrive.
 fn vr(name: &str) -> u32 {
-    by_name(name).expect("a variable of the FMU").0
+    crate::vr::<Drive>(name)
 }
 
 /// A step of `h` on slot 0 from its current time.
@@ -293,35 +293,35 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
 /// Named inputs of the deserialize target: the payloads of states in every phase (framed by
 /// the target, first byte 1) and one whole blob (first byte 0).
 pub fn serialized_states() -> Vec<(&'static str, Vec<u8>)> {
-    let c = instantiate("seeds", false);
+    let c = instantiate::<Drive>("seeds", false);
     let mut taken = vec![];
     let mut take = |name: &'static str| {
         let mut s: fmi2FMUstate = null_mut();
         // SAFETY: a live instance and a new state, freed below.
         unsafe {
-            assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
-            taken.push((name, serialize(c, s)));
-            assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
+            assert_eq!(fmi2GetFMUstate::<Drive>(c, &mut s), fmi2OK);
+            taken.push((name, serialize::<Drive>(c, s)));
+            assert_eq!(fmi2FreeFMUstate::<Drive>(c, &mut s), fmi2OK);
         }
     };
     // SAFETY: valid calls on a live instance.
     unsafe {
         take("instantiated");
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode::<Drive>(c), fmi2OK);
         take("initialization");
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2DoStep(c, 0.0, 27.0, fmi2True), fmi2OK); // wheel 2 slips at about 25 s
+        assert_eq!(fmi2ExitInitializationMode::<Drive>(c), fmi2OK);
+        assert_eq!(fmi2DoStep::<Drive>(c, 0.0, 27.0, fmi2True), fmi2OK); // wheel 2 slips at about 25 s
         take("slipping");
-        assert_eq!(fmi2Terminate(c), fmi2OK);
+        assert_eq!(fmi2Terminate::<Drive>(c), fmi2OK);
         take("terminated");
-        assert_eq!(fmi2Reset(c), fmi2OK);
-        assert_eq!(fmi2SetInteger(c, &vr("mechanism"), 1, &2), fmi2OK);
-        assert_eq!(fmi2SetReal(c, &vr("tau_ext"), 1, &1e300), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2DoStep(c, 0.0, 1.0, fmi2True), fmi2Discard);
+        assert_eq!(fmi2Reset::<Drive>(c), fmi2OK);
+        assert_eq!(fmi2SetInteger::<Drive>(c, &vr("mechanism"), 1, &2), fmi2OK);
+        assert_eq!(fmi2SetReal::<Drive>(c, &vr("tau_ext"), 1, &1e300), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode::<Drive>(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode::<Drive>(c), fmi2OK);
+        assert_eq!(fmi2DoStep::<Drive>(c, 0.0, 1.0, fmi2True), fmi2Discard);
         take("step_failed");
-        fmi2FreeInstance(c);
+        fmi2FreeInstance::<Drive>(c);
     }
     let mut seeds: Vec<(&str, Vec<u8>)> = taken
         .iter()
@@ -556,10 +556,10 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
         early_return: true,
         ..Flags::default()
     };
-    let c = fmi3::instantiate("seeds3", flags, null_mut());
+    let c = fmi3::instantiate::<Drive>("seeds3", flags, null_mut());
     let mut taken = vec![];
     let mut take = |name: &'static str| {
-        let blob = fmi3::snapshot(c).expect("a state in every phase here");
+        let blob = fmi3::snapshot::<Drive>(c).expect("a state in every phase here");
         taken.push((name, [&[3u8][..], &blob[HEADER_LEN..]].concat()));
     };
     let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
@@ -568,21 +568,21 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
     unsafe {
         take("fmi3_instantiated");
         assert_eq!(
-            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            fmi3EnterInitializationMode::<Drive>(c, false, 0.0, 0.0, false, 0.0),
             fmi3OK
         );
         take("fmi3_initialization");
-        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode::<Drive>(c), fmi3OK);
         take("fmi3_event_mode");
         let [a, b, d, e, f] = &mut flags;
         assert_eq!(
-            fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut last),
+            fmi3UpdateDiscreteStates::<Drive>(c, a, b, d, e, f, &mut last),
             fmi3OK
         );
-        assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+        assert_eq!(fmi3EnterStepMode::<Drive>(c), fmi3OK);
         while last < 25.0 {
             let t = last;
-            let s = fmi3DoStep(
+            let s = fmi3DoStep::<Drive>(
                 c,
                 t,
                 27.0 - t,
@@ -593,18 +593,21 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
                 &mut last,
             );
             assert_eq!(s, fmi3OK);
-            assert_eq!(fmi3EnterEventMode(c), fmi3OK);
-            assert_eq!(fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut 0.0), fmi3OK);
-            assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+            assert_eq!(fmi3EnterEventMode::<Drive>(c), fmi3OK);
+            assert_eq!(
+                fmi3UpdateDiscreteStates::<Drive>(c, a, b, d, e, f, &mut 0.0),
+                fmi3OK
+            );
+            assert_eq!(fmi3EnterStepMode::<Drive>(c), fmi3OK);
         }
         take("fmi3_slipping");
-        assert_eq!(fmi3Terminate(c), fmi3OK);
+        assert_eq!(fmi3Terminate::<Drive>(c), fmi3OK);
         take("fmi3_terminated");
-        fmi3FreeInstance(c);
+        fmi3FreeInstance::<Drive>(c);
     }
     // A model-exchange state in Continuous-Time Mode (the target's co-simulation instance
     // refuses it for its interface).
-    let me = fmi3::instantiate(
+    let me = fmi3::instantiate::<Drive>(
         "seeds3 me",
         Flags {
             model_exchange: true,
@@ -616,23 +619,23 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
     // SAFETY: valid calls on a live instance.
     unsafe {
         assert_eq!(
-            fmi3EnterInitializationMode(me, false, 0.0, 0.0, false, 0.0),
+            fmi3EnterInitializationMode::<Drive>(me, false, 0.0, 0.0, false, 0.0),
             fmi3OK
         );
-        assert_eq!(fmi3ExitInitializationMode(me), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode::<Drive>(me), fmi3OK);
         let [a, b, d, e, f] = &mut flags;
         assert_eq!(
-            fmi3UpdateDiscreteStates(me, a, b, d, e, f, &mut 0.0),
+            fmi3UpdateDiscreteStates::<Drive>(me, a, b, d, e, f, &mut 0.0),
             fmi3OK
         );
-        assert_eq!(fmi3EnterContinuousTimeMode(me), fmi3OK);
-        assert_eq!(fmi3SetTime(me, 0.25), fmi3OK);
-        let blob = fmi3::snapshot(me).expect("a state in continuous-time mode");
+        assert_eq!(fmi3EnterContinuousTimeMode::<Drive>(me), fmi3OK);
+        assert_eq!(fmi3SetTime::<Drive>(me, 0.25), fmi3OK);
+        let blob = fmi3::snapshot::<Drive>(me).expect("a state in continuous-time mode");
         taken.push((
             "fmi3_model_exchange",
             [&[3u8][..], &blob[HEADER_LEN..]].concat(),
         ));
-        fmi3FreeInstance(me);
+        fmi3FreeInstance::<Drive>(me);
     }
     taken
 }

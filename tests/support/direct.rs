@@ -1,6 +1,7 @@
 //! An instance driven through the exported `fmi2*` functions of the library itself (no
-//! loader), as a minimal master: shared by `tests/fmi_alloc.rs`, `tests/fmi_panic.rs`,
-//! `benches/fmi.rs` and the fuzz targets (`fuzz/src/lib.rs`).
+//! loader), as a minimal master: shared by tests (`fmi_alloc.rs`, `fmi_panic.rs`,
+//! `fmi_me_threads.rs`) and benches (`fmi.rs`, `fmi3.rs`); the fuzz targets call the glue's
+//! generic functions instead (`fuzz/src/lib.rs`), for both models.
 #![allow(dead_code)] // each user takes a different part
 
 use fmu_interface::{Causality, FmiType};
