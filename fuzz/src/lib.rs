@@ -14,7 +14,8 @@
 //! for FMI 3.0; [`seeds`] the seed corpus of both.
 
 #![feature(c_variadic)] // the importer's logger is a C variadic function
-#![allow(non_upper_case_globals)] // the C API's constants, matched by name
+// The C API's constants, matched by name.
+#![allow(non_upper_case_globals)]
 // The instances and states passed on are opaque handles the glue looks up in its registries
 // (a null, stale or foreign one is refused: the oracles pass such on purpose), not pointers
 // it dereferences unchecked.

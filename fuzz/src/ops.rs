@@ -22,7 +22,7 @@
 //! other interface is an error, an FMU state goes back only to an instance of its interface,
 //! and what the model-exchange getters return with fmi2OK is finite.
 
-use crate::me::{ME_CODE, MeCall, is_derivative, is_state_or_input, nx, nz};
+use crate::me::{ME_CODE, MeCall, MeFunctions, MePhases, evaluate, me_functions};
 use crate::{
     Naming, check_refusal, checked, guid, instantiate, last_successful_time, message_count,
     messages_since, read_reals, serialize, snapshot,
@@ -670,6 +670,18 @@ const EVENT_OR_CONTINUOUS: &[Phase] = &[EventMode, ContinuousTime];
 const EVALUABLE: &[Phase] = &[Initialization, EventMode, ContinuousTime, Terminated];
 const NOMINALS: &[Phase] = &[Instantiated, EventMode, ContinuousTime, Terminated];
 
+/// FMI 2.0's model-exchange evaluations of `M`, and the phases they are allowed in, for
+/// [`evaluate`].
+fn me_functions<M: Model>() -> MeFunctions<Phase> {
+    // SAFETY (of the directional derivative's call): one element each.
+    let phases = MePhases::new(Initialization, ContinuousTime, EVALUABLE, NOMINALS, ANY);
+    me_functions!(M, phases; fmi2GetContinuousStates, fmi2GetDerivatives,
+    fmi2GetEventIndicators, fmi2GetNominalsOfContinuousStates, fmi2SetContinuousStates, fmi2GetDirectionalDerivative
+    |c, unknown, known, seed, out| unsafe {
+        fmi2GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, out)
+    })
+}
+
 /// An instance slot.
 enum Slot {
     Empty,
@@ -1195,9 +1207,7 @@ impl<M: Model> Session<M> {
     /// sequence" where the phase does not allow it, a refusal naming both interfaces where it
     /// does.
     fn me(&mut self, slot: u8, call: &MeCall) {
-        let (me, cs) = (self.is_me(slot), self.is_cs(slot));
-        let c = self.pointer(slot);
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let cs = self.is_cs(slot);
         let status = match call {
             MeCall::EnterEventMode => {
                 let status = self.guarded(
@@ -1273,72 +1283,11 @@ impl<M: Model> Session<M> {
                 t.is_finite(),
                 |c| unsafe { fmi2SetTime::<M>(c, *t) },
             ),
-            MeCall::SetStates { index, value } => {
-                let n = nx::<M>();
-                let mut x = vec![0.0; n];
-                if me && self.phase(slot) == Some(ContinuousTime) {
-                    // SAFETY: an array of n.
-                    let status = unsafe { fmi2GetContinuousStates::<M>(c, x.as_mut_ptr(), n) };
-                    assert_eq!(status, fmi2OK, "the states in continuous-time mode");
-                }
-                x[*index as usize % n] = *value;
-                self.guarded(
-                    slot,
-                    "fmi2SetContinuousStates",
-                    CONTINUOUS,
-                    finite(&x),
-                    |c| unsafe { fmi2SetContinuousStates::<M>(c, x.as_ptr(), n) },
-                )
-            }
-            MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
-                // Not valid for sure anywhere: the initial model needs valid parameters, and
-                // states the importer set may overflow the derivatives.
-                let (function, allowed, n) = match call {
-                    MeCall::Derivatives => ("fmi2GetDerivatives", EVALUABLE, nx::<M>()),
-                    MeCall::Indicators => ("fmi2GetEventIndicators", EVALUABLE, nz::<M>()),
-                    MeCall::States => ("fmi2GetContinuousStates", EVALUABLE, nx::<M>()),
-                    _ => ("fmi2GetNominalsOfContinuousStates", NOMINALS, nx::<M>()),
-                };
-                let mut v = vec![f64::NAN; n];
-                let status = self.guarded(slot, function, allowed, false, |c| unsafe {
-                    let p = v.as_mut_ptr();
-                    match call {
-                        MeCall::Derivatives => fmi2GetDerivatives::<M>(c, p, n),
-                        MeCall::Indicators => fmi2GetEventIndicators::<M>(c, p, n),
-                        MeCall::States => fmi2GetContinuousStates::<M>(c, p, n),
-                        _ => fmi2GetNominalsOfContinuousStates::<M>(c, p, n),
-                    }
-                });
-                if status == fmi2OK {
-                    assert!(finite(&v[..n]), "{function} returned OK with {v:?}");
-                    if matches!(call, MeCall::Nominals) {
-                        assert!(v.iter().all(|x| *x > 0.0), "nominals {v:?}");
-                    }
-                }
-                status
-            }
-            MeCall::Directional {
-                unknown,
-                known,
-                seed,
-            } => {
-                let mut dv = f64::NAN;
-                let valid = me
-                    && is_derivative::<M>(*unknown)
-                    && is_state_or_input::<M>(*known)
-                    && seed.is_finite()
-                    && self.phase(slot) != Some(Initialization);
-                // Co-simulation instances refuse it in every phase, not as a call sequence.
-                let allowed = if me { EVALUABLE } else { ANY };
-                self.guarded(
-                    slot,
-                    "fmi2GetDirectionalDerivative",
-                    allowed,
-                    valid,
-                    |c| unsafe {
-                        fmi2GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, &mut dv)
-                    },
-                )
+            _ => {
+                let at = (self.pointer(slot), self.is_me(slot), self.phase(slot));
+                evaluate::<M, _>(call, at, &me_functions::<M>(), |f, a, v, call| {
+                    self.guarded(slot, f, a, v, call)
+                })
             }
         };
         if cs {

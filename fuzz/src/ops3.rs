@@ -25,7 +25,7 @@
 //! finite.
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
-use crate::me::{ME_CODE, MeCall, is_derivative, is_state_or_input, nx, nz};
+use crate::me::{ME_CODE, MeCall, MeFunctions, MePhases, evaluate, me_functions};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
 use crate::{Naming, check_refusal, message_count, messages_since};
 use raildrive_core::boundary::Model;
@@ -397,6 +397,18 @@ const EVENT_OR_CONTINUOUS: &[Phase] = &[Event, ContinuousTime];
 const EVALUABLE: &[Phase] = &[Initialization, Event, ContinuousTime, Terminated];
 const NOMINALS: &[Phase] = &[Instantiated, Event, ContinuousTime, Terminated];
 
+/// FMI 3.0's model-exchange evaluations of `M`, and the phases they are allowed in, for
+/// [`evaluate`].
+fn me_functions<M: Model>() -> MeFunctions<Phase> {
+    // SAFETY (of the directional derivative's call): one element each.
+    let phases = MePhases::new(Initialization, ContinuousTime, EVALUABLE, NOMINALS, ANY);
+    me_functions!(M, phases; fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives,
+    fmi3GetEventIndicators, fmi3GetNominalsOfContinuousStates, fmi3SetContinuousStates, fmi3GetDirectionalDerivative
+    |c, unknown, known, seed, out| unsafe {
+        fmi3GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, 1, out, 1)
+    })
+}
+
 /// An instance slot.
 enum Slot {
     Empty,
@@ -756,8 +768,6 @@ impl<M: Model> Session3<M> {
     fn me(&mut self, slot: u8, call: &MeCall) {
         let me = self.is_me(slot);
         let cs = self.live(slot).is_some() && !me;
-        let c = self.pointer(slot);
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         let status = match call {
             MeCall::EnterEventMode => {
                 // (Op3::EnterEventMode's call, as an ME op too.)
@@ -813,77 +823,15 @@ impl<M: Model> Session3<M> {
                 me && t.is_finite(),
                 |c| unsafe { fmi3SetTime::<M>(c, *t) },
             ),
-            MeCall::SetStates { index, value } => {
-                let n = nx::<M>();
-                let mut x = vec![0.0; n];
-                if me && self.live(slot).map(|i| i.phase) == Some(ContinuousTime) {
-                    // SAFETY: an array of n.
-                    let status = unsafe { fmi3GetContinuousStates::<M>(c, x.as_mut_ptr(), n) };
-                    assert_eq!(status, fmi3OK, "the states in continuous-time mode");
-                }
-                x[*index as usize % n] = *value;
-                self.guarded(
-                    slot,
-                    "fmi3SetContinuousStates",
-                    CONTINUOUS,
-                    finite(&x),
-                    |c| unsafe { fmi3SetContinuousStates::<M>(c, x.as_ptr(), n) },
-                )
-            }
-            MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
-                // Not valid for sure anywhere: the initial model needs valid parameters, and
-                // states the importer set may overflow the derivatives.
-                let (function, allowed, n) = match call {
-                    MeCall::Derivatives => {
-                        ("fmi3GetContinuousStateDerivatives", EVALUABLE, nx::<M>())
-                    }
-                    MeCall::Indicators => ("fmi3GetEventIndicators", EVALUABLE, nz::<M>()),
-                    MeCall::States => ("fmi3GetContinuousStates", EVALUABLE, nx::<M>()),
-                    _ => ("fmi3GetNominalsOfContinuousStates", NOMINALS, nx::<M>()),
-                };
-                let mut v = vec![f64::NAN; n];
-                let status = self.guarded(slot, function, allowed, false, |c| unsafe {
-                    let p = v.as_mut_ptr();
-                    match call {
-                        MeCall::Derivatives => fmi3GetContinuousStateDerivatives::<M>(c, p, n),
-                        MeCall::Indicators => fmi3GetEventIndicators::<M>(c, p, n),
-                        MeCall::States => fmi3GetContinuousStates::<M>(c, p, n),
-                        _ => fmi3GetNominalsOfContinuousStates::<M>(c, p, n),
-                    }
-                });
-                if status == fmi3OK {
-                    assert!(finite(&v[..n]), "{function} returned OK with {v:?}");
-                    if matches!(call, MeCall::Nominals) {
-                        assert!(v.iter().all(|x| *x > 0.0), "nominals {v:?}");
-                    }
-                }
-                status
-            }
-            MeCall::Directional {
-                unknown,
-                known,
-                seed,
-            } => {
-                let mut dv = f64::NAN;
-                let phase = self.live(slot).map(|i| i.phase);
-                let valid = me
-                    && is_derivative::<M>(*unknown)
-                    && is_state_or_input::<M>(*known)
-                    && seed.is_finite()
-                    && phase != Some(Initialization);
-                // Co-simulation instances refuse it in every phase, not as a call sequence.
-                let allowed = if me { EVALUABLE } else { ANY };
-                self.guarded(
-                    slot,
-                    "fmi3GetDirectionalDerivative",
-                    allowed,
-                    valid,
-                    |c| unsafe {
-                        fmi3GetDirectionalDerivative::<M>(
-                            c, unknown, 1, known, 1, seed, 1, &mut dv, 1,
-                        )
-                    },
-                )
+            _ => {
+                let at = (
+                    self.pointer(slot),
+                    self.is_me(slot),
+                    self.live(slot).map(|i| i.phase),
+                );
+                evaluate::<M, _>(call, at, &me_functions::<M>(), |f, a, v, call| {
+                    self.guarded(slot, f, a, v, call)
+                })
             }
         };
         if cs {
