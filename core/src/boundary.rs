@@ -292,11 +292,22 @@ impl Settings {
     }
 }
 
+impl Settings {
+    /// The internal steps one advance may take: 2,000,000, well under a second of RailDrive's
+    /// integration and about 8 s of RailVehicle's (drive groups with J1 = J2 = J3 = 1e-3 and
+    /// b12 = b13 = 1e4: 8.4 s measured). Under the fuzz targets (cargo-fuzz compiles
+    /// with `cfg(fuzzing)`) a tenth: the address sanitizer and the coverage instrumentation make
+    /// an internal step about 12 times slower, and one RailVehicle step to the full limit
+    /// would take about 100 s there, past libFuzzer's per-input timeout; with a tenth the
+    /// fuzzers reach the step limit's path ten times sooner.
+    pub const MAX_STEPS_PER_ADVANCE: u64 = if cfg!(fuzzing) { 200_000 } else { 2_000_000 };
+}
+
 impl Default for Settings {
     fn default() -> Self {
         Settings {
             rel_tol: 1e-10,
-            max_steps_per_advance: 2_000_000,
+            max_steps_per_advance: Settings::MAX_STEPS_PER_ADVANCE,
         }
     }
 }
