@@ -1,6 +1,8 @@
 //! Writes the seed corpus to `fuzz/corpus/<target>/<name>` (run from `fuzz/`:
-//! `RUSTC_BOOTSTRAP=1 cargo run --example write_seeds`), after a change of the serialized
-//! state's payload or of the call format.
+//! `RUSTFLAGS="--cfg fuzzing" RUSTC_BOOTSTRAP=1 cargo run --example write_seeds`), after a
+//! change of the serialized state's payload or of the call format. `cfg(fuzzing)` gives the
+//! states the fuzz build's step limit (`Settings::MAX_STEPS_PER_ADVANCE`): a state with
+//! another one is refused there.
 
 use std::path::Path;
 

@@ -1,9 +1,9 @@
 //! Arbitrary bytes as a serialized FMU state, through fmi2DeSerializeFMUstate or
-//! fmi3DeserializeFMUState on a real instance. The first byte chooses: bit 1 the version
-//! (set: FMI 3.0, on an instance with Event Mode and early return); bit 0 the form (set: the
-//! rest is a payload that gets a valid header of that version, so that the fuzzer reaches the
-//! payload decoder and the state checks; clear: the rest is the whole blob, for the header
-//! checks). A state the FMU accepts must restore (or, a model-exchange state, be refused by
+//! fmi3DeserializeFMUState on a real instance. The first byte chooses: bit 2 the FMU (set:
+//! RailVehicle, clear: RailDrive); bit 1 the version (set: FMI 3.0, on an instance with Event
+//! Mode and early return); bit 0 the form (set: the rest is a payload that gets a valid
+//! header of that FMU and version, so that the fuzzer reaches the payload decoder and the
+//! state checks; clear: the rest is the whole blob, for the header checks). A state the FMU accepts must restore (or, a model-exchange state, be refused by
 //! this co-simulation instance for that reason), step without a crash, give finite outputs
 //! and repeat its step bit for bit.
 #![no_main]
@@ -20,8 +20,8 @@ use raildrive_core::glue::fmi3::types::{
 use raildrive_core::glue::types::*;
 use raildrive_fuzz::fmi3::{self as v3, Flags};
 use raildrive_fuzz::{
-    Drive, checked, framed, header_prefix, instantiate, last_successful_time, message_count,
-    messages_since, read_reals,
+    Drive, Vehicle, checked, framed, header_prefix, instantiate, last_successful_time,
+    message_count, messages_since, read_reals,
 };
 use std::ptr::null_mut;
 use std::sync::LazyLock;
@@ -51,7 +51,8 @@ impl Fixture {
     }
 }
 
-static FIXTURE: LazyLock<Fixture> = LazyLock::new(Fixture::new::<Drive>);
+static DRIVE: LazyLock<Fixture> = LazyLock::new(Fixture::new::<Drive>);
+static VEHICLE: LazyLock<Fixture> = LazyLock::new(Fixture::new::<Vehicle>);
 
 /// Steps the restored instance once (if its phase allows) and returns its outputs.
 fn step_once<M: Model>(c: fmi2Component) -> Option<(fmi2Status, Vec<f64>)> {
@@ -187,7 +188,8 @@ fuzz_target!(|data: &[u8]| {
     let Some((&form, rest)) = data.split_first() else {
         return;
     };
-    let fixture = &*FIXTURE;
+    let vehicle = form & 4 == 4;
+    let fixture: &Fixture = if vehicle { &VEHICLE } else { &DRIVE };
     let fmi3_state = form & 2 == 2;
     let prefix = if fmi3_state {
         &fixture.prefix3
@@ -200,9 +202,10 @@ fuzz_target!(|data: &[u8]| {
         rest.to_vec()
     };
     raildrive_fuzz::take_messages();
-    if fmi3_state {
-        fmi3::<Drive>(fixture, &blob)
-    } else {
-        fmi2::<Drive>(fixture, &blob)
+    match (vehicle, fmi3_state) {
+        (false, false) => fmi2::<Drive>(fixture, &blob),
+        (false, true) => fmi3::<Drive>(fixture, &blob),
+        (true, false) => fmi2::<Vehicle>(fixture, &blob),
+        (true, true) => fmi3::<Vehicle>(fixture, &blob),
     }
 });

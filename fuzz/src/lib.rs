@@ -26,6 +26,7 @@ pub mod me;
 pub mod ops;
 pub mod ops3;
 pub mod seeds;
+pub mod tracks;
 
 use fmu_interface::FmiType;
 use raildrive_core::boundary::Model;
@@ -42,6 +43,37 @@ pub use raildrive_core::vehicle::Vehicle;
 
 /// The 128-bit FNV-1a hash of the serialized state's header (the interface crate's).
 pub use fmu_interface::fnv::fnv1a_128;
+
+/// A call-sequence input: its first byte chooses the version and the FMU, the rest is the
+/// calls (`ops::decode`, `ops3::decode`).
+#[derive(Clone, Copy, Debug)]
+pub struct Input<'a> {
+    /// FMI 3.0 (bit 7 of the first byte), else FMI 2.0.
+    pub fmi3: bool,
+    /// RailVehicle (bit 6), else RailDrive.
+    pub vehicle: bool,
+    pub calls: &'a [u8],
+}
+
+impl<'a> Input<'a> {
+    pub const FMI3: u8 = 0x80;
+    pub const VEHICLE: u8 = 0x40;
+
+    /// `None` for the empty input.
+    pub fn parse(data: &'a [u8]) -> Option<Input<'a>> {
+        let (&first, calls) = data.split_first()?;
+        Some(Input {
+            fmi3: first & Self::FMI3 != 0,
+            vehicle: first & Self::VEHICLE != 0,
+            calls,
+        })
+    }
+
+    /// The first byte of an input of this version and FMU.
+    pub fn header(fmi3: bool, vehicle: bool) -> u8 {
+        (if fmi3 { Self::FMI3 } else { 0 }) | (if vehicle { Self::VEHICLE } else { 0 })
+    }
+}
 
 /// One message of the FMU's logger.
 #[derive(Clone, Debug)]
@@ -214,6 +246,42 @@ pub fn check_refusal<S>(
         before == after.as_slice(),
         "{function} returned {error:?} (an error) but changed the instance"
     );
+}
+
+/// What both versions check of a String read with OK (`values`, C strings): each is the path
+/// of the prepared track file `track` ([`tracks::track_file`]), the one the String parameter
+/// was set to last (RailVehicle's `track` is the only String variable of either model).
+///
+/// # Safety
+/// Each value is a NUL-terminated string.
+pub unsafe fn check_strings_read_back(values: &[*const std::ffi::c_char], track: u8) {
+    let expected = &tracks::track_file(track).path;
+    for p in values {
+        assert!(!p.is_null(), "a String read with OK is a null pointer");
+        // SAFETY: as the caller vouches.
+        let got = unsafe { CStr::from_ptr(*p) };
+        assert_eq!(got, expected.as_c_str(), "the String read back");
+    }
+}
+
+/// What both versions check of leaving Initialization Mode with the prepared track file
+/// `track`: a bad one is `refused`, and (with error messages on) a message logged since
+/// message `logged` names its path.
+pub fn check_track_refused(track: u8, refused: bool, errors_logged: bool, logged: usize) {
+    let file = tracks::track_file(track);
+    if file.valid {
+        return;
+    }
+    assert!(refused, "the track file {} was accepted", file.name);
+    let path = file.path.to_str().expect("a UTF-8 path");
+    if errors_logged {
+        let said = messages_since(logged);
+        assert!(
+            said.iter().any(|m| m.text.contains(path)),
+            "the refusal of track file {} does not name it: {said:?}",
+            file.name
+        );
+    }
 }
 
 /// The value references of all of `M`'s Real variables.

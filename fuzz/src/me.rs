@@ -146,8 +146,8 @@ pub(crate) struct MeFunctions<P: 'static> {
 }
 
 /// The [`MeFunctions`] of the glue's functions named, each entry named after its function:
-/// `me_functions!(M, phases; states, derivatives, indicators, nominals, set_states,
-/// directional |c, unknown, known, seed, out| the directional derivative's call)`.
+/// `me_functions! { M, phases; states, derivatives, indicators, nominals, set_states,
+/// directional |c, unknown, known, seed, out| the directional derivative's call }`.
 macro_rules! me_functions {
     ($m:ty, $phases:expr; $states:ident, $derivatives:ident, $indicators:ident, $nominals:ident,
         $set_states:ident, $directional:ident $call:expr) => {

@@ -23,9 +23,11 @@
 //! and what the model-exchange getters return with fmi2OK is finite.
 
 use crate::me::{ME_CODE, MeCall, MeFunctions, MePhases, evaluate, me_functions};
+use crate::tracks::track_file;
 use crate::{
-    Naming, check_refusal, checked, guid, instantiate, last_successful_time, message_count,
-    messages_since, read_reals, serialize, snapshot,
+    Naming, check_refusal, check_strings_read_back, check_track_refused, checked, guid,
+    instantiate, last_successful_time, message_count, messages_since, read_reals, serialize,
+    snapshot,
 };
 use fmu_interface::{Access, Causality, FmiType, Variable};
 use raildrive_core::boundary::Model;
@@ -39,10 +41,11 @@ pub const SLOTS: usize = 2;
 pub const STATE_SLOTS: usize = 3;
 /// Longer inputs are cut.
 pub const MAX_OPS: usize = 48;
-/// Steps an input may take (refused ones do not count); later ones are skipped. The stiffest valid cases run into the
-/// step limit, which takes well under a second natively but about 15 s under the sanitizer
-/// and coverage instrumentation: three of them still fit into libFuzzer's `-timeout=60`,
-/// which then finds a step that is not bounded.
+/// Steps an input may take (refused ones do not count); later ones are skipped. The stiffest
+/// valid cases run into the step limit (200,000 internal steps under `cfg(fuzzing)`,
+/// `Settings::MAX_STEPS_PER_ADVANCE`), which takes about 10 s of RailVehicle's integration
+/// under the sanitizer and coverage instrumentation (1.5 s of RailDrive's): three of them
+/// still fit into libFuzzer's `-timeout=60`, which then finds a step that is not bounded.
 pub const MAX_STEPS: usize = 3;
 
 /// A Real argument: the special values come with their own tags, so the fuzzer finds them
@@ -258,9 +261,11 @@ pub enum Op {
         vrs: Vec<u32>,
         values: Vec<i32>,
     },
+    /// Each of `vrs` set to the prepared track file `file` ([`track_file`]).
     SetString {
         slot: u8,
         vrs: Vec<u32>,
+        file: u8,
     },
     Get {
         slot: u8,
@@ -388,6 +393,7 @@ impl Op {
             12 => Op::SetString {
                 slot,
                 vrs: r.list(Reader::vr),
+                file: r.u8(),
             },
             13 => Op::Get {
                 slot,
@@ -514,10 +520,11 @@ impl Op {
                 w.list(vrs, Writer::vr);
                 w.list(values, Writer::i32);
             }
-            Op::SetString { slot, vrs } => {
+            Op::SetString { slot, vrs, file } => {
                 w.u8(12);
                 w.u8(*slot);
                 w.list(vrs, Writer::vr);
+                w.u8(*file);
             }
             Op::Get { slot, kind: k, vrs } => {
                 w.u8(13);
@@ -612,12 +619,21 @@ pub fn decode(bytes: &[u8]) -> Vec<Op> {
     ops
 }
 
+/// The bytes of `ops` (after an input's first byte, [`crate::Input`]).
 pub fn encode(ops: &[Op]) -> Vec<u8> {
     let mut w = Writer::default();
     for op in ops {
         op.encode(&mut w);
     }
     w.0
+}
+
+/// Runs the calls `bytes` decode to on instances of `M`, checking each.
+pub fn run<M: Model>(bytes: &[u8]) {
+    let mut session = Session::<M>::default();
+    for op in decode(bytes) {
+        session.run(&op);
+    }
 }
 
 /// The FMI 2.0 states an instance can be in (the standard's state machines of co-simulation
@@ -675,11 +691,13 @@ const NOMINALS: &[Phase] = &[Instantiated, EventMode, ContinuousTime, Terminated
 fn me_functions<M: Model>() -> MeFunctions<Phase> {
     // SAFETY (of the directional derivative's call): one element each.
     let phases = MePhases::new(Initialization, ContinuousTime, EVALUABLE, NOMINALS, ANY);
-    me_functions!(M, phases; fmi2GetContinuousStates, fmi2GetDerivatives,
-    fmi2GetEventIndicators, fmi2GetNominalsOfContinuousStates, fmi2SetContinuousStates, fmi2GetDirectionalDerivative
-    |c, unknown, known, seed, out| unsafe {
-        fmi2GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, out)
-    })
+    me_functions! {
+        M, phases; fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+        fmi2GetNominalsOfContinuousStates, fmi2SetContinuousStates, fmi2GetDirectionalDerivative
+        |c, unknown, known, seed, out| unsafe {
+            fmi2GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, out)
+        }
+    }
 }
 
 /// An instance slot.
@@ -697,13 +715,17 @@ struct Instance {
     me: bool,
     /// `logStatusError` is on (it is from the start; `fmi2SetDebugLogging` may switch it).
     errors_logged: bool,
+    /// The prepared file its String parameter holds ([`track_file`]; RailVehicle's `track`,
+    /// RailDrive has none): 0, the perfect track, until one is set.
+    track: u8,
 }
 
 struct State {
     s: fmi2FMUstate,
-    /// The phase and interface of the instance it was taken from.
+    /// The phase, interface and track file of the instance it was taken from.
     phase: Phase,
     me: bool,
+    track: u8,
 }
 
 /// The instances (of model `M`) and states of one input; dropping it frees them all.
@@ -916,6 +938,7 @@ impl<M: Model> Session<M> {
                     phase: Instantiated,
                     me: *me,
                     errors_logged: true,
+                    track: 0,
                 });
             }
             Op::InstantiateBad(bad) => instantiate_bad::<M>(*bad),
@@ -1008,7 +1031,14 @@ impl<M: Model> Session<M> {
                         ),
                         _ => ("fmi2Reset", fmi2Reset::<M>, ANY, true, Instantiated),
                     };
+                let logged = message_count();
                 let status = self.guarded(*slot, function, allowed, valid, |c| unsafe { call(c) });
+                if matches!(op, Op::Exit { .. }) {
+                    self.check_track(*slot, status, logged);
+                }
+                if status == fmi2OK && matches!(op, Op::Reset { .. }) {
+                    self.live_mut(*slot).expect("OK on a live instance").track = 0;
+                }
                 self.transition(*slot, status, to);
             }
             Op::SetReal { slot, vrs, values } => {
@@ -1041,8 +1071,8 @@ impl<M: Model> Session<M> {
                     "there is no settable Boolean"
                 );
             }
-            Op::SetString { slot, vrs } => {
-                let values = vec![c"x".as_ptr(); vrs.len()];
+            Op::SetString { slot, vrs, file } => {
+                let values = vec![track_file(*file).path.as_ptr(); vrs.len()];
                 let before_init = matches!(self.phase(*slot), Some(Instantiated | Initialization));
                 let strings = vrs.iter().all(|vr| is_type::<M>(*vr, Kind::String));
                 let status = self.guarded(
@@ -1056,6 +1086,9 @@ impl<M: Model> Session<M> {
                     strings || status == fmi2Error,
                     "fmi2SetString of {vrs:?} accepted a variable that is not a String"
                 );
+                if status == fmi2OK && !vrs.is_empty() {
+                    self.live_mut(*slot).expect("OK on a live instance").track = *file;
+                }
             }
             Op::Get { slot, kind, vrs } => self.get(*slot, *kind, vrs),
             Op::SetInputDerivatives {
@@ -1134,16 +1167,21 @@ impl<M: Model> Session<M> {
                 let status = self.guarded(*slot, "fmi2GetFMUstate", ANY, true, |c| unsafe {
                     fmi2GetFMUstate::<M>(c, &mut s)
                 });
-                if status == fmi2OK {
-                    let phase = self.phase(*slot).expect("OK on a live instance");
-                    let me = self.is_me(*slot);
-                    self.states[k] = Some(State { s, phase, me });
+                if let Some(i) = self.live(*slot).filter(|_| status == fmi2OK) {
+                    let (phase, me, track) = (i.phase, i.me, i.track);
+                    self.states[k] = Some(State {
+                        s,
+                        phase,
+                        me,
+                        track,
+                    });
                 }
             }
             Op::SetState { slot, state } => {
-                let (s, phase) = (
+                let (s, phase, track) = (
                     self.state_pointer(*state),
                     self.state(*state).map(|s| s.phase),
+                    self.state(*state).map_or(0, |s| s.track),
                 );
                 // A state goes back only to an instance of its interface.
                 let same = self.state(*state).map(|s| s.me) == self.live(*slot).map(|i| i.me);
@@ -1154,6 +1192,9 @@ impl<M: Model> Session<M> {
                 if let Some(phase) = phase {
                     if !same && self.live(*slot).is_some() {
                         assert_eq!(status, fmi2Error, "a state of the other interface");
+                    }
+                    if status == fmi2OK {
+                        self.live_mut(*slot).expect("OK on a live instance").track = track;
                     }
                     self.transition(*slot, status, phase);
                 } else {
@@ -1295,6 +1336,15 @@ impl<M: Model> Session<M> {
         }
     }
 
+    /// After fmi2ExitInitializationMode in Initialization Mode (the messages from `logged`
+    /// on): a bad track file set is refused, with a message naming its path.
+    fn check_track(&self, slot: u8, status: fmi2Status, logged: usize) {
+        let Some(i) = self.live(slot).filter(|i| i.phase == Initialization) else {
+            return;
+        };
+        check_track_refused(i.track, status == fmi2Error, i.errors_logged, logged);
+    }
+
     fn transition(&mut self, slot: u8, status: fmi2Status, to: Phase) {
         if status == fmi2OK {
             self.live_mut(slot).expect("OK on a live instance").phase = to;
@@ -1409,6 +1459,11 @@ impl<M: Model> Session<M> {
                 let status = self.guarded(slot, "fmi2GetString", READABLE, valid, |c| unsafe {
                     fmi2GetString::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr())
                 });
+                if status == fmi2OK {
+                    let track = self.live(slot).expect("OK on a live instance").track;
+                    // SAFETY: the FMU's strings, valid until its next fmi2GetString.
+                    unsafe { check_strings_read_back(&v, track) };
+                }
                 ("fmi2GetString", status, vec![])
             }
         };
@@ -1463,7 +1518,7 @@ impl<M: Model> Session<M> {
         let Some(source) = self.state(state) else {
             return;
         };
-        let (s, phase, me) = (source.s, source.phase, source.me);
+        let (s, phase, me, track) = (source.s, source.phase, source.me, source.track);
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
@@ -1491,6 +1546,7 @@ impl<M: Model> Session<M> {
             s: target,
             phase,
             me,
+            track,
         });
         assert!(
             serialize::<M>(c, target) == blob,
@@ -1601,7 +1657,10 @@ mod tests {
 
     #[test]
     fn decode_reads_what_encode_writes() {
-        for seed in crate::seeds::call_sequences() {
+        for seed in crate::seeds::call_sequences()
+            .into_iter()
+            .chain(crate::seeds::vehicle_sequences())
+        {
             let bytes = encode(&seed.1);
             // Debug, not PartialEq: NaN arguments are equal there.
             assert_eq!(

@@ -1,7 +1,8 @@
 //! The call-sequence target's FMI 3.0 half: sequences of `fmi3*` calls ([`Op3`], decoded by
 //! [`decode`], written by [`encode`] for the seed corpus) run by [`Session3`] against up to
-//! [`SLOTS`] instances and [`STATE_SLOTS`] FMU states. An input whose first byte is 0x80 or
-//! more is an FMI 3.0 input (that byte chooses the version and is not an op).
+//! [`SLOTS`] instances and [`STATE_SLOTS`] FMU states, of either model. An input whose first
+//! byte has bit 7 set is an FMI 3.0 input ([`crate::Input`]: that byte chooses the version and
+//! the model and is not an op).
 //!
 //! What every call must satisfy (the oracle), besides not crashing:
 //! - its status is one FMI 3.0 allows ([`checked`]), never fmi3Fatal;
@@ -27,7 +28,12 @@
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
 use crate::me::{ME_CODE, MeCall, MeFunctions, MePhases, evaluate, me_functions};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
-use crate::{Naming, check_refusal, message_count, messages_since};
+use crate::tracks::track_file;
+use crate::{
+    Naming, check_refusal, check_strings_read_back, check_track_refused, message_count,
+    messages_since,
+};
+use fmu_interface::FmiType;
 use raildrive_core::boundary::Model;
 use raildrive_core::glue::fmi3::exports::*;
 use raildrive_core::glue::fmi3::types::*;
@@ -128,6 +134,13 @@ pub enum Op3 {
     Reset {
         slot: u8,
     },
+    /// `fmi3GetString` of `vrs` (`file` None), or `fmi3SetString` of each to the prepared
+    /// track file `file` ([`track_file`]).
+    Strings {
+        slot: u8,
+        vrs: Vec<u32>,
+        file: Option<u8>,
+    },
     /// A model-exchange call.
     Me {
         slot: u8,
@@ -135,7 +148,7 @@ pub enum Op3 {
     },
 }
 
-const OPS: u8 = 17;
+const OPS: u8 = 18;
 
 impl Op3 {
     pub fn decode(r: &mut Reader) -> Op3 {
@@ -224,7 +237,12 @@ impl Op3 {
                 corrupt: r.bool().then(|| r.u32()),
             },
             15 => Op3::Terminate { slot },
-            _ => Op3::Reset { slot },
+            16 => Op3::Reset { slot },
+            _ => Op3::Strings {
+                slot,
+                vrs: r.list(Reader::vr),
+                file: r.bool().then(|| r.u8()),
+            },
         }
     }
 
@@ -326,6 +344,14 @@ impl Op3 {
             }
             Op3::Terminate { slot } => code_slot(w, 15, *slot),
             Op3::Reset { slot } => code_slot(w, 16, *slot),
+            Op3::Strings { slot, vrs, file } => {
+                code_slot(w, 17, *slot);
+                w.list(vrs, Writer::vr);
+                w.bool(file.is_some());
+                if let Some(file) = file {
+                    w.u8(*file);
+                }
+            }
             Op3::Me { slot, call } => call.encode(*slot, w),
         }
     }
@@ -341,18 +367,22 @@ pub fn decode(bytes: &[u8]) -> Vec<Op3> {
     ops
 }
 
-/// An FMI 3.0 input: the version byte, then the ops.
+/// The bytes of `ops` (after an input's first byte, [`crate::Input`]).
 pub fn encode(ops: &[Op3]) -> Vec<u8> {
     let mut w = Writer::default();
-    w.u8(VERSION_BYTE);
     for op in ops {
         op.encode(&mut w);
     }
     w.0
 }
 
-/// The first byte of the FMI 3.0 inputs [`encode`] writes (any byte >= 0x80 is one).
-pub const VERSION_BYTE: u8 = 0x80;
+/// Runs the FMI 3.0 calls `bytes` decode to on instances of `M`, checking each.
+pub fn run<M: Model>(bytes: &[u8]) {
+    let mut session = Session3::<M>::default();
+    for op in decode(bytes) {
+        session.run(&op);
+    }
+}
 
 /// The FMI 3.0 co-simulation states an instance can be in (FMI 3.0, 4.2; Intermediate Update
 /// Mode lasts only as long as the callback, Configuration Mode is not supported).
@@ -402,11 +432,14 @@ const NOMINALS: &[Phase] = &[Instantiated, Event, ContinuousTime, Terminated];
 fn me_functions<M: Model>() -> MeFunctions<Phase> {
     // SAFETY (of the directional derivative's call): one element each.
     let phases = MePhases::new(Initialization, ContinuousTime, EVALUABLE, NOMINALS, ANY);
-    me_functions!(M, phases; fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives,
-    fmi3GetEventIndicators, fmi3GetNominalsOfContinuousStates, fmi3SetContinuousStates, fmi3GetDirectionalDerivative
-    |c, unknown, known, seed, out| unsafe {
-        fmi3GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, 1, out, 1)
-    })
+    me_functions! {
+        M, phases; fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives,
+        fmi3GetEventIndicators, fmi3GetNominalsOfContinuousStates, fmi3SetContinuousStates,
+        fmi3GetDirectionalDerivative
+        |c, unknown, known, seed, out| unsafe {
+            fmi3GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, 1, out, 1)
+        }
+    }
 }
 
 /// An instance slot.
@@ -423,12 +456,17 @@ struct Instance {
     flags: Flags,
     /// The callback's environment: it must live as long as the instance.
     updates: Box<Updates>,
+    /// The prepared file its String parameter holds ([`track_file`]; RailVehicle's `track`,
+    /// RailDrive has none): 0, the perfect track, until one is set.
+    track: u8,
 }
 
+#[derive(Clone, Copy)]
 struct State {
     s: fmi3FMUState,
-    /// The phase of the instance it was taken from.
+    /// The phase and track file of the instance it was taken from.
     phase: Phase,
+    track: u8,
 }
 
 /// The instances and states of one input; dropping it frees them all.
@@ -463,6 +501,12 @@ impl<M: Model> Session3<M> {
     fn set_phase(&mut self, slot: u8, phase: Phase) {
         if let Slot::Live(i) = &mut self.slots[slot as usize % SLOTS] {
             i.phase = phase;
+        }
+    }
+
+    fn set_track(&mut self, slot: u8, track: u8) {
+        if let Slot::Live(i) = &mut self.slots[slot as usize % SLOTS] {
+            i.track = track;
         }
     }
 
@@ -552,6 +596,7 @@ impl<M: Model> Session3<M> {
                     phase: Instantiated,
                     flags: *flags,
                     updates,
+                    track: 0,
                 });
             }
             Op3::Free { slot } => self.free(*slot),
@@ -582,6 +627,9 @@ impl<M: Model> Session3<M> {
                 }
             }
             Op3::ExitInitialization { slot } => {
+                let logged = message_count();
+                let before = self.live(*slot).filter(|i| i.phase == Initialization);
+                let track = before.map(|i| i.track);
                 let status = self.guarded(
                     *slot,
                     "fmi3ExitInitializationMode",
@@ -589,6 +637,9 @@ impl<M: Model> Session3<M> {
                     false,
                     |c| unsafe { fmi3ExitInitializationMode::<M>(c) },
                 );
+                if let Some(track) = track {
+                    check_track_refused(track, status == fmi3Error, true, logged);
+                }
                 if status != fmi3Error {
                     let event_mode = self
                         .live(*slot)
@@ -700,11 +751,12 @@ impl<M: Model> Session3<M> {
                 });
                 if status == fmi3OK {
                     let phase = self.live(*slot).expect("live").phase;
-                    self.states[k] = Some(State { s, phase });
+                    let track = self.live(*slot).expect("live").track;
+                    self.states[k] = Some(State { s, phase, track });
                 }
             }
             Op3::SetState { slot, state } => {
-                let Some(&State { s, phase }) = self.state(*state) else {
+                let Some(&State { s, phase, track }) = self.state(*state) else {
                     return;
                 };
                 let status = self.guarded(*slot, "fmi3SetFMUState", ANY, false, |c| unsafe {
@@ -712,6 +764,7 @@ impl<M: Model> Session3<M> {
                 });
                 if status == fmi3OK {
                     self.set_phase(*slot, phase);
+                    self.set_track(*slot, track);
                 }
             }
             Op3::FreeState { slot, state } => {
@@ -751,8 +804,10 @@ impl<M: Model> Session3<M> {
                 });
                 if status != fmi3Error {
                     self.set_phase(*slot, Instantiated);
+                    self.set_track(*slot, 0);
                 }
             }
+            Op3::Strings { slot, vrs, file } => self.strings(*slot, vrs, *file),
             Op3::Me { slot, call } => self.me(*slot, call),
         }
     }
@@ -1005,14 +1060,57 @@ impl<M: Model> Session3<M> {
         }
     }
 
+    /// fmi3GetString (`file` None) or fmi3SetString of `vrs`: valid where every reference
+    /// is a String variable and, for a set of any, parameters can be set; what is read is the
+    /// file set last.
+    fn strings(&mut self, slot: u8, vrs: &[u32], file: Option<u8>) {
+        let n = vrs.len();
+        let strings = vrs.iter().all(|vr| {
+            M::interface()
+                .by_reference(*vr)
+                .is_some_and(|v| v.fmi_type() == FmiType::String)
+        });
+        let phase = self.live(slot).map(|i| i.phase);
+        let Some(file) = file else {
+            let mut v = vec![std::ptr::null(); n];
+            let readable = phase.is_some_and(|p| READABLE.contains(&p));
+            let status = self.guarded(slot, "fmi3GetString", READABLE, strings, |c| unsafe {
+                fmi3GetString::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+            });
+            assert!(
+                strings || !readable || status == fmi3Error,
+                "fmi3GetString of {vrs:?} accepted a variable that is not a String"
+            );
+            if status == fmi3OK {
+                let track = self.live(slot).expect("OK on a live instance").track;
+                // SAFETY: the FMU's strings, valid until its next fmi3GetString.
+                unsafe { check_strings_read_back(&v, track) };
+            }
+            return;
+        };
+        let values = vec![track_file(file).path.as_ptr(); n];
+        let before_init = matches!(phase, Some(Instantiated | Initialization));
+        let valid = strings && (n == 0 || before_init);
+        let status = self.guarded(slot, "fmi3SetString", SETTABLE, valid, |c| unsafe {
+            fmi3SetString::<M>(c, vrs.as_ptr(), n, values.as_ptr(), n)
+        });
+        assert!(
+            strings || status == fmi3Error,
+            "fmi3SetString of {vrs:?} accepted a variable that is not a String"
+        );
+        if status == fmi3OK && n > 0 {
+            self.set_track(slot, file);
+        }
+    }
+
     fn round_trip(&mut self, slot: u8, state: u8, into: u8, corrupt: Option<u32>) {
-        let Some(&State { s, phase }) = self.state(state) else {
+        let Some(&source) = self.state(state) else {
             return;
         };
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
-        let mut blob = serialize::<M>(c, s);
+        let mut blob = serialize::<M>(c, source.s);
         if let Some(at) = corrupt {
             let i = at as usize % blob.len();
             blob[i] ^= 1 << (at >> 29);
@@ -1030,7 +1128,10 @@ impl<M: Model> Session3<M> {
             assert_eq!(status, fmi3Error, "a corrupted byte is refused");
             return;
         }
-        self.states[k] = Some(State { s: target, phase });
+        self.states[k] = Some(State {
+            s: target,
+            ..source
+        });
         assert!(
             serialize::<M>(c, target) == blob,
             "a deserialized state serializes to the same bytes"
@@ -1081,11 +1182,13 @@ mod tests {
 
     #[test]
     fn decode_reads_what_encode_writes() {
-        for (name, ops) in crate::seeds::call_sequences3() {
+        for (name, ops) in crate::seeds::call_sequences3()
+            .into_iter()
+            .chain(crate::seeds::vehicle_sequences3())
+        {
             let bytes = encode(&ops);
-            assert!(bytes[0] >= 0x80, "{name}: the version byte");
             assert_eq!(
-                format!("{:?}", decode(&bytes[1..])),
+                format!("{:?}", decode(&bytes)),
                 format!("{ops:?}"),
                 "{name}"
             );

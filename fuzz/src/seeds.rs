@@ -5,7 +5,8 @@ use crate::fmi3::{self, Flags};
 use crate::me::MeCall;
 use crate::ops::{At, Kind, Op, encode};
 use crate::ops3::{self, Kind as Kind3, Op3};
-use crate::{Drive, HEADER_LEN, instantiate, serialize};
+use crate::tracks::track_index;
+use crate::{Drive, HEADER_LEN, Input, Vehicle, instantiate, serialize};
 use raildrive_core::glue::exports::*;
 use raildrive_core::glue::fmi3::exports::{
     fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3EnterInitializationMode,
@@ -642,15 +643,389 @@ pub fn serialized_states3() -> Vec<(&'static str, Vec<u8>)> {
 
 /// Both corpora, as (target, name, bytes).
 pub fn all() -> Vec<(&'static str, &'static str, Vec<u8>)> {
+    let input =
+        |fmi3, vehicle, calls: Vec<u8>| [vec![Input::header(fmi3, vehicle)], calls].concat();
     let calls = call_sequences()
         .into_iter()
-        .map(|(name, ops)| ("call_sequence", name, encode(&ops)));
-    let calls3 = call_sequences3()
-        .into_iter()
-        .map(|(name, ops)| ("call_sequence", name, ops3::encode(&ops)));
+        .map(|(name, ops)| (name, input(false, false, encode(&ops))))
+        .chain(
+            vehicle_sequences()
+                .into_iter()
+                .map(|(name, ops)| (name, input(false, true, encode(&ops)))),
+        )
+        .chain(
+            call_sequences3()
+                .into_iter()
+                .map(|(name, ops)| (name, input(true, false, ops3::encode(&ops)))),
+        )
+        .chain(
+            vehicle_sequences3()
+                .into_iter()
+                .map(|(name, ops)| (name, input(true, true, ops3::encode(&ops)))),
+        )
+        .map(|(name, bytes)| ("call_sequence", name, bytes));
     let states = serialized_states()
         .into_iter()
         .chain(serialized_states3())
+        .chain(vehicle_states())
         .map(|(name, bytes)| ("deserialize_state", name, bytes));
-    calls.chain(calls3).chain(states).collect()
+    calls.chain(states).collect()
+}
+
+/// A value reference of RailVehicle.
+fn vv(name: &str) -> u32 {
+    crate::vr::<Vehicle>(name)
+}
+
+/// RailVehicle's FMI 2.0 call sequences (each within `ops::MAX_STEPS`): a run over a track
+/// with a drop, with outputs, states and their round trip; every bad track file refused at
+/// initialization, then a good one; model exchange over the track.
+pub fn vehicle_sequences() -> Vec<(&'static str, Vec<Op>)> {
+    let track = |file: &str| Op::SetString {
+        slot: 0,
+        vrs: vec![vv("track")],
+        file: track_index(file),
+    };
+    let start = |me| {
+        [
+            Op::Instantiate {
+                slot: 0,
+                logging_on: true,
+                me,
+            },
+            Op::Setup {
+                slot: 0,
+                tolerance: Some(1e-6),
+                start: 0.0,
+                stop: Some(30.0),
+            },
+            Op::Enter { slot: 0 },
+            track("drop_left"),
+        ]
+    };
+    let mut run = start(false).to_vec();
+    run.extend([
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vv("A.tau_ext"), vv("B2.f0")],
+            values: vec![5000.0, 0.1],
+        },
+        Op::SetInputDerivatives {
+            slot: 0,
+            vrs: vec![vv("A2.zr")],
+            orders: vec![1],
+            values: vec![-0.001],
+        },
+        Op::Exit { slot: 0 },
+        step(2.0),
+        Op::Get {
+            slot: 0,
+            kind: Kind::Real,
+            vrs: vec![vv("A.M12"), vv("A2.P"), vv("v"), vv("E_kinetic")],
+        },
+        Op::Get {
+            slot: 0,
+            kind: Kind::Integer,
+            vrs: vec![
+                vv("A2.mode"),
+                vv("B3.slips"),
+                vv("A2.lift_offs"),
+                vv("mechanism"),
+            ],
+        },
+        Op::Get {
+            slot: 0,
+            kind: Kind::Boolean,
+            vrs: vec![vv("A2.contact"), vv("at_rest")],
+        },
+        Op::Get {
+            slot: 0,
+            kind: Kind::String,
+            vrs: vec![vv("track")],
+        },
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        Op::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        step(1.0),
+        Op::SetState { slot: 0, state: 1 },
+        step(0.5),
+        track("perfect"),
+        Op::Terminate { slot: 0 },
+        Op::Reset { slot: 0 },
+    ]);
+
+    let mut bad = start(false).to_vec();
+    for file in [
+        "empty",
+        "header_only",
+        "unsorted",
+        "non_numeric",
+        "non_finite",
+        "missing",
+    ] {
+        bad.extend([track(file), Op::Exit { slot: 0 }]);
+    }
+    bad.extend([
+        Op::SetReal {
+            slot: 0,
+            vrs: vec![vv("kv"), vv("A2.f0")],
+            values: vec![-1.0, -0.5],
+        },
+        Op::SetString {
+            slot: 0,
+            vrs: vec![vv("track"), vv("M")],
+            file: track_index("drop_left"),
+        },
+        track("drop_left"),
+        Op::Exit { slot: 0 },
+        track("missing"),
+        step(0.5),
+    ]);
+
+    let me_call = |call| Op::Me { slot: 0, call };
+    let mut me = start(true).to_vec();
+    me.extend([
+        Op::Exit { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.5)),
+        me_call(MeCall::SetStates {
+            index: 12,
+            value: 2.25,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::Nominals),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vv("der(v)"),
+            known: vv("A.tau_ext"),
+            seed: 1.0,
+        }),
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        me_call(MeCall::States),
+        Op::Instantiate {
+            slot: 1,
+            logging_on: false,
+            me: true,
+        },
+        Op::SetState { slot: 1, state: 0 },
+        Op::Me {
+            slot: 1,
+            call: MeCall::Derivatives,
+        },
+        Op::Terminate { slot: 0 },
+    ]);
+
+    vec![
+        ("vehicle_run", run),
+        ("vehicle_bad_tracks", bad),
+        ("vehicle_model_exchange", me),
+    ]
+}
+
+/// RailVehicle's FMI 3.0 call sequences: Event Mode with early return and the
+/// intermediate-update callback over the track with a drop, states and their round trip; a
+/// bad track refused, then the String read back; model exchange.
+pub fn vehicle_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
+    let strings = |file| Op3::Strings {
+        slot: 0,
+        vrs: vec![vv("track")],
+        file,
+    };
+    let start = |flags| {
+        [
+            Op3::Instantiate {
+                slot: 0,
+                flags,
+                ask: false,
+            },
+            Op3::EnterInitialization {
+                slot: 0,
+                tolerance: Some(1e-6),
+                start: 0.0,
+                stop: Some(30.0),
+            },
+            strings(Some(track_index("drop_left"))),
+        ]
+    };
+    let step = |h| Op3::DoStep {
+        slot: 0,
+        at: At::Now,
+        h,
+    };
+    let flags = Flags {
+        logging_on: true,
+        event_mode: true,
+        early_return: true,
+        callback: true,
+        model_exchange: false,
+    };
+    let mut event_mode = start(flags).to_vec();
+    event_mode.extend([
+        Op3::ExitInitialization { slot: 0 },
+        Op3::UpdateDiscreteStates { slot: 0 },
+        Op3::EnterStepMode { slot: 0 },
+        step(3.0),
+        Op3::GetState { slot: 0, state: 0 },
+        Op3::EnterEventMode { slot: 0 },
+        Op3::Set {
+            slot: 0,
+            kind: Kind3::Float64,
+            vrs: vec![vv("A3.zr")],
+            values: vec![0.01],
+        },
+        Op3::UpdateDiscreteStates { slot: 0 },
+        Op3::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op3::EnterStepMode { slot: 0 },
+        step(1.0),
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Int32,
+            vrs: vec![vv("B2.mode"), vv("A3.lift_offs")],
+        },
+        Op3::Get {
+            slot: 0,
+            kind: Kind3::Boolean,
+            vrs: vec![vv("B3.contact")],
+        },
+        strings(None),
+        Op3::SetState { slot: 0, state: 1 },
+        Op3::Terminate { slot: 0 },
+        Op3::Reset { slot: 0 },
+    ]);
+    let mut bad = start(Flags::default()).to_vec();
+    bad.extend([
+        strings(Some(track_index("non_finite"))),
+        Op3::ExitInitialization { slot: 0 },
+        strings(None),
+        Op3::GetState { slot: 0, state: 0 },
+        strings(Some(track_index("perfect"))),
+        Op3::ExitInitialization { slot: 0 },
+        strings(Some(track_index("drop_left"))),
+        Op3::SetState { slot: 0, state: 0 },
+        Op3::ExitInitialization { slot: 0 },
+        step(0.5),
+    ]);
+    let me_call = |call| Op3::Me { slot: 0, call };
+    let mut me = start(Flags {
+        logging_on: true,
+        model_exchange: true,
+        ..Flags::default()
+    })
+    .to_vec();
+    me.extend([
+        Op3::ExitInitialization { slot: 0 },
+        me_call(MeCall::Update),
+        me_call(MeCall::EnterContinuousTimeMode),
+        me_call(MeCall::SetTime(0.25)),
+        me_call(MeCall::SetStates {
+            index: 12,
+            value: 2.25,
+        }),
+        me_call(MeCall::Indicators),
+        me_call(MeCall::Derivatives),
+        me_call(MeCall::CompletedIntegratorStep),
+        me_call(MeCall::Directional {
+            unknown: vv("der(z_rate)"),
+            known: vv("A2.zr"),
+            seed: 1.0,
+        }),
+        Op3::GetState { slot: 0, state: 0 },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        Op3::RoundTrip {
+            slot: 0,
+            state: 0,
+            into: 1,
+            corrupt: None,
+        },
+        Op3::SetState { slot: 0, state: 1 },
+        me_call(MeCall::Nominals),
+        Op3::Terminate { slot: 0 },
+    ]);
+    vec![
+        ("fmi3_vehicle_event_mode", event_mode),
+        ("fmi3_vehicle_bad_track", bad),
+        ("fmi3_vehicle_model_exchange", me),
+    ]
+}
+
+/// RailVehicle's states as deserialize_state inputs (forms 5 and 7: RailVehicle, framed
+/// payload, FMI 2.0 and 3.0): instantiated, in initialization with the track with a drop,
+/// and after a step over it.
+pub fn vehicle_states() -> Vec<(&'static str, Vec<u8>)> {
+    let c = instantiate::<Vehicle>("seeds vehicle", false);
+    let track = crate::tracks::track_file(track_index("drop_left"));
+    let mut taken = vec![];
+    let mut take = |name: &'static str, form: u8, blob: Vec<u8>| {
+        taken.push((name, [&[form][..], &blob[HEADER_LEN..]].concat()));
+    };
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        take(
+            "vehicle_instantiated",
+            5,
+            crate::snapshot::<Vehicle>(c).expect("a state"),
+        );
+        assert_eq!(fmi2EnterInitializationMode::<Vehicle>(c), fmi2OK);
+        let vr = vv("track");
+        assert_eq!(
+            fmi2SetString::<Vehicle>(c, &vr, 1, &track.path.as_ptr()),
+            fmi2OK
+        );
+        take(
+            "vehicle_initialization",
+            5,
+            crate::snapshot::<Vehicle>(c).expect("a state"),
+        );
+        assert_eq!(fmi2ExitInitializationMode::<Vehicle>(c), fmi2OK);
+        assert_eq!(fmi2DoStep::<Vehicle>(c, 0.0, 3.0, fmi2True), fmi2OK);
+        take(
+            "vehicle_stepped",
+            5,
+            crate::snapshot::<Vehicle>(c).expect("a state"),
+        );
+        fmi2FreeInstance::<Vehicle>(c);
+    }
+    let flags = Flags {
+        event_mode: true,
+        early_return: true,
+        ..Flags::default()
+    };
+    let c = fmi3::instantiate::<Vehicle>("seeds vehicle3", flags, null_mut());
+    // SAFETY: valid calls on a live instance.
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode::<Vehicle>(c, false, 0.0, 0.0, false, 0.0),
+            fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode::<Vehicle>(c), fmi3OK);
+        take(
+            "fmi3_vehicle_event_mode",
+            7,
+            fmi3::snapshot::<Vehicle>(c).expect("a state"),
+        );
+        fmi3FreeInstance::<Vehicle>(c);
+    }
+    taken
 }
