@@ -106,7 +106,37 @@ impl FrameParams {
                     .into(),
             });
         }
+        // Each of M, Iy, Ix positive makes the mass matrix regular (its determinant is
+        // M Iy Ix), but in floating point their proportions can still leave it singular or
+        // its inverse overflowing (Iy = 1e-312, say).
+        if self.mass().is_none() {
+            return Err(ValueError {
+                name: "M".into(),
+                value: self.m,
+                text: None,
+                rule: format!(
+                    "out of all proportion to Iy = {}, Ix = {}, cx = {} and cy = {}: the frame's \
+                     mass matrix M G G^T + diag(0, Iy, Ix) has no finite inverse",
+                    Num(self.iy),
+                    Num(self.ix),
+                    Num(self.cx),
+                    Num(self.cy)
+                )
+                .into(),
+            });
+        }
         Ok(())
+    }
+
+    /// The mass matrix M G G^T + diag(0, Iy, Ix) of the frame coordinates (z, sx, sy), with
+    /// G = (1, cx, cy), and its inverse; `None` unless both are finite.
+    fn mass(&self) -> Option<(Matrix3<f64>, Matrix3<f64>)> {
+        let g = Vector3::new(1.0, self.cx, self.cy);
+        let mass = self.m * g * g.transpose()
+            + Matrix3::from_diagonal(&Vector3::new(0.0, self.iy, self.ix));
+        let inverse = mass.try_inverse()?;
+        let finite = |m: &Matrix3<f64>| m.iter().all(|x| x.is_finite());
+        (finite(&mass) && finite(&inverse)).then_some((mass, inverse))
     }
 }
 
@@ -155,7 +185,7 @@ impl std::error::Error for CannotRest {}
 
 impl Frame {
     /// The frame of `params`, which [`FrameParams::validate`] has accepted (the mass matrix
-    /// is then positive definite: its determinant is M Iy Ix).
+    /// is then positive definite, its determinant M Iy Ix, and its inverse finite).
     pub fn new(params: FrameParams) -> Frame {
         let p = &params;
         let rows = [
@@ -164,11 +194,9 @@ impl Frame {
             [1.0, -p.a, p.b],
             [1.0, -p.a, -p.b],
         ];
-        let g = Vector3::new(1.0, p.cx, p.cy);
-        let mass = p.m * g * g.transpose() + Matrix3::from_diagonal(&Vector3::new(0.0, p.iy, p.ix));
-        let mass_inv = mass.try_inverse().expect(
-            "FrameParams::validate keeps M, Iy, Ix positive: M G G^T + diag(0, Iy, Ix) is regular",
-        );
+        let (mass, mass_inv) = p
+            .mass()
+            .expect("FrameParams::validate checks that the mass matrix has a finite inverse");
         Frame {
             params,
             rows,
@@ -440,5 +468,34 @@ mod tests {
             ..d
         });
         assert_eq!(e.name, "e_B2");
+    }
+
+    /// Each of M, Iy, Ix positive and the mass matrix still not invertible in floating point
+    /// (found by fuzzing RailVehicle's FMU states: Iy = 2.5e-312, whose reciprocal
+    /// overflows; Frame::new then panicked): refused, naming M and the proportion.
+    #[test]
+    fn a_mass_matrix_singular_in_floating_point_is_refused() {
+        let d = FrameParams::default();
+        for p in [
+            FrameParams { iy: 2.5e-312, ..d },
+            FrameParams {
+                m: 1e-200,
+                iy: 1e-200,
+                ix: 1e-200,
+                ..d
+            },
+        ] {
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.name, "M", "{p:?}");
+            assert!(e.rule.contains("mass matrix"), "{}", e.rule);
+        }
+        let extreme = FrameParams {
+            m: 1e-3,
+            iy: 1e6,
+            ix: 1e-3,
+            ..d
+        };
+        extreme.validate().unwrap();
+        assert!(Frame::new(extreme).mass_inv.iter().all(|x| x.is_finite()));
     }
 }

@@ -36,6 +36,9 @@ const BAD_PARAMETERS: &[(&str, f64)] = &[
     ("cy", -1.0),
     ("kv", f64::NAN),
     ("h", f64::INFINITY),
+    // Positive, but with M and Ix the mass matrix has no finite inverse (found by fuzzing
+    // RailVehicle's FMU states: the frame's construction panicked).
+    ("Iy", 2.5e-312),
 ];
 
 #[test]
