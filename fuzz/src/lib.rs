@@ -10,8 +10,9 @@
 //! libfuzzer-sys installs a panic hook that aborts. So a caught panic, which an importer only
 //! sees as `fmi2Error` and an "internal error" message, is a finding here too.
 //!
-//! [`ops`] is the call-sequence target's input format and its oracle for FMI 2.0, [`ops3`]
-//! for FMI 3.0; [`seeds`] the seed corpus of both.
+//! [`Input`] is the call-sequence target's first byte (version and FMU), [`ops`] its input
+//! format and oracle for FMI 2.0, [`ops3`] for FMI 3.0; [`tracks`] the track files its String
+//! sets choose from; [`seeds`] the seed corpus of both targets.
 
 #![feature(c_variadic)] // the importer's logger is a C variadic function
 // The C API's constants, matched by name.

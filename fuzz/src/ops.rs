@@ -14,7 +14,10 @@
 //!   except a read of Real outputs that overflowed, after a discard, which is refused with a
 //!   message that says so;
 //! - every value read with `fmi2OK` is finite and in its variable's range;
-//! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+//! - a serialized state deserializes to the same bytes; one corrupted byte is refused;
+//! - a String parameter (RailVehicle's `track`) reads back as the prepared file set last,
+//!   also after an FMU state is restored, and a bad file is refused at
+//!   fmi2ExitInitializationMode with a message naming its path.
 //!
 //! Instances may be for model exchange (bit 1 of `Instantiate`'s flag byte), and op codes
 //! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the

@@ -17,7 +17,10 @@
 //! - fmi3DoStep returns early only with earlyReturnAllowed, asks for event handling only
 //!   with eventModeUsed and only at an early return, and reaches a time in (t, t + h];
 //! - every value read with fmi3OK is finite (and the Integers in their ranges);
-//! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+//! - a serialized state deserializes to the same bytes; one corrupted byte is refused;
+//! - a String parameter (RailVehicle's `track`) reads back as the prepared file set last,
+//!   also after an FMU state is restored, and a bad file is refused at
+//!   fmi3ExitInitializationMode with a message naming its path.
 //!
 //! Instances may be for model exchange (bit 5 of `Instantiate`'s flag byte), and op codes
 //! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the

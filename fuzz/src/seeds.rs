@@ -31,6 +31,86 @@ fn step(h: f64) -> Op {
     }
 }
 
+/// On slot 0 in initialization: the Reals `vrs` set to `values`, the slope of one input
+/// (reference, value), the end of initialization and a step of 2 s.
+fn set_exit_step(vrs: Vec<u32>, values: Vec<f64>, (input, slope): (u32, f64)) -> [Op; 4] {
+    [
+        Op::SetReal {
+            slot: 0,
+            vrs,
+            values,
+        },
+        Op::SetInputDerivatives {
+            slot: 0,
+            vrs: vec![input],
+            orders: vec![1],
+            values: vec![slope],
+        },
+        Op::Exit { slot: 0 },
+        step(2.0),
+    ]
+}
+
+/// The model-exchange calls from the end of initialization on: the event iteration,
+/// continuous-time evaluations with state component `index` moved to `value`, a completed
+/// step, the directional derivative of `unknown` along `known`.
+fn me_evaluations(index: u8, value: f64, unknown: u32, known: u32) -> Vec<MeCall> {
+    vec![
+        MeCall::Update,
+        MeCall::EnterContinuousTimeMode,
+        MeCall::SetTime(0.5),
+        MeCall::SetStates { index, value },
+        MeCall::Indicators,
+        MeCall::Derivatives,
+        MeCall::CompletedIntegratorStep,
+        MeCall::Directional {
+            unknown,
+            known,
+            seed: 1.0,
+        },
+    ]
+}
+
+/// Model exchange on slot 0: the end of initialization, [`me_evaluations`], an FMU state in
+/// slot 0, an event, the states.
+fn me_round(index: u8, value: f64, unknown: u32, known: u32) -> Vec<Op> {
+    let me_call = |call| Op::Me { slot: 0, call };
+    let mut ops = vec![Op::Exit { slot: 0 }];
+    ops.extend(
+        me_evaluations(index, value, unknown, known)
+            .into_iter()
+            .map(me_call),
+    );
+    ops.extend([
+        Op::GetState {
+            slot: 0,
+            state: 0,
+            in_place: false,
+        },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+        me_call(MeCall::States),
+    ]);
+    ops
+}
+
+/// [`me_round`] in FMI 3.0, without the last read of the states.
+fn me_round3(index: u8, value: f64, unknown: u32, known: u32) -> Vec<Op3> {
+    let me_call = |call| Op3::Me { slot: 0, call };
+    let mut ops = vec![Op3::ExitInitialization { slot: 0 }];
+    ops.extend(
+        me_evaluations(index, value, unknown, known)
+            .into_iter()
+            .map(me_call),
+    );
+    ops.extend([
+        Op3::GetState { slot: 0, state: 0 },
+        me_call(MeCall::EnterEventMode),
+        me_call(MeCall::Update),
+    ]);
+    ops
+}
+
 /// A set of one Real on slot 0.
 fn set_real(name: &str, value: f64) -> Op {
     Op::SetReal {
@@ -63,21 +143,11 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         vrs: vec![vr("M12"), vr("v20"), vr("E_motor"), vr("M12_peak")],
     };
     let mut run = start.to_vec();
-    run.extend([
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vr("r3"), vr("tau_ext")],
-            values: vec![0.502, 500.0],
-        },
-        Op::SetInputDerivatives {
-            slot: 0,
-            vrs: vec![vr("P2")],
-            orders: vec![1],
-            values: vec![-1000.0],
-        },
-        Op::Exit { slot: 0 },
-        step(2.0),
-    ]);
+    run.extend(set_exit_step(
+        vec![vr("r3"), vr("tau_ext")],
+        vec![0.502, 500.0],
+        (vr("P2"), -1000.0),
+    ));
     run.extend([
         outputs.clone(),
         Op::Get {
@@ -231,30 +301,9 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         me_call(MeCall::Nominals),
         Op::Enter { slot: 0 },
         me_call(MeCall::Derivatives),
-        Op::Exit { slot: 0 },
-        me_call(MeCall::Update),
-        me_call(MeCall::EnterContinuousTimeMode),
-        me_call(MeCall::SetTime(0.5)),
-        me_call(MeCall::SetStates {
-            index: 2,
-            value: 0.02,
-        }),
-        me_call(MeCall::Indicators),
-        me_call(MeCall::Derivatives),
-        me_call(MeCall::CompletedIntegratorStep),
-        me_call(MeCall::Directional {
-            unknown: vr("der(w2)"),
-            known: vr("e2"),
-            seed: 1.0,
-        }),
-        Op::GetState {
-            slot: 0,
-            state: 0,
-            in_place: false,
-        },
-        me_call(MeCall::EnterEventMode),
-        me_call(MeCall::Update),
-        me_call(MeCall::States),
+    ];
+    me.extend(me_round(2, 0.02, vr("der(w2)"), vr("e2")));
+    me.extend([
         Op::DoStep {
             slot: 0,
             at: At::Now,
@@ -279,7 +328,7 @@ pub fn call_sequences() -> Vec<(&'static str, Vec<Op>)> {
         },
         Op::SetState { slot: 0, state: 1 },
         Op::Terminate { slot: 0 },
-    ];
+    ]);
     me.push(me_call(MeCall::Indicators));
 
     vec![
@@ -507,27 +556,9 @@ pub fn call_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
     };
     let me_call = |call| Op3::Me { slot: 0, call };
     let mut me = start(me_flags, false).to_vec();
+    me.extend([me_call(MeCall::Nominals)]);
+    me.extend(me_round3(2, 0.02, vr("der(w2)"), vr("e2")));
     me.extend([
-        me_call(MeCall::Nominals),
-        Op3::ExitInitialization { slot: 0 },
-        me_call(MeCall::Update),
-        me_call(MeCall::EnterContinuousTimeMode),
-        me_call(MeCall::SetTime(0.5)),
-        me_call(MeCall::SetStates {
-            index: 2,
-            value: 0.02,
-        }),
-        me_call(MeCall::Indicators),
-        me_call(MeCall::Derivatives),
-        me_call(MeCall::CompletedIntegratorStep),
-        me_call(MeCall::Directional {
-            unknown: vr("der(w2)"),
-            known: vr("e2"),
-            seed: 1.0,
-        }),
-        Op3::GetState { slot: 0, state: 0 },
-        me_call(MeCall::EnterEventMode),
-        me_call(MeCall::Update),
         Op3::EnterStepMode { slot: 0 },
         me_call(MeCall::States),
         Op3::RoundTrip {
@@ -704,20 +735,12 @@ pub fn vehicle_sequences() -> Vec<(&'static str, Vec<Op>)> {
         ]
     };
     let mut run = start(false).to_vec();
+    run.extend(set_exit_step(
+        vec![vv("A.tau_ext"), vv("B2.f0")],
+        vec![5000.0, 0.1],
+        (vv("A2.zr"), -0.001),
+    ));
     run.extend([
-        Op::SetReal {
-            slot: 0,
-            vrs: vec![vv("A.tau_ext"), vv("B2.f0")],
-            values: vec![5000.0, 0.1],
-        },
-        Op::SetInputDerivatives {
-            slot: 0,
-            vrs: vec![vv("A2.zr")],
-            orders: vec![1],
-            values: vec![-0.001],
-        },
-        Op::Exit { slot: 0 },
-        step(2.0),
         Op::Get {
             slot: 0,
             kind: Kind::Real,
@@ -790,34 +813,13 @@ pub fn vehicle_sequences() -> Vec<(&'static str, Vec<Op>)> {
         step(0.5),
     ]);
 
-    let me_call = |call| Op::Me { slot: 0, call };
     let mut me = start(true).to_vec();
+    me.extend(me_round(12, 2.25, vv("der(v)"), vv("A.tau_ext")));
     me.extend([
-        Op::Exit { slot: 0 },
-        me_call(MeCall::Update),
-        me_call(MeCall::EnterContinuousTimeMode),
-        me_call(MeCall::SetTime(0.5)),
-        me_call(MeCall::SetStates {
-            index: 12,
-            value: 2.25,
-        }),
-        me_call(MeCall::Indicators),
-        me_call(MeCall::Derivatives),
-        me_call(MeCall::Nominals),
-        me_call(MeCall::CompletedIntegratorStep),
-        me_call(MeCall::Directional {
-            unknown: vv("der(v)"),
-            known: vv("A.tau_ext"),
-            seed: 1.0,
-        }),
-        Op::GetState {
+        Op::Me {
             slot: 0,
-            state: 0,
-            in_place: false,
+            call: MeCall::Nominals,
         },
-        me_call(MeCall::EnterEventMode),
-        me_call(MeCall::Update),
-        me_call(MeCall::States),
         Op::Instantiate {
             slot: 1,
             logging_on: false,
@@ -933,26 +935,8 @@ pub fn vehicle_sequences3() -> Vec<(&'static str, Vec<Op3>)> {
         ..Flags::default()
     })
     .to_vec();
+    me.extend(me_round3(12, 2.25, vv("der(z_rate)"), vv("A2.zr")));
     me.extend([
-        Op3::ExitInitialization { slot: 0 },
-        me_call(MeCall::Update),
-        me_call(MeCall::EnterContinuousTimeMode),
-        me_call(MeCall::SetTime(0.25)),
-        me_call(MeCall::SetStates {
-            index: 12,
-            value: 2.25,
-        }),
-        me_call(MeCall::Indicators),
-        me_call(MeCall::Derivatives),
-        me_call(MeCall::CompletedIntegratorStep),
-        me_call(MeCall::Directional {
-            unknown: vv("der(z_rate)"),
-            known: vv("A2.zr"),
-            seed: 1.0,
-        }),
-        Op3::GetState { slot: 0, state: 0 },
-        me_call(MeCall::EnterEventMode),
-        me_call(MeCall::Update),
         Op3::RoundTrip {
             slot: 0,
             state: 0,
