@@ -1,7 +1,8 @@
 //! The call-sequence target's FMI 3.0 half: sequences of `fmi3*` calls ([`Op3`], decoded by
 //! [`decode`], written by [`encode`] for the seed corpus) run by [`Session3`] against up to
-//! [`SLOTS`] instances and [`STATE_SLOTS`] FMU states. An input whose first byte is 0x80 or
-//! more is an FMI 3.0 input (that byte chooses the version and is not an op).
+//! [`SLOTS`] instances and [`STATE_SLOTS`] FMU states, of either model. An input whose first
+//! byte has bit 7 set is an FMI 3.0 input ([`crate::Input`]: that byte chooses the version and
+//! the model and is not an op).
 //!
 //! What every call must satisfy (the oracle), besides not crashing:
 //! - its status is one FMI 3.0 allows ([`checked`]), never fmi3Fatal;
@@ -16,7 +17,10 @@
 //! - fmi3DoStep returns early only with earlyReturnAllowed, asks for event handling only
 //!   with eventModeUsed and only at an early return, and reaches a time in (t, t + h];
 //! - every value read with fmi3OK is finite (and the Integers in their ranges);
-//! - a serialized state deserializes to the same bytes; one corrupted byte is refused.
+//! - a serialized state deserializes to the same bytes; one corrupted byte is refused;
+//! - a String parameter (RailVehicle's `track`) reads back as the prepared file set last,
+//!   also after an FMU state is restored, and a bad file is refused at
+//!   fmi3ExitInitializationMode with a message naming its path.
 //!
 //! Instances may be for model exchange (bit 5 of `Instantiate`'s flag byte), and op codes
 //! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the
@@ -25,12 +29,18 @@
 //! finite.
 
 use crate::fmi3::{Flags, Updates, checked, instantiate, read_floats, serialize, snapshot, time};
-use crate::me::{ME_CODE, MeCall, NX, NZ, is_derivative, is_state_or_input};
+use crate::me::{ME_CODE, MeCall, MeFunctions, MePhases, evaluate, me_functions};
 use crate::ops::{At, MAX_OPS, MAX_STEPS, Reader, Writer, in_range};
-use crate::{Naming, check_refusal, message_count, messages_since};
-use raildrive::fmi3::types::*;
-use raildrive::fmi3::*;
-use raildrive::model::variables::VARIABLES;
+use crate::tracks::track_file;
+use crate::{
+    Naming, check_refusal, check_strings_read_back, check_track_refused, message_count,
+    messages_since,
+};
+use fmu_interface::FmiType;
+use raildrive_core::boundary::Model;
+use raildrive_core::glue::fmi3::exports::*;
+use raildrive_core::glue::fmi3::types::*;
+use std::marker::PhantomData;
 use std::ptr::null_mut;
 
 pub const SLOTS: usize = 2;
@@ -127,6 +137,13 @@ pub enum Op3 {
     Reset {
         slot: u8,
     },
+    /// `fmi3GetString` of `vrs` (`file` None), or `fmi3SetString` of each to the prepared
+    /// track file `file` ([`track_file`]).
+    Strings {
+        slot: u8,
+        vrs: Vec<u32>,
+        file: Option<u8>,
+    },
     /// A model-exchange call.
     Me {
         slot: u8,
@@ -134,7 +151,7 @@ pub enum Op3 {
     },
 }
 
-const OPS: u8 = 17;
+const OPS: u8 = 18;
 
 impl Op3 {
     pub fn decode(r: &mut Reader) -> Op3 {
@@ -223,7 +240,12 @@ impl Op3 {
                 corrupt: r.bool().then(|| r.u32()),
             },
             15 => Op3::Terminate { slot },
-            _ => Op3::Reset { slot },
+            16 => Op3::Reset { slot },
+            _ => Op3::Strings {
+                slot,
+                vrs: r.list(Reader::vr),
+                file: r.bool().then(|| r.u8()),
+            },
         }
     }
 
@@ -325,6 +347,14 @@ impl Op3 {
             }
             Op3::Terminate { slot } => code_slot(w, 15, *slot),
             Op3::Reset { slot } => code_slot(w, 16, *slot),
+            Op3::Strings { slot, vrs, file } => {
+                code_slot(w, 17, *slot);
+                w.list(vrs, Writer::vr);
+                w.bool(file.is_some());
+                if let Some(file) = file {
+                    w.u8(*file);
+                }
+            }
             Op3::Me { slot, call } => call.encode(*slot, w),
         }
     }
@@ -340,18 +370,22 @@ pub fn decode(bytes: &[u8]) -> Vec<Op3> {
     ops
 }
 
-/// An FMI 3.0 input: the version byte, then the ops.
+/// The bytes of `ops` (after an input's first byte, [`crate::Input`]).
 pub fn encode(ops: &[Op3]) -> Vec<u8> {
     let mut w = Writer::default();
-    w.u8(VERSION_BYTE);
     for op in ops {
         op.encode(&mut w);
     }
     w.0
 }
 
-/// The first byte of the FMI 3.0 inputs [`encode`] writes (any byte >= 0x80 is one).
-pub const VERSION_BYTE: u8 = 0x80;
+/// Runs the FMI 3.0 calls `bytes` decode to on instances of `M`, checking each.
+pub fn run<M: Model>(bytes: &[u8]) {
+    let mut session = Session3::<M>::default();
+    for op in decode(bytes) {
+        session.run(&op);
+    }
+}
 
 /// The FMI 3.0 co-simulation states an instance can be in (FMI 3.0, 4.2; Intermediate Update
 /// Mode lasts only as long as the callback, Configuration Mode is not supported).
@@ -396,6 +430,21 @@ const EVENT_OR_CONTINUOUS: &[Phase] = &[Event, ContinuousTime];
 const EVALUABLE: &[Phase] = &[Initialization, Event, ContinuousTime, Terminated];
 const NOMINALS: &[Phase] = &[Instantiated, Event, ContinuousTime, Terminated];
 
+/// FMI 3.0's model-exchange evaluations of `M`, and the phases they are allowed in, for
+/// [`evaluate`].
+fn me_functions<M: Model>() -> MeFunctions<Phase> {
+    // SAFETY (of the directional derivative's call): one element each.
+    let phases = MePhases::new(Initialization, ContinuousTime, EVALUABLE, NOMINALS, ANY);
+    me_functions! {
+        M, phases; fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives,
+        fmi3GetEventIndicators, fmi3GetNominalsOfContinuousStates, fmi3SetContinuousStates,
+        fmi3GetDirectionalDerivative
+        |c, unknown, known, seed, out| unsafe {
+            fmi3GetDirectionalDerivative::<M>(c, unknown, 1, known, 1, seed, 1, out, 1)
+        }
+    }
+}
+
 /// An instance slot.
 enum Slot {
     Empty,
@@ -410,34 +459,41 @@ struct Instance {
     flags: Flags,
     /// The callback's environment: it must live as long as the instance.
     updates: Box<Updates>,
+    /// The prepared file its String parameter holds ([`track_file`]; RailVehicle's `track`,
+    /// RailDrive has none): 0, the perfect track, until one is set.
+    track: u8,
 }
 
+#[derive(Clone, Copy)]
 struct State {
     s: fmi3FMUState,
-    /// The phase of the instance it was taken from.
+    /// The phase and track file of the instance it was taken from.
     phase: Phase,
+    track: u8,
 }
 
 /// The instances and states of one input; dropping it frees them all.
-pub struct Session3 {
+pub struct Session3<M: Model> {
     slots: [Slot; SLOTS],
     states: [Option<State>; STATE_SLOTS],
     names: usize,
     steps: usize,
+    model: PhantomData<M>,
 }
 
-impl Default for Session3 {
+impl<M: Model> Default for Session3<M> {
     fn default() -> Self {
         Session3 {
             slots: [Slot::Empty, Slot::Empty],
             states: [None, None],
             names: 0,
             steps: 0,
+            model: PhantomData,
         }
     }
 }
 
-impl Session3 {
+impl<M: Model> Session3<M> {
     fn live(&self, slot: u8) -> Option<&Instance> {
         match &self.slots[slot as usize % SLOTS] {
             Slot::Live(i) => Some(i),
@@ -448,6 +504,12 @@ impl Session3 {
     fn set_phase(&mut self, slot: u8, phase: Phase) {
         if let Slot::Live(i) = &mut self.slots[slot as usize % SLOTS] {
             i.phase = phase;
+        }
+    }
+
+    fn set_track(&mut self, slot: u8, track: u8) {
+        if let Slot::Live(i) = &mut self.slots[slot as usize % SLOTS] {
+            i.track = track;
         }
     }
 
@@ -490,7 +552,7 @@ impl Session3 {
             return status;
         };
         let phase = instance.phase;
-        let before = snapshot(c).expect("an instance outside the error state gives its state");
+        let before = snapshot::<M>(c).expect("an instance outside the error state gives its state");
         let logged = message_count();
         let status = checked(function, call(c));
         let legal = allowed.contains(&phase);
@@ -514,7 +576,7 @@ impl Session3 {
             naming,
             logged,
             &before,
-            || snapshot(c),
+            || snapshot::<M>(c),
         );
         status
     }
@@ -530,13 +592,14 @@ impl Session3 {
                     ask: *ask,
                     seen: 0,
                 });
-                let c = instantiate(&format!("fuzz3-{}", self.names), *flags, &mut *updates);
+                let c = instantiate::<M>(&format!("fuzz3-{}", self.names), *flags, &mut *updates);
                 updates.instance = c;
                 self.slots[*slot as usize % SLOTS] = Slot::Live(Instance {
                     c,
                     phase: Instantiated,
                     flags: *flags,
                     updates,
+                    track: 0,
                 });
             }
             Op3::Free { slot } => self.free(*slot),
@@ -552,7 +615,7 @@ impl Session3 {
                     &[Instantiated],
                     false,
                     |c| unsafe {
-                        fmi3EnterInitializationMode(
+                        fmi3EnterInitializationMode::<M>(
                             c,
                             tolerance.is_some(),
                             tolerance.unwrap_or(0.0),
@@ -567,13 +630,19 @@ impl Session3 {
                 }
             }
             Op3::ExitInitialization { slot } => {
+                let logged = message_count();
+                let before = self.live(*slot).filter(|i| i.phase == Initialization);
+                let track = before.map(|i| i.track);
                 let status = self.guarded(
                     *slot,
                     "fmi3ExitInitializationMode",
                     &[Initialization],
                     false,
-                    |c| unsafe { fmi3ExitInitializationMode(c) },
+                    |c| unsafe { fmi3ExitInitializationMode::<M>(c) },
                 );
+                if let Some(track) = track {
+                    check_track_refused(track, status == fmi3Error, true, logged);
+                }
                 if status != fmi3Error {
                     let event_mode = self
                         .live(*slot)
@@ -590,7 +659,7 @@ impl Session3 {
                     "fmi3EnterEventMode",
                     &[Step, ContinuousTime],
                     event_mode,
-                    |c| unsafe { fmi3EnterEventMode(c) },
+                    |c| unsafe { fmi3EnterEventMode::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(*slot, Event);
@@ -606,7 +675,7 @@ impl Session3 {
                     true,
                     |c| unsafe {
                         let [a, b, d, e, f] = &mut flags;
-                        fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut next)
+                        fmi3UpdateDiscreteStates::<M>(c, a, b, d, e, f, &mut next)
                     },
                 );
                 let [pending, terminate, nominals, _, next_defined] = flags;
@@ -627,7 +696,7 @@ impl Session3 {
             Op3::EnterStepMode { slot } => {
                 let me = self.is_me(*slot);
                 let status = self.guarded(*slot, "fmi3EnterStepMode", &[Event], !me, |c| unsafe {
-                    fmi3EnterStepMode(c)
+                    fmi3EnterStepMode::<M>(c)
                 });
                 assert!(!me || status == fmi3Error, "co-simulation's, refused in ME");
                 if status != fmi3Error {
@@ -656,7 +725,7 @@ impl Session3 {
                     allowed,
                     false,
                     |c| unsafe {
-                        fmi3GetOutputDerivatives(
+                        fmi3GetOutputDerivatives::<M>(
                             c,
                             vrs.as_ptr(),
                             n,
@@ -681,22 +750,24 @@ impl Session3 {
                 let k = *state as usize % STATE_SLOTS;
                 let mut s = self.states[k].as_ref().map_or(null_mut(), |s| s.s);
                 let status = self.guarded(*slot, "fmi3GetFMUState", ANY, true, |c| unsafe {
-                    fmi3GetFMUState(c, &mut s)
+                    fmi3GetFMUState::<M>(c, &mut s)
                 });
                 if status == fmi3OK {
                     let phase = self.live(*slot).expect("live").phase;
-                    self.states[k] = Some(State { s, phase });
+                    let track = self.live(*slot).expect("live").track;
+                    self.states[k] = Some(State { s, phase, track });
                 }
             }
             Op3::SetState { slot, state } => {
-                let Some(&State { s, phase }) = self.state(*state) else {
+                let Some(&State { s, phase, track }) = self.state(*state) else {
                     return;
                 };
                 let status = self.guarded(*slot, "fmi3SetFMUState", ANY, false, |c| unsafe {
-                    fmi3SetFMUState(c, s)
+                    fmi3SetFMUState::<M>(c, s)
                 });
                 if status == fmi3OK {
                     self.set_phase(*slot, phase);
+                    self.set_track(*slot, track);
                 }
             }
             Op3::FreeState { slot, state } => {
@@ -706,7 +777,7 @@ impl Session3 {
                 }
                 let mut s = self.states[k].as_ref().map_or(null_mut(), |s| s.s);
                 let status = self.guarded(*slot, "fmi3FreeFMUState", ANY, true, |c| unsafe {
-                    fmi3FreeFMUState(c, &mut s)
+                    fmi3FreeFMUState::<M>(c, &mut s)
                 });
                 assert_eq!(status, fmi3OK);
                 assert!(s.is_null(), "fmi3FreeFMUState sets the pointer to NULL");
@@ -724,19 +795,22 @@ impl Session3 {
                     "fmi3Terminate",
                     &[Step, Event, StepDiscarded, ContinuousTime],
                     true,
-                    |c| unsafe { fmi3Terminate(c) },
+                    |c| unsafe { fmi3Terminate::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(*slot, Terminated);
                 }
             }
             Op3::Reset { slot } => {
-                let status =
-                    self.guarded(*slot, "fmi3Reset", ANY, true, |c| unsafe { fmi3Reset(c) });
+                let status = self.guarded(*slot, "fmi3Reset", ANY, true, |c| unsafe {
+                    fmi3Reset::<M>(c)
+                });
                 if status != fmi3Error {
                     self.set_phase(*slot, Instantiated);
+                    self.set_track(*slot, 0);
                 }
             }
+            Op3::Strings { slot, vrs, file } => self.strings(*slot, vrs, *file),
             Op3::Me { slot, call } => self.me(*slot, call),
         }
     }
@@ -752,8 +826,6 @@ impl Session3 {
     fn me(&mut self, slot: u8, call: &MeCall) {
         let me = self.is_me(slot);
         let cs = self.live(slot).is_some() && !me;
-        let c = self.pointer(slot);
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         let status = match call {
             MeCall::EnterEventMode => {
                 // (Op3::EnterEventMode's call, as an ME op too.)
@@ -762,7 +834,7 @@ impl Session3 {
                     "fmi3EnterEventMode",
                     &[Step, ContinuousTime],
                     me,
-                    |c| unsafe { fmi3EnterEventMode(c) },
+                    |c| unsafe { fmi3EnterEventMode::<M>(c) },
                 );
                 if status != fmi3Error {
                     self.set_phase(slot, Event);
@@ -779,7 +851,7 @@ impl Session3 {
             MeCall::EnterContinuousTimeMode => {
                 let status =
                     self.guarded(slot, "fmi3EnterContinuousTimeMode", EVENT, me, |c| unsafe {
-                        fmi3EnterContinuousTimeMode(c)
+                        fmi3EnterContinuousTimeMode::<M>(c)
                     });
                 if status != fmi3Error {
                     self.set_phase(slot, ContinuousTime);
@@ -793,7 +865,9 @@ impl Session3 {
                     "fmi3CompletedIntegratorStep",
                     CONTINUOUS,
                     true,
-                    |c| unsafe { fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate) },
+                    |c| unsafe {
+                        fmi3CompletedIntegratorStep::<M>(c, true, &mut enter, &mut terminate)
+                    },
                 );
                 if status == fmi3OK {
                     assert_eq!((enter, terminate), (false, false));
@@ -805,74 +879,17 @@ impl Session3 {
                 "fmi3SetTime",
                 EVENT_OR_CONTINUOUS,
                 me && t.is_finite(),
-                |c| unsafe { fmi3SetTime(c, *t) },
+                |c| unsafe { fmi3SetTime::<M>(c, *t) },
             ),
-            MeCall::SetStates { index, value } => {
-                let mut x = [0.0; NX];
-                if me && self.live(slot).map(|i| i.phase) == Some(ContinuousTime) {
-                    // SAFETY: an array of NX.
-                    let status = unsafe { fmi3GetContinuousStates(c, x.as_mut_ptr(), NX) };
-                    assert_eq!(status, fmi3OK, "the states in continuous-time mode");
-                }
-                x[*index as usize % NX] = *value;
-                self.guarded(
-                    slot,
-                    "fmi3SetContinuousStates",
-                    CONTINUOUS,
-                    finite(&x),
-                    |c| unsafe { fmi3SetContinuousStates(c, x.as_ptr(), NX) },
-                )
-            }
-            MeCall::Derivatives | MeCall::Indicators | MeCall::States | MeCall::Nominals => {
-                // Not valid for sure anywhere: the initial model needs valid parameters, and
-                // states the importer set may overflow the derivatives.
-                let mut v = [f64::NAN; NX];
-                let (function, allowed, n) = match call {
-                    MeCall::Derivatives => ("fmi3GetContinuousStateDerivatives", EVALUABLE, NX),
-                    MeCall::Indicators => ("fmi3GetEventIndicators", EVALUABLE, NZ),
-                    MeCall::States => ("fmi3GetContinuousStates", EVALUABLE, NX),
-                    _ => ("fmi3GetNominalsOfContinuousStates", NOMINALS, NX),
-                };
-                let status = self.guarded(slot, function, allowed, false, |c| unsafe {
-                    let p = v.as_mut_ptr();
-                    match call {
-                        MeCall::Derivatives => fmi3GetContinuousStateDerivatives(c, p, n),
-                        MeCall::Indicators => fmi3GetEventIndicators(c, p, n),
-                        MeCall::States => fmi3GetContinuousStates(c, p, n),
-                        _ => fmi3GetNominalsOfContinuousStates(c, p, n),
-                    }
-                });
-                if status == fmi3OK {
-                    assert!(finite(&v[..n]), "{function} returned OK with {v:?}");
-                    if matches!(call, MeCall::Nominals) {
-                        assert!(v.iter().all(|x| *x > 0.0), "nominals {v:?}");
-                    }
-                }
-                status
-            }
-            MeCall::Directional {
-                unknown,
-                known,
-                seed,
-            } => {
-                let mut dv = f64::NAN;
-                let phase = self.live(slot).map(|i| i.phase);
-                let valid = me
-                    && is_derivative(*unknown)
-                    && is_state_or_input(*known)
-                    && seed.is_finite()
-                    && phase != Some(Initialization);
-                // Co-simulation instances refuse it in every phase, not as a call sequence.
-                let allowed = if me { EVALUABLE } else { ANY };
-                self.guarded(
-                    slot,
-                    "fmi3GetDirectionalDerivative",
-                    allowed,
-                    valid,
-                    |c| unsafe {
-                        fmi3GetDirectionalDerivative(c, unknown, 1, known, 1, seed, 1, &mut dv, 1)
-                    },
-                )
+            _ => {
+                let at = (
+                    self.pointer(slot),
+                    self.is_me(slot),
+                    self.live(slot).map(|i| i.phase),
+                );
+                evaluate::<M, _>(call, at, &me_functions::<M>(), |f, a, v, call| {
+                    self.guarded(slot, f, a, v, call)
+                })
             }
         };
         if cs {
@@ -882,7 +899,7 @@ impl Session3 {
 
     fn step(&mut self, slot: u8, at: At, h: f64) {
         let c = self.pointer(slot);
-        let now = self.live(slot).and_then(|_| time(c)).unwrap_or(0.0);
+        let now = self.live(slot).and_then(|_| time::<M>(c)).unwrap_or(0.0);
         let t = match at {
             At::Now => now,
             At::Off(dt) => now + dt,
@@ -890,7 +907,7 @@ impl Session3 {
         let (mut event, mut terminate, mut early, mut reached) = (false, false, false, f64::NAN);
         let seen = self.live(slot).map_or(0, |i| i.updates.seen);
         let status = self.guarded(slot, "fmi3DoStep", &[Step], false, |c| unsafe {
-            fmi3DoStep(
+            fmi3DoStep::<M>(
                 c,
                 t,
                 h,
@@ -936,7 +953,7 @@ impl Session3 {
                 Step
             },
         );
-        let read = read_floats(c);
+        let read = read_floats::<M>(c);
         assert!(
             read.is_some() || status == fmi3Discard,
             "the outputs after a step"
@@ -954,25 +971,25 @@ impl Session3 {
             Kind::Float64 => (
                 "fmi3SetFloat64",
                 self.guarded(slot, "fmi3SetFloat64", SETTABLE, false, |c| unsafe {
-                    fmi3SetFloat64(c, vrs.as_ptr(), n, values.as_ptr(), n)
+                    fmi3SetFloat64::<M>(c, vrs.as_ptr(), n, values.as_ptr(), n)
                 }),
             ),
             Kind::Int32 => (
                 "fmi3SetInt32",
                 self.guarded(slot, "fmi3SetInt32", SETTABLE, false, |c| unsafe {
-                    fmi3SetInt32(c, vrs.as_ptr(), n, i32s.as_ptr(), n)
+                    fmi3SetInt32::<M>(c, vrs.as_ptr(), n, i32s.as_ptr(), n)
                 }),
             ),
             Kind::Int64 => (
                 "fmi3SetInt64",
                 self.guarded(slot, "fmi3SetInt64", SETTABLE, false, |c| unsafe {
-                    fmi3SetInt64(c, vrs.as_ptr(), n, ints.as_ptr(), n)
+                    fmi3SetInt64::<M>(c, vrs.as_ptr(), n, ints.as_ptr(), n)
                 }),
             ),
             Kind::Boolean => (
                 "fmi3SetBoolean",
                 self.guarded(slot, "fmi3SetBoolean", SETTABLE, false, |c| unsafe {
-                    fmi3SetBoolean(c, vrs.as_ptr(), n, bools.as_ptr(), n)
+                    fmi3SetBoolean::<M>(c, vrs.as_ptr(), n, bools.as_ptr(), n)
                 }),
             ),
         };
@@ -982,7 +999,7 @@ impl Session3 {
             let c = self.pointer(slot);
             let mut back = vec![f64::NAN; n];
             // SAFETY: arrays of n elements.
-            if unsafe { fmi3GetFloat64(c, vrs.as_ptr(), n, back.as_mut_ptr(), n) } == fmi3OK {
+            if unsafe { fmi3GetFloat64::<M>(c, vrs.as_ptr(), n, back.as_mut_ptr(), n) } == fmi3OK {
                 for (i, vr) in vrs[..n].iter().enumerate() {
                     let last = vrs[..n].iter().rposition(|v| v == vr).expect("present");
                     let (got, set) = (back[i], values[last]);
@@ -1002,7 +1019,7 @@ impl Session3 {
             Kind::Float64 => {
                 let mut v = vec![f64::NAN; n];
                 let status = self.guarded(slot, "fmi3GetFloat64", READABLE, false, |c| unsafe {
-                    fmi3GetFloat64(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+                    fmi3GetFloat64::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
                 });
                 if status == fmi3OK {
                     assert!(
@@ -1015,11 +1032,11 @@ impl Session3 {
                 let (mut v32, mut v64) = (vec![0i32; n], vec![0i64; n]);
                 let status = if kind == Kind::Int32 {
                     self.guarded(slot, "fmi3GetInt32", READABLE, false, |c| unsafe {
-                        fmi3GetInt32(c, vrs.as_ptr(), n, v32.as_mut_ptr(), n)
+                        fmi3GetInt32::<M>(c, vrs.as_ptr(), n, v32.as_mut_ptr(), n)
                     })
                 } else {
                     let s = self.guarded(slot, "fmi3GetInt64", READABLE, false, |c| unsafe {
-                        fmi3GetInt64(c, vrs.as_ptr(), n, v64.as_mut_ptr(), n)
+                        fmi3GetInt64::<M>(c, vrs.as_ptr(), n, v64.as_mut_ptr(), n)
                     });
                     v32 = v64
                         .iter()
@@ -1030,7 +1047,8 @@ impl Session3 {
                 if status == fmi3OK {
                     for (vr, x) in vrs.iter().zip(&v32) {
                         assert!(
-                            (*vr as usize) < VARIABLES.len() && in_range(*vr, *x),
+                            (*vr as usize) < M::interface().variables.len()
+                                && in_range::<M>(*vr, *x),
                             "value reference {vr} = {x}"
                         );
                     }
@@ -1039,20 +1057,63 @@ impl Session3 {
             Kind::Boolean => {
                 let mut v = vec![false; n];
                 self.guarded(slot, "fmi3GetBoolean", READABLE, false, |c| unsafe {
-                    fmi3GetBoolean(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+                    fmi3GetBoolean::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
                 });
             }
         }
     }
 
+    /// fmi3GetString (`file` None) or fmi3SetString of `vrs`: valid where every reference
+    /// is a String variable and, for a set of any, parameters can be set; what is read is the
+    /// file set last.
+    fn strings(&mut self, slot: u8, vrs: &[u32], file: Option<u8>) {
+        let n = vrs.len();
+        let strings = vrs.iter().all(|vr| {
+            M::interface()
+                .by_reference(*vr)
+                .is_some_and(|v| v.fmi_type() == FmiType::String)
+        });
+        let phase = self.live(slot).map(|i| i.phase);
+        let Some(file) = file else {
+            let mut v = vec![std::ptr::null(); n];
+            let readable = phase.is_some_and(|p| READABLE.contains(&p));
+            let status = self.guarded(slot, "fmi3GetString", READABLE, strings, |c| unsafe {
+                fmi3GetString::<M>(c, vrs.as_ptr(), n, v.as_mut_ptr(), n)
+            });
+            assert!(
+                strings || !readable || status == fmi3Error,
+                "fmi3GetString of {vrs:?} accepted a variable that is not a String"
+            );
+            if status == fmi3OK {
+                let track = self.live(slot).expect("OK on a live instance").track;
+                // SAFETY: the FMU's strings, valid until its next fmi3GetString.
+                unsafe { check_strings_read_back(&v, track) };
+            }
+            return;
+        };
+        let values = vec![track_file(file).path.as_ptr(); n];
+        let before_init = matches!(phase, Some(Instantiated | Initialization));
+        let valid = strings && (n == 0 || before_init);
+        let status = self.guarded(slot, "fmi3SetString", SETTABLE, valid, |c| unsafe {
+            fmi3SetString::<M>(c, vrs.as_ptr(), n, values.as_ptr(), n)
+        });
+        assert!(
+            strings || status == fmi3Error,
+            "fmi3SetString of {vrs:?} accepted a variable that is not a String"
+        );
+        if status == fmi3OK && n > 0 {
+            self.set_track(slot, file);
+        }
+    }
+
     fn round_trip(&mut self, slot: u8, state: u8, into: u8, corrupt: Option<u32>) {
-        let Some(&State { s, phase }) = self.state(state) else {
+        let Some(&source) = self.state(state) else {
             return;
         };
         let Some(c) = self.live(slot).map(|i| i.c) else {
             return;
         };
-        let mut blob = serialize(c, s);
+        let mut blob = serialize::<M>(c, source.s);
         if let Some(at) = corrupt {
             let i = at as usize % blob.len();
             blob[i] ^= 1 << (at >> 29);
@@ -1064,15 +1125,18 @@ impl Session3 {
             "fmi3DeserializeFMUState",
             ANY,
             corrupt.is_none(),
-            |c| unsafe { fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut target) },
+            |c| unsafe { fmi3DeserializeFMUState::<M>(c, blob.as_ptr(), blob.len(), &mut target) },
         );
         if corrupt.is_some() {
             assert_eq!(status, fmi3Error, "a corrupted byte is refused");
             return;
         }
-        self.states[k] = Some(State { s: target, phase });
+        self.states[k] = Some(State {
+            s: target,
+            ..source
+        });
         assert!(
-            serialize(c, target) == blob,
+            serialize::<M>(c, target) == blob,
             "a deserialized state serializes to the same bytes"
         );
     }
@@ -1082,14 +1146,14 @@ impl Session3 {
         let k = slot as usize % SLOTS;
         let c = self.pointer(slot);
         // SAFETY: live, stale or null: the FMU must cope with each.
-        unsafe { fmi3FreeInstance(c) };
+        unsafe { fmi3FreeInstance::<M>(c) };
         if !matches!(self.slots[k], Slot::Empty) {
             self.slots[k] = Slot::Freed(c);
         }
     }
 }
 
-impl Drop for Session3 {
+impl<M: Model> Drop for Session3<M> {
     /// The states belong to the binary, not to an instance: they are freed through a live
     /// instance (one is made if there is none), then the instances.
     fn drop(&mut self) {
@@ -1104,7 +1168,7 @@ impl Drop for Session3 {
                 }
                 let c = self.live(0).or(self.live(1)).expect("a live instance").c;
                 // SAFETY: a live state.
-                assert_eq!(unsafe { fmi3FreeFMUState(c, &mut state.s) }, fmi3OK);
+                assert_eq!(unsafe { fmi3FreeFMUState::<M>(c, &mut state.s) }, fmi3OK);
             }
         }
         for slot in 0..SLOTS as u8 {
@@ -1121,11 +1185,13 @@ mod tests {
 
     #[test]
     fn decode_reads_what_encode_writes() {
-        for (name, ops) in crate::seeds::call_sequences3() {
+        for (name, ops) in crate::seeds::call_sequences3()
+            .into_iter()
+            .chain(crate::seeds::vehicle_sequences3())
+        {
             let bytes = encode(&ops);
-            assert!(bytes[0] >= 0x80, "{name}: the version byte");
             assert_eq!(
-                format!("{:?}", decode(&bytes[1..])),
+                format!("{:?}", decode(&bytes)),
                 format!("{ops:?}"),
                 "{name}"
             );
