@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailVehicle"
-  guid="{bfc6c0ed-d2e6-727a-9506-7b875ea94f51}"
+  guid="{66bd6bf1-94ec-1b0a-1b49-9acd3a46a49a}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -757,28 +757,28 @@
       <Unknown index="51" dependencies="33"/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="38 39 40 41"/>
+      <Unknown index="54" dependencies="38"/>
       <Unknown index="55" dependencies="34 35 36 37 38 39 40 41"/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies="38 39 40 41"/>
+      <Unknown index="61" dependencies="39"/>
       <Unknown index="62" dependencies="34 35 36 37 38 39 40 41"/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="38 39 40 41"/>
+      <Unknown index="68" dependencies="40"/>
       <Unknown index="69" dependencies="34 35 36 37 38 39 40 41"/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies="38 39 40 41"/>
+      <Unknown index="75" dependencies="41"/>
       <Unknown index="76" dependencies="34 35 36 37 38 39 40 41"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -809,7 +809,7 @@
       <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="106" dependencies="38 39 40 41"/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
@@ -819,37 +819,37 @@
     </Outputs>
     <Derivatives>
       <Unknown index="126" dependencies="44"/>
-      <Unknown index="127" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="128" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="129" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="130" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="131" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="132" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="127" dependencies="32 44 57 64 114 115"/>
+      <Unknown index="128" dependencies="44 57 64 114 115"/>
+      <Unknown index="129" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="130" dependencies="44 57 64 114 115"/>
+      <Unknown index="131" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="132" dependencies="44 57 64 114 115"/>
       <Unknown index="133" dependencies="50"/>
-      <Unknown index="134" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="135" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="136" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="137" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="138" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="139" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="134" dependencies="33 50 71 78 118 119"/>
+      <Unknown index="135" dependencies="50 71 78 118 119"/>
+      <Unknown index="136" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="137" dependencies="50 71 78 118 119"/>
+      <Unknown index="138" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="139" dependencies="50 71 78 118 119"/>
       <Unknown index="140" dependencies="98"/>
-      <Unknown index="141" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="141" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
       <Unknown index="142" dependencies="121"/>
       <Unknown index="143" dependencies="122"/>
       <Unknown index="144" dependencies="123"/>
-      <Unknown index="145" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="146" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="147" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="148" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="149" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="150" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="151" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="152" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="153" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="154" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="155" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="156" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
-      <Unknown index="157" dependencies="32 33 34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 116 118 119 120 121 122 123"/>
+      <Unknown index="145" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="146" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
+      <Unknown index="147" dependencies="38 39 40 41 98 99 100 101 102 121 122 123"/>
+      <Unknown index="148" dependencies="32 33 44 50"/>
+      <Unknown index="149" dependencies="44 50 57 64 71 78 114 115 118 119"/>
+      <Unknown index="150" dependencies="38 39 40 41 57 64 71 78 98 99 100 101 102 121 122 123"/>
+      <Unknown index="151" dependencies="34 38 57 98 99 100 101 102 121 122 123"/>
+      <Unknown index="152" dependencies="35 39 64 98 99 100 101 102 121 122 123"/>
+      <Unknown index="153" dependencies="36 40 71 98 99 100 101 102 121 122 123"/>
+      <Unknown index="154" dependencies="37 41 78 98 99 100 101 102 121 122 123"/>
+      <Unknown index="155" dependencies="38 39 40 41 98 99 100 101 102 121 122 123"/>
+      <Unknown index="156" dependencies="38 39 40 41 98 99 100 101 102 121 122 123"/>
+      <Unknown index="157" dependencies="34 35 36 37 38 39 40 41 44 50 57 64 71 78 98 99 100 101 102 114 115 118 119 121 122 123"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="42" dependencies=""/>

@@ -7,6 +7,8 @@
 //! event loop (`model`), outputs, variables, FMU-state checks and Model Exchange. The RailVehicle
 //! FMU crate exports the FMI glue for it (docs/vehicle.md section 11).
 
+#[cfg(test)]
+mod cases;
 pub mod contact;
 pub mod decision;
 pub mod events;
@@ -18,6 +20,8 @@ mod model_boundary;
 pub mod outputs;
 pub mod params;
 mod peaks;
+#[cfg(test)]
+mod probe;
 mod restore;
 pub mod rhs;
 pub mod support;

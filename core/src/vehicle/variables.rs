@@ -162,28 +162,28 @@ pub static VARIABLES: &[V] = &[
     V::output("B.M_motor", group(1, signal::M_MOTOR), "N.m", "motor torque of group B: a - b*w1 + tau_ext").display("kN.m").depends_on(&["B.tau_ext"]).initially_depends_on(&["motor.a", "B.tau_ext"]),
     V::output("B.M12_peak", group(1, signal::M12_PEAK), "N.m", "running maximum of abs(B.M12) over the internal solution").display("kN.m"),
     V::output("B.M13_peak", group(1, signal::M13_PEAK), "N.m", "running maximum of abs(B.M13) over the internal solution").display("kN.m"),
-    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(&["A2.zr"]).initially_depends_on(REST),
     V::output("A2.F", wheel(0, signal::F), "N", "tangential rail force on the vehicle at wheel A2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("A2.v0", wheel(0, signal::V0), "m/s", "slip velocity of wheel A2: v - r_A2*w (> 0 skid, < 0 spin)"),
     V::output("A2.w", wheel(0, signal::W), "rad/s", "speed of wheel A2").display("rpm"),
     V::output("A2.P_peak", wheel(0, signal::P_PEAK), "N", "running maximum of A2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("A2.P_min", wheel(0, signal::P_MIN), "N", "running minimum of A2.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("A2.W_slip", wheel(0, signal::W_SLIP), "J", "friction work dissipated at wheel A2 (a wear indicator)"),
-    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(&["A3.zr"]).initially_depends_on(REST),
     V::output("A3.F", wheel(1, signal::F), "N", "tangential rail force on the vehicle at wheel A3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("A3.v0", wheel(1, signal::V0), "m/s", "slip velocity of wheel A3: v - r_A3*w (> 0 skid, < 0 spin)"),
     V::output("A3.w", wheel(1, signal::W), "rad/s", "speed of wheel A3").display("rpm"),
     V::output("A3.P_peak", wheel(1, signal::P_PEAK), "N", "running maximum of A3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("A3.P_min", wheel(1, signal::P_MIN), "N", "running minimum of A3.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("A3.W_slip", wheel(1, signal::W_SLIP), "J", "friction work dissipated at wheel A3 (a wear indicator)"),
-    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(&["B2.zr"]).initially_depends_on(REST),
     V::output("B2.F", wheel(2, signal::F), "N", "tangential rail force on the vehicle at wheel B2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("B2.v0", wheel(2, signal::V0), "m/s", "slip velocity of wheel B2: v - r_B2*w (> 0 skid, < 0 spin)"),
     V::output("B2.w", wheel(2, signal::W), "rad/s", "speed of wheel B2").display("rpm"),
     V::output("B2.P_peak", wheel(2, signal::P_PEAK), "N", "running maximum of B2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("B2.P_min", wheel(2, signal::P_MIN), "N", "running minimum of B2.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("B2.W_slip", wheel(2, signal::W_SLIP), "J", "friction work dissipated at wheel B2 (a wear indicator)"),
-    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(ZR).initially_depends_on(REST),
+    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(&["B3.zr"]).initially_depends_on(REST),
     V::output("B3.F", wheel(3, signal::F), "N", "tangential rail force on the vehicle at wheel B3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("B3.v0", wheel(3, signal::V0), "m/s", "slip velocity of wheel B3: v - r_B3*w (> 0 skid, < 0 spin)"),
     V::output("B3.w", wheel(3, signal::W), "rad/s", "speed of wheel B3").display("rpm"),
@@ -214,7 +214,7 @@ pub static VARIABLES: &[V] = &[
     V::boolean_output("at_rest", Vehicle::at_rest, "the vehicle is held at rest by rolling resistance").initially_depends_on(DECISION),
     V::output("E_motor", signal::E_MOTOR, "J", "work done by both motors"),
     V::output("E_kinetic", signal::E_KINETIC, "J", "kinetic energy: rotating parts, translation, frame heave, pitch and roll"),
-    V::output("E_elastic", signal::E_ELASTIC, "J", "elastic energy: the shafts and the track springs in contact").initially_depends_on(REST),
+    V::output("E_elastic", signal::E_ELASTIC, "J", "elastic energy: the shafts and the track springs in contact").depends_on(ZR).initially_depends_on(REST),
     V::output("E_potential", signal::E_POTENTIAL, "J", "change of the frame's gravity potential since the start"),
     V::output("E_damping", signal::E_DAMPING, "J", "energy dissipated by the shaft and track damping"),
     V::output("E_rolling", signal::E_ROLLING, "J", "energy dissipated by rolling resistance"),
@@ -235,78 +235,95 @@ pub static VARIABLES: &[V] = &[
     V::state("E_damping_shafts", ix::E_SHAFT, "J", "energy dissipated by the shaft damping (a continuous state; E_damping less the track's)"),
     V::state("E_damping_track", ix::E_TRACK, "J", "energy dissipated by the track damping (a continuous state)"),
     V::derivative("der(A.phi1)", (ix::PHI1, "A.phi1"), "rad/s", &["A.w1"], "rotor speed of group A"),
-    V::derivative("der(A.w1)", (ix::W1, "A.w1"), "rad/s2", ALL, "rotor acceleration of group A"),
-    V::derivative("der(A.q2)", (ix::Q2, "A.q2"), "rad/s", ALL, "twist rate of group A's left branch"),
-    V::derivative("der(A2.w)", (ix::W2, "A2.w"), "rad/s2", ALL, "acceleration of wheel A2"),
-    V::derivative("der(A.q3)", (ix::Q3, "A.q3"), "rad/s", ALL, "twist rate of group A's right branch"),
-    V::derivative("der(A3.w)", (ix::W3, "A3.w"), "rad/s2", ALL, "acceleration of wheel A3"),
-    V::derivative("der(A.delta)", (ix::DELTA, "A.delta"), "rad/s", ALL, "rate of group A's differential half angle"),
+    V::derivative("der(A.w1)", (ix::W1, "A.w1"), "rad/s2", ROTOR_A, "rotor acceleration of group A"),
+    V::derivative("der(A.q2)", (ix::Q2, "A.q2"), "rad/s", TWIST_A, "twist rate of group A's left branch"),
+    V::derivative("der(A2.w)", (ix::W2, "A2.w"), "rad/s2", ACCELERATION, "acceleration of wheel A2"),
+    V::derivative("der(A.q3)", (ix::Q3, "A.q3"), "rad/s", TWIST_A, "twist rate of group A's right branch"),
+    V::derivative("der(A3.w)", (ix::W3, "A3.w"), "rad/s2", ACCELERATION, "acceleration of wheel A3"),
+    V::derivative("der(A.delta)", (ix::DELTA, "A.delta"), "rad/s", TWIST_A, "rate of group A's differential half angle"),
     V::derivative("der(B.phi1)", (ix::GROUP + ix::PHI1, "B.phi1"), "rad/s", &["B.w1"], "rotor speed of group B"),
-    V::derivative("der(B.w1)", (ix::GROUP + ix::W1, "B.w1"), "rad/s2", ALL, "rotor acceleration of group B"),
-    V::derivative("der(B.q2)", (ix::GROUP + ix::Q2, "B.q2"), "rad/s", ALL, "twist rate of group B's left branch"),
-    V::derivative("der(B2.w)", (ix::GROUP + ix::W2, "B2.w"), "rad/s2", ALL, "acceleration of wheel B2"),
-    V::derivative("der(B.q3)", (ix::GROUP + ix::Q3, "B.q3"), "rad/s", ALL, "twist rate of group B's right branch"),
-    V::derivative("der(B3.w)", (ix::GROUP + ix::W3, "B3.w"), "rad/s2", ALL, "acceleration of wheel B3"),
-    V::derivative("der(B.delta)", (ix::GROUP + ix::DELTA, "B.delta"), "rad/s", ALL, "rate of group B's differential half angle"),
+    V::derivative("der(B.w1)", (ix::GROUP + ix::W1, "B.w1"), "rad/s2", ROTOR_B, "rotor acceleration of group B"),
+    V::derivative("der(B.q2)", (ix::GROUP + ix::Q2, "B.q2"), "rad/s", TWIST_B, "twist rate of group B's left branch"),
+    V::derivative("der(B2.w)", (ix::GROUP + ix::W2, "B2.w"), "rad/s2", ACCELERATION, "acceleration of wheel B2"),
+    V::derivative("der(B.q3)", (ix::GROUP + ix::Q3, "B.q3"), "rad/s", TWIST_B, "twist rate of group B's right branch"),
+    V::derivative("der(B3.w)", (ix::GROUP + ix::W3, "B3.w"), "rad/s2", ACCELERATION, "acceleration of wheel B3"),
+    V::derivative("der(B.delta)", (ix::GROUP + ix::DELTA, "B.delta"), "rad/s", TWIST_B, "rate of group B's differential half angle"),
     V::derivative("der(x)", (ix::X, "x"), "m/s", &["v"], "vehicle velocity, as the derivative of x"),
-    V::derivative("der(v)", (ix::V, "v"), "m/s2", ALL, "vehicle acceleration"),
+    V::derivative("der(v)", (ix::V, "v"), "m/s2", ACCELERATION, "vehicle acceleration"),
     V::derivative("der(z)", (ix::Q, "z"), "m/s", &["z_rate"], "heave rate"),
     V::derivative("der(sx)", (ix::Q + 1, "sx"), "1/s", &["sx_rate"], "pitch rate"),
     V::derivative("der(sy)", (ix::Q + 2, "sy"), "1/s", &["sy_rate"], "roll rate"),
-    V::derivative("der(z_rate)", (ix::DQ, "z_rate"), "m/s2", ALL, "heave acceleration"),
-    V::derivative("der(sx_rate)", (ix::DQ + 1, "sx_rate"), "1/s2", ALL, "pitch acceleration"),
-    V::derivative("der(sy_rate)", (ix::DQ + 2, "sy_rate"), "1/s2", ALL, "roll acceleration"),
-    V::derivative("der(E_motor)", (ix::E_MOTOR, "E_motor"), "W", ALL, "power of both motors"),
-    V::derivative("der(E_damping_shafts)", (ix::E_SHAFT, "E_damping_shafts"), "W", ALL, "power dissipated by the shaft damping"),
-    V::derivative("der(E_rolling)", (ix::E_ROLL, "E_rolling"), "W", ALL, "power dissipated by rolling resistance"),
-    V::derivative("der(A2.W_slip)", (ix::W_SLIP, "A2.W_slip"), "W", ALL, "friction power at wheel A2"),
-    V::derivative("der(A3.W_slip)", (ix::W_SLIP + 1, "A3.W_slip"), "W", ALL, "friction power at wheel A3"),
-    V::derivative("der(B2.W_slip)", (ix::W_SLIP + 2, "B2.W_slip"), "W", ALL, "friction power at wheel B2"),
-    V::derivative("der(B3.W_slip)", (ix::W_SLIP + 3, "B3.W_slip"), "W", ALL, "friction power at wheel B3"),
-    V::derivative("der(E_damping_track)", (ix::E_TRACK, "E_damping_track"), "W", ALL, "power dissipated by the track damping"),
-    V::derivative("der(W_rail)", (ix::W_RAIL, "W_rail"), "W", ALL, "power of the moving rails"),
-    V::derivative("der(W_transfer)", (ix::W_TRANSFER, "W_transfer"), "W", ALL, "power of the weight-transfer term"),
+    V::derivative("der(z_rate)", (ix::DQ, "z_rate"), "m/s2", ACCELERATION, "heave acceleration"),
+    V::derivative("der(sx_rate)", (ix::DQ + 1, "sx_rate"), "1/s2", ACCELERATION, "pitch acceleration"),
+    V::derivative("der(sy_rate)", (ix::DQ + 2, "sy_rate"), "1/s2", LOADS, "roll acceleration"),
+    V::derivative("der(E_motor)", (ix::E_MOTOR, "E_motor"), "W", &["A.w1", "B.w1", "A.tau_ext", "B.tau_ext"], "power of both motors"),
+    V::derivative("der(E_damping_shafts)", (ix::E_SHAFT, "E_damping_shafts"), "W", TWISTS, "power dissipated by the shaft damping"),
+    V::derivative("der(E_rolling)", (ix::E_ROLL, "E_rolling"), "W", ROLLING, "power dissipated by rolling resistance"),
+    V::derivative("der(A2.W_slip)", (ix::W_SLIP, "A2.W_slip"), "W", SLIP_A2, "friction power at wheel A2"),
+    V::derivative("der(A3.W_slip)", (ix::W_SLIP + 1, "A3.W_slip"), "W", SLIP_A3, "friction power at wheel A3"),
+    V::derivative("der(B2.W_slip)", (ix::W_SLIP + 2, "B2.W_slip"), "W", SLIP_B2, "friction power at wheel B2"),
+    V::derivative("der(B3.W_slip)", (ix::W_SLIP + 3, "B3.W_slip"), "W", SLIP_B3, "friction power at wheel B3"),
+    V::derivative("der(E_damping_track)", (ix::E_TRACK, "E_damping_track"), "W", LOADS, "power dissipated by the track damping"),
+    V::derivative("der(W_rail)", (ix::W_RAIL, "W_rail"), "W", LOADS, "power of the moving rails"),
+    V::derivative("der(W_transfer)", (ix::W_TRANSFER, "W_transfer"), "W", ACCELERATION, "power of the weight-transfer term"),
 ];
 
-/// What a derivative may depend on, over all modes: every continuous state that is not a
-/// pure integral (the angles, the position and the energy integrals enter no equation, but
-/// the track profile makes the loads depend on x) and every input. An over-approximation,
-/// stated as such: the accelerations couple the whole vehicle through the loads and v'.
-const ALL: &[&str] = &[
-    "A.w1",
-    "A.q2",
-    "A2.w",
-    "A.q3",
-    "A3.w",
-    "A.delta",
-    "B.w1",
-    "B.q2",
-    "B2.w",
-    "B.q3",
-    "B3.w",
-    "B.delta",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-    "A.tau_ext",
-    "B.tau_ext",
-    "A2.f0",
-    "A3.f0",
-    "B2.f0",
-    "B3.f0",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
+/// The arguments of drive group A's branch moments and twist rates: its rotor and wheel
+/// speeds and its twists (`model::dynamics::branches`; with the differential the rates of
+/// both twists take all five). The angles and the energy integrals enter no equation.
+const TWIST_A: &[&str] = &["A.w1", "A.q2", "A2.w", "A.q3", "A3.w"];
+const TWIST_B: &[&str] = &["B.w1", "B.q2", "B2.w", "B.q3", "B3.w"];
+/// The rotor's acceleration: the branch moments and the motor torque (no constraint acts
+/// on the rotor).
+const ROTOR_A: &[&str] = &["A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "A.tau_ext"];
+const ROTOR_B: &[&str] = &["B.w1", "B.q2", "B2.w", "B.q3", "B3.w", "B.tau_ext"];
+/// The shaft damping's power: both groups' twist rates.
+const TWISTS: &[&str] = &[
+    "A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "B.w1", "B.q2", "B2.w", "B.q3", "B3.w",
+];
+/// What the loads P_j = kv d_j + dv d_j' take (docs/vehicle.md section 2): the frame's
+/// coordinates and rates, the rail heights, and the profile under the wheel at its track
+/// position x + x_j, whose rate is the slope times v. The roll acceleration takes the loads
+/// only: the traction's moment h F_total acts on the pitch (section 3), and about the
+/// centre of mass the roll sees none of it. The track damping's power and the rails' work
+/// take the compressions, their rates and the loads.
+const LOADS: &[&str] = &[
+    "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate", "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+];
+/// The wheels' and the vehicle's accelerations, the frame's heave and pitch accelerations
+/// and the weight transfer's power, over all modes: a moving vehicle's v' couples every
+/// sticking wheel of both groups (their branch moments and rolling resistances k P_j), the
+/// slipping wheels' kinetic forces take f0_j P_j, and F_total = M v' drives the pitch. Not
+/// the motor torques: they reach the wheels through the twists only.
+const ACCELERATION: &[&str] = &[
+    "A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "B.w1", "B.q2", "B2.w", "B.q3", "B3.w", "A2.f0",
+    "A3.f0", "B2.f0", "B3.f0", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate", "A2.zr",
+    "A3.zr", "B2.zr", "B3.zr",
+];
+/// The rolling losses R_j w_j: a turning wheel's R_j = k P_j s_j takes its load; where
+/// R_j takes the branch moments and the friction (a held wheel, the shared moments at
+/// rest) the wheel stands, w_j = 0.
+const ROLLING: &[&str] = &[
+    "A2.w", "A3.w", "B2.w", "B3.w", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+    "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+];
+/// A wheel's friction power -F_j v0_j while it slips: F_j = -c_j fk_ratio f0_j P_j, its own
+/// load, and v0_j = v - r_j w_j.
+const SLIP_A2: &[&str] = &[
+    "A2.w", "A2.f0", "A2.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+];
+const SLIP_A3: &[&str] = &[
+    "A3.w", "A3.f0", "A3.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+];
+const SLIP_B2: &[&str] = &[
+    "B2.w", "B2.f0", "B2.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+];
+const SLIP_B3: &[&str] = &[
+    "B3.w", "B3.f0", "B3.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
 ];
 
-/// The inputs a load depends on within one instant: the rail-height inputs' values move the
-/// rails under the frame (the loads follow the compressions).
+/// The inputs the track springs' energy depends on within one instant: the rail-height
+/// inputs' values move the rails under the frame (the compressions follow).
 const ZR: &[&str] = &["A2.zr", "A3.zr", "B2.zr", "B3.zr"];
 /// What a rail force depends on within one instant: the friction coefficients (a slipping
 /// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights.
@@ -365,3 +382,6 @@ const DECISION: &[&str] = &[
     "A.tau_ext",
     "B.tau_ext",
 ];
+
+#[cfg(test)]
+mod tests;

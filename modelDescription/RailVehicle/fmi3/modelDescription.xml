@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailVehicle"
-  instantiationToken="{4127928c-4794-220b-ad6d-358870b95c77}"
+  instantiationToken="{86af6d17-dadf-9a9d-fd39-6c43562e4ea5}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -318,28 +318,28 @@
     <Output valueReference="50" dependencies="32"/>
     <Output valueReference="51" dependencies=""/>
     <Output valueReference="52" dependencies=""/>
-    <Output valueReference="53" dependencies="37 38 39 40"/>
+    <Output valueReference="53" dependencies="37"/>
     <Output valueReference="54" dependencies="33 34 35 36 37 38 39 40"/>
     <Output valueReference="55" dependencies=""/>
     <Output valueReference="56" dependencies=""/>
     <Output valueReference="57" dependencies=""/>
     <Output valueReference="58" dependencies=""/>
     <Output valueReference="59" dependencies=""/>
-    <Output valueReference="60" dependencies="37 38 39 40"/>
+    <Output valueReference="60" dependencies="38"/>
     <Output valueReference="61" dependencies="33 34 35 36 37 38 39 40"/>
     <Output valueReference="62" dependencies=""/>
     <Output valueReference="63" dependencies=""/>
     <Output valueReference="64" dependencies=""/>
     <Output valueReference="65" dependencies=""/>
     <Output valueReference="66" dependencies=""/>
-    <Output valueReference="67" dependencies="37 38 39 40"/>
+    <Output valueReference="67" dependencies="39"/>
     <Output valueReference="68" dependencies="33 34 35 36 37 38 39 40"/>
     <Output valueReference="69" dependencies=""/>
     <Output valueReference="70" dependencies=""/>
     <Output valueReference="71" dependencies=""/>
     <Output valueReference="72" dependencies=""/>
     <Output valueReference="73" dependencies=""/>
-    <Output valueReference="74" dependencies="37 38 39 40"/>
+    <Output valueReference="74" dependencies="40"/>
     <Output valueReference="75" dependencies="33 34 35 36 37 38 39 40"/>
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
@@ -370,7 +370,7 @@
     <Output valueReference="102" dependencies=""/>
     <Output valueReference="103" dependencies=""/>
     <Output valueReference="104" dependencies=""/>
-    <Output valueReference="105" dependencies=""/>
+    <Output valueReference="105" dependencies="37 38 39 40"/>
     <Output valueReference="106" dependencies=""/>
     <Output valueReference="107" dependencies=""/>
     <Output valueReference="108" dependencies=""/>
@@ -378,37 +378,37 @@
     <Output valueReference="110" dependencies=""/>
     <Output valueReference="111" dependencies=""/>
     <ContinuousStateDerivative valueReference="125" dependencies="43"/>
-    <ContinuousStateDerivative valueReference="126" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="127" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="128" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="129" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="130" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="131" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="126" dependencies="31 43 56 63 113 114"/>
+    <ContinuousStateDerivative valueReference="127" dependencies="43 56 63 113 114"/>
+    <ContinuousStateDerivative valueReference="128" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="129" dependencies="43 56 63 113 114"/>
+    <ContinuousStateDerivative valueReference="130" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="43 56 63 113 114"/>
     <ContinuousStateDerivative valueReference="132" dependencies="49"/>
-    <ContinuousStateDerivative valueReference="133" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="134" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="135" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="136" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="137" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="138" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="133" dependencies="32 49 70 77 117 118"/>
+    <ContinuousStateDerivative valueReference="134" dependencies="49 70 77 117 118"/>
+    <ContinuousStateDerivative valueReference="135" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="136" dependencies="49 70 77 117 118"/>
+    <ContinuousStateDerivative valueReference="137" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="138" dependencies="49 70 77 117 118"/>
     <ContinuousStateDerivative valueReference="139" dependencies="97"/>
-    <ContinuousStateDerivative valueReference="140" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
     <ContinuousStateDerivative valueReference="141" dependencies="120"/>
     <ContinuousStateDerivative valueReference="142" dependencies="121"/>
     <ContinuousStateDerivative valueReference="143" dependencies="122"/>
-    <ContinuousStateDerivative valueReference="144" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="145" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="146" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="147" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="148" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="149" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="150" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="151" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="152" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="153" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="154" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="155" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
-    <ContinuousStateDerivative valueReference="156" dependencies="31 32 33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 115 117 118 119 120 121 122"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="31 32 43 49"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="43 49 56 63 70 77 113 114 117 118"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="37 38 39 40 56 63 70 77 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="33 37 56 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="151" dependencies="34 38 63 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="152" dependencies="35 39 70 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="153" dependencies="36 40 77 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="154" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="155" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
+    <ContinuousStateDerivative valueReference="156" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
     <InitialUnknown valueReference="41" dependencies=""/>
     <InitialUnknown valueReference="42" dependencies=""/>
     <InitialUnknown valueReference="43" dependencies=""/>

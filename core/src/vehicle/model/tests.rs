@@ -6,76 +6,12 @@
 use super::*;
 use crate::boundary::Model;
 use crate::model::{Drive, EventKind, Inputs, Mechanism, ModeEvent, Wheel};
+use crate::vehicle::cases::{DIP_LEFT, FRICTION_PATCH, RAIL_RAMPS, fast, run};
 use crate::vehicle::frame::GRAVITY;
 use crate::vehicle::outputs::signal::{self, group, wheel};
 
-const DIP_LEFT: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../validation/tracks/dip_left.csv"
-);
-
 fn start(p: VehicleParams) -> Vehicle {
     Vehicle::new(p, VehicleInputs::default(), Settings::default(), 0.0, None).unwrap()
-}
-
-/// The reference's fast motor (motor.a = 40 kN m).
-fn fast() -> VehicleParams {
-    let mut p = VehicleParams::default();
-    p.drive.motor_a = 40e3;
-    p
-}
-
-/// Piecewise-linear inputs through (time, value) points; a repeated time is a jump.
-struct Pl(&'static [(f64, f64)]);
-
-impl Pl {
-    /// The value just after `t` (`right`) or just before it.
-    fn at(&self, t: f64, right: bool) -> f64 {
-        let p = self.0;
-        let k = p
-            .iter()
-            .rposition(|&(tk, _)| if right { tk <= t } else { tk < t });
-        match k {
-            None => p[0].1,
-            Some(k) if k + 1 == p.len() => p[k].1,
-            Some(k) => {
-                let ((t0, v0), (t1, v1)) = (p[k], p[k + 1]);
-                v0 + (v1 - v0) * (t - t0) / (t1 - t0)
-            }
-        }
-    }
-}
-
-/// Inputs from the default with piecewise-linear overrides `(setter, curve)`.
-type Schedule = &'static [(fn(&mut VehicleInputs) -> &mut f64, Pl)];
-
-fn inputs_at(schedule: Schedule, t: f64, right: bool) -> VehicleInputs {
-    let mut u = VehicleInputs::default();
-    for (slot, curve) in schedule {
-        *slot(&mut u) = curve.at(t, right);
-    }
-    u
-}
-
-/// Advances `v` to `t_end` in communication steps of `dt`, the inputs of `schedule` ramped
-/// over each step, and returns every mode change.
-fn run(v: &mut Vehicle, t_end: f64, dt: f64, schedule: Schedule) -> Vec<ModeChange> {
-    let mut changes = Vec::new();
-    let n = (t_end / dt).round() as usize;
-    for k in 0..n {
-        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-        let value = inputs_at(schedule, t0, true);
-        let end = inputs_at(schedule, t1, false);
-        let rate = |a: f64, b: f64| (b - a) / (t1 - t0);
-        let slope = VehicleInputs {
-            tau_ext: std::array::from_fn(|g| rate(value.tau_ext[g], end.tau_ext[g])),
-            f0: std::array::from_fn(|j| rate(value.f0[j], end.f0[j])),
-            zr: std::array::from_fn(|j| rate(value.zr[j], end.zr[j])),
-        };
-        v.advance_to(t1, &InputRamp { value, slope }, &mut |c| changes.push(*c))
-            .unwrap();
-    }
-    changes
 }
 
 /// The contact events as the reference lists them: (time, wheel, kind, old, new) with kind
@@ -360,48 +296,13 @@ fn offcentre_differential_as_the_reference() {
     }
 }
 
-fn f0_a3(u: &mut VehicleInputs) -> &mut f64 {
-    &mut u.f0[1]
-}
-fn f0_b3(u: &mut VehicleInputs) -> &mut f64 {
-    &mut u.f0[3]
-}
-fn zr_a2(u: &mut VehicleInputs) -> &mut f64 {
-    &mut u.zr[0]
-}
-fn zr_b3(u: &mut VehicleInputs) -> &mut f64 {
-    &mut u.zr[3]
-}
-
 /// friction_patch (fast motor, 3 s): f0 jumps to 0.05 under A3 at 1.5..1.8 s and under B3
 /// at 2.0..2.3 s (inputs set between advances): the wound-up right wheels spin at the
 /// patch and stick again 60 ms later, at the reference's times.
 #[test]
 fn friction_patch_as_the_reference() {
     let mut v = start(fast());
-    let schedule: Schedule = &[
-        (
-            f0_a3,
-            Pl(&[
-                (0.0, 0.25),
-                (1.5, 0.25),
-                (1.5, 0.05),
-                (1.8, 0.05),
-                (1.8, 0.25),
-            ]),
-        ),
-        (
-            f0_b3,
-            Pl(&[
-                (0.0, 0.25),
-                (2.0, 0.25),
-                (2.0, 0.05),
-                (2.3, 0.05),
-                (2.3, 0.25),
-            ]),
-        ),
-    ];
-    let changes = run(&mut v, 3.0, 1e-3, schedule);
+    let changes = run(&mut v, 3.0, 1e-3, FRICTION_PATCH);
     assert_events(
         &changes,
         &[
@@ -420,21 +321,8 @@ fn friction_patch_as_the_reference() {
 #[test]
 fn rail_ramps_as_the_reference() {
     let mut v = start(VehicleParams::default());
-    let schedule: Schedule = &[
-        (
-            zr_a2,
-            Pl(&[
-                (0.0, 0.0),
-                (0.5, 0.0),
-                (1.0, -0.025),
-                (1.6, -0.025),
-                (1.8, 0.0),
-            ]),
-        ),
-        (zr_b3, Pl(&[(0.0, 0.0), (0.5, 0.0), (1.5, 0.005)])),
-    ];
     let s0 = v.reals();
-    let changes = run(&mut v, 3.0, 1e-3, schedule);
+    let changes = run(&mut v, 3.0, 1e-3, RAIL_RAMPS);
     assert_events(
         &changes,
         &[
