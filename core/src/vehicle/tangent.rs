@@ -140,3 +140,104 @@ impl Vehicle {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::vehicle::Vehicle;
+    use crate::vehicle::cases::visited;
+    use crate::vehicle::probe::{Direction, directions};
+    use crate::vehicle::rhs::DIM;
+
+    /// Step of the central differences, in units of each direction's scale. Within a mode
+    /// the derivatives are at most quadratic along a direction, so central differences are
+    /// exact up to rounding for any step that stays in the mode.
+    const STEP: f64 = 1e-6;
+
+    /// A load of `v` in contact at the corner of its clamp max(kv d + dv d', 0): within 1 N
+    /// of it, where a step of the differences crosses it (warp_beyond's A3 at its start, at
+    /// zero load), and the derivative is the one-sided one of the branch in use.
+    fn at_a_corner(v: &Vehicle) -> bool {
+        let (s, p) = (v.now().support, v.fixed.frame.params);
+        (0..4).any(|j| v.mode.wheels[j].on && (p.kv * s.d[j] + p.dv * s.d_rate[j]).abs() < 1.0)
+    }
+
+    /// The differences along every direction at one visited state: central ones, or at a
+    /// corner of a clamp the one-sided ones forward and backward, each extrapolated from the
+    /// steps h and h/2 (exact for the derivatives, at most quadratic along a direction).
+    fn differences(v: &Vehicle, dirs: &[Direction]) -> Vec<[[f64; DIM]; 2]> {
+        let at = v.exchange_derivatives();
+        let corner = at_a_corner(v);
+        dirs.iter()
+            .map(|d| {
+                let (plus, minus) = (d.rates(v, STEP), d.rates(v, -STEP));
+                if !corner {
+                    let central = std::array::from_fn(|k| (plus[k] - minus[k]) / (2.0 * STEP));
+                    return [central; 2];
+                }
+                let (half_plus, half_minus) = (d.rates(v, STEP / 2.0), d.rates(v, -STEP / 2.0));
+                [
+                    std::array::from_fn(|k| (4.0 * half_plus[k] - 3.0 * at[k] - plus[k]) / STEP),
+                    std::array::from_fn(|k| (3.0 * at[k] - 4.0 * half_minus[k] + minus[k]) / STEP),
+                ]
+            })
+            .collect()
+    }
+
+    /// In every mode the seven cases visit (each wheel's contact, slip and rotation, the
+    /// vehicle's direction, the axles' track intervals), at every visited state (the start,
+    /// right after every decision, every 10 ms): the exact directional derivative along
+    /// every unit vector of the states and inputs equals central differences of the
+    /// derivatives to 1e-6 of the largest such change of the same derivative at that state,
+    /// or, where all are nearly zero there (the track damping's dv d'^2 at d' = 0), of 1e-6
+    /// of its largest change in any visited state (measured: 2.7e-8 at most, over 52 modes).
+    #[test]
+    fn the_directional_derivative_is_exact_in_every_visited_mode() {
+        let dirs = directions();
+        let row_scale = |columns: &[[[f64; DIM]; 2]], k: usize| {
+            columns.iter().fold(0.0f64, |m, c| m.max(c[0][k].abs()))
+        };
+        let mut anywhere = [0.0f64; DIM];
+        for (_, v) in visited() {
+            let columns = differences(v, &dirs);
+            for (k, a) in anywhere.iter_mut().enumerate() {
+                *a = a.max(row_scale(&columns, k));
+            }
+        }
+        let mut modes = Vec::new();
+        let mut worst = (0.0, "", "", 0.0);
+        for (case, v) in visited() {
+            if !modes.contains(&(v.mode, v.axle)) {
+                modes.push((v.mode, v.axle));
+            }
+            let columns = differences(v, &dirs);
+            for k in 0..DIM {
+                let scale = row_scale(&columns, k).max(1e-6 * anywhere[k]);
+                for (d, central) in dirs.iter().zip(&columns) {
+                    let (dx, du) = d.vectors(v);
+                    let exact = v.exchange_tangent(&dx, &du)[k];
+                    let err = central
+                        .iter()
+                        .map(|c| (exact - c[k]).abs() / scale)
+                        .fold(f64::INFINITY, f64::min);
+                    if err > worst.0 {
+                        worst = (err, *case, d.name, v.t);
+                    }
+                    assert!(
+                        err <= 1e-6,
+                        "{case} at t = {}: d der[{k}] / d {}: exact {exact}, differences {:?}",
+                        v.t,
+                        d.name,
+                        central.map(|c| c[k])
+                    );
+                }
+            }
+        }
+        eprintln!("{} modes, worst {worst:?}", modes.len());
+        let wheels = || modes.iter().flat_map(|(m, _)| m.wheels);
+        assert!(wheels().any(|w| !w.on), "a wheel lifted");
+        assert!(wheels().any(|w| w.on && w.c == 1), "a wheel skids");
+        assert!(wheels().any(|w| w.on && w.c == -1), "a wheel spins");
+        assert!(modes.iter().any(|(m, _)| m.veh == 0), "the vehicle at rest");
+        assert!(modes.iter().any(|(_, a)| a[0] > 0), "an axle on the dip");
+    }
+}
