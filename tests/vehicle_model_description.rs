@@ -91,9 +91,14 @@ fn the_vehicle_description_is_well_formed_and_lists_every_variable() {
             .unwrap_or_else(|_| panic!("{name} is not listed"));
         assert_eq!((&v.causality, type_of(&v.elem)), (&causality, ty), "{name}");
     }
-    // Nothing but the spec's variables, the model-exchange derivatives and the continuous
-    // states no output shows.
-    let states = [
+    // Nothing but the spec's variables, the rail heights' rate inputs of model exchange
+    // (docs/vehicle.md section 2), the model-exchange derivatives and the continuous states
+    // no output shows.
+    let additions = [
+        "A2.zr_rate",
+        "A3.zr_rate",
+        "B2.zr_rate",
+        "B3.zr_rate",
         "A.phi1",
         "A.q2",
         "A.q3",
@@ -113,7 +118,12 @@ fn the_vehicle_description_is_well_formed_and_lists_every_variable() {
         .filter(|v| !expected().iter().any(|e| e.0 == v.name) && !v.name.starts_with("der("))
         .map(|v| v.name.as_str())
         .collect();
-    assert_eq!(extra, states, "not in VEHICLE.md");
+    assert_eq!(extra, additions, "not in VEHICLE.md");
+    for name in &additions[..4] {
+        let v = md.model_variable_by_name(name).unwrap();
+        let kind = (&v.causality, type_of(&v.elem));
+        assert_eq!(kind, (&Causality::Input, "Real"), "{name}");
+    }
     assert_eq!(
         md.num_states(),
         32,

@@ -27,9 +27,9 @@ Model exchange (the FMI 2.0 archive's, fmpy's CVode at rtol 1e-8) on the cases w
 inputs over their first 1.5 s: moments and loads within 0.5 % of their peak away from events,
 the counters. The cases with inputs in model exchange over their whole run through a loop of
 our own on fmpy's FMU2Model and CVode (me_simulate: the inputs exact at every evaluation,
-their breakpoints time events): the contact events within 1 ms, the sampled contact states,
-moments and loads within 0.5 %, the counters (rail_ramps an expected failure:
-ME_ZR_RATE_MISSING). The energy balance in model exchange at rtol 1e-10 over the first 1.5 s
+their breakpoints time events, the rail heights' rates j.zr_rate the slopes of j.zr): the
+contact events within 1 ms, the sampled contact states, moments and loads within 0.5 %, the
+counters. The energy balance in model exchange at rtol 1e-10 over the first 1.5 s
 of every case within 1e-6.
 
 Besides: fmpy.validation.validate_fmu, FMU state get/set and serialization (bitwise), a track
@@ -140,7 +140,10 @@ class Vehicle:
                         for t in ("Real", "Integer", "Boolean")}
         self.out_names = [v.name for t in ("Real", "Integer", "Boolean")
                           for v in outs if v.type == t]
-        self.in_names = [v.name for v in md.modelVariables if v.causality == "input"]
+        # The reference's inputs; the rail-height rates j.zr_rate stay 0: co-simulation gives
+        # the rates as the input derivatives of j.zr (docs/vehicle.md section 2)
+        self.in_names = [v.name for v in md.modelVariables
+                         if v.causality == "input" and v.name in inputs.signals]
         self.time = 0.0
 
     def set_parameters(self):
@@ -525,11 +528,16 @@ def test_model_exchange_against_reference(name):
 
 
 class MEInputs:
-    """The case's inputs on one segment between consecutive breakpoints, linear there."""
+    """The case's inputs on one segment between consecutive breakpoints, linear there; each
+    rail height's rate input j.zr_rate the slope of j.zr on the segment (model exchange has no
+    input derivatives: the importer gives the rate of what it feeds into j.zr)."""
 
     def __init__(self, fmu, vars_, inputs, names):
-        self.fmu, self.inputs, self.names = fmu, inputs, names
-        self.vrs = [vars_[n].valueReference for n in names]
+        self.fmu, self.inputs = fmu, inputs
+        self.names = [n for n in names if n in inputs.signals]
+        self.rates = [(vars_[n].valueReference, self.names.index(n[:-len("_rate")]))
+                      for n in names if n.endswith(".zr_rate")]
+        self.vrs = [vars_[n].valueReference for n in self.names]
         self.breaks = sorted(inputs.breakpoints())
         self.segment(0.0)
 
@@ -547,7 +555,9 @@ class MEInputs:
             self.slope = np.zeros_like(self.va)
 
     def apply(self, t):
-        self.fmu.setReal(self.vrs, list(self.va + self.slope * (t - self.ta)))
+        self.fmu.setReal(self.vrs + [vr for vr, _ in self.rates],
+                         list(self.va + self.slope * (t - self.ta))
+                         + [float(self.slope[k]) for _, k in self.rates])
 
 
 def me_simulate(name, rtol, t_stop, names, dt=FINE):
@@ -647,6 +657,13 @@ def me_simulate(name, rtol, t_stop, names, dt=FINE):
             f.setContinuousStates(solver.px, solver.nx)
             step_event = completed and f.completedIntegratorStep()[0]
             time_event = abs(t - t_event) <= 1e-12 and not root
+            sampled = abs(t - inp.tb) <= 1e-12 and abs(t - grid[k]) <= 1e-9
+            if sampled:
+                # an input's breakpoint on the grid: the left limit, as co-simulation and the
+                # reference report it (a rail height's rate that changes there moves the load
+                # by dv times the change)
+                rows.append(sample())
+                k += 1
             if root or time_event or step_event:
                 f.enterEventMode()
                 if abs(t - inp.tb) <= 1e-12:
@@ -657,7 +674,7 @@ def me_simulate(name, rtol, t_stop, names, dt=FINE):
                 t_fmu = event_iteration()
                 f.enterContinuousTimeMode()
                 solver.reset(t)
-            if abs(t - grid[k]) <= 1e-9:
+            if not sampled and abs(t - grid[k]) <= 1e-9:
                 rows.append(sample())
                 k += 1
         f.terminate()
@@ -773,34 +790,12 @@ ME_RTOL, ME_ENERGY_RTOL = 1e-8, 1e-10
 ME_STATES = tuple(f"{j}.{k}" for j in WHEELS for k in ("contact", "mode"))
 
 
-# rail_ramps in model exchange: the contact events come 1.3 to 5 ms after the reference's
-# (A2's first slip and lift-off 5.0 ms, B3's 4.7 to 5.0 ms), the moments differ by up to
-# 10 % of their peak and the loads by 9 % around them, and the energy balance is off by 2.4
-# times the energy put in (W_rail). friction_patch, with inputs applied the same way (values
-# exact at every evaluation, breakpoints as time events), agrees. The rail-height inputs
-# enter through their rate as well (the damper force dv d' and W_rail take zr'), which a
-# model-exchange importer cannot hand over in FMI 2.0 (fmi2SetRealInputDerivatives is
-# co-simulation's; a trial call of it in model exchange, its status unchecked, changed
-# nothing): the FMU's model exchange appears to
-# take zr' = 0. Co-simulation, given the slopes, agrees with the reference
-# (test_moments_loads_and_counters). Not settled here: in the model (core/src/vehicle), e.g.
-# zr' as a state-like quantity or a declared limitation of model exchange.
-ME_ZR_RATE_MISSING = {"rail_ramps"}
-
-
-def me_params(cases):
-    return [pytest.param(n, marks=pytest.mark.xfail(
-        strict=True, reason="model exchange does not see the rail-height rate zr' "
-        "(ME_ZR_RATE_MISSING)")) if n in ME_ZR_RATE_MISSING else n for n in cases]
-
-
-
 @functools.lru_cache(maxsize=None)
 def me_run(name, rtol, t_stop, names):
     return me_simulate(name, rtol, t_stop, names)
 
 
-@pytest.mark.parametrize("name", me_params(ME_INPUT_CASES))
+@pytest.mark.parametrize("name", ME_INPUT_CASES)
 def test_model_exchange_with_inputs_against_reference(name):
     """The cases with inputs in model exchange (fmpy's CVode at rtol 1e-8, driven by hand,
     the inputs exact: me_simulate) over their whole run: the contact events of the reference
@@ -830,7 +825,7 @@ def test_model_exchange_with_inputs_against_reference(name):
 ME_ENERGY_STOP = 1.5
 
 
-@pytest.mark.parametrize("name", me_params(CASES))
+@pytest.mark.parametrize("name", CASES)
 def test_model_exchange_energy_balance(name):
     """Model exchange at rtol 1e-10 (me_simulate) over the first 1.5 s of every case: the
     energy balance of test_energy_balance within 1e-6 of the energy put in."""

@@ -59,6 +59,7 @@ pub fn ramp_over(schedule: Schedule, t0: f64, t1: f64) -> InputRamp<VehicleInput
         tau_ext: std::array::from_fn(|g| rate(value.tau_ext[g], end.tau_ext[g])),
         f0: std::array::from_fn(|j| rate(value.f0[j], end.f0[j])),
         zr: std::array::from_fn(|j| rate(value.zr[j], end.zr[j])),
+        zr_rate: std::array::from_fn(|j| rate(value.zr_rate[j], end.zr_rate[j])),
     };
     InputRamp { value, slope }
 }

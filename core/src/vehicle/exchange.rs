@@ -111,6 +111,8 @@ mod tests {
     use super::*;
     use crate::boundary::{Model as _, Settings};
     use crate::vehicle::VehicleParams;
+    use crate::vehicle::cases::{RAIL_RAMPS, Schedule, inputs_at, run};
+    use crate::vehicle::outputs::signal;
     use crate::vehicle::rhs::ix;
 
     /// The vehicle of `p` advanced to `t` with the default inputs.
@@ -195,12 +197,19 @@ mod tests {
         assert_eq!(saved.validate().unwrap_err().name, "event guard");
     }
 
+    /// The inputs an importer sets at time t: held values, no input derivatives.
+    type Inputs<'a> = &'a dyn Fn(f64) -> VehicleInputs;
+
     /// One classical Runge-Kutta step of length `h` from (t, y0) through the model-exchange
-    /// calls an importer makes; leaves the vehicle at (t + h, y1).
-    fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64) -> Vector {
+    /// calls an importer makes, the inputs `u` set at every evaluation; leaves the vehicle
+    /// at (t + h, y1).
+    fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64, u: Inputs) -> Vector {
         let f = |v: &mut Vehicle, t: f64, y: &Vector| {
             v.set_time(t);
             v.set_continuous_states(y);
+            let value = u(t);
+            let slope = VehicleInputs::ZERO;
+            v.set_inputs(&InputRamp { value, slope }).unwrap();
             let mut dx = [0.0; DIM];
             v.derivatives(&mut dx);
             dx
@@ -217,41 +226,91 @@ mod tests {
         y1
     }
 
-    /// An importer's loop: fixed RK4 steps of `h`, a step whose end has an event indicator
-    /// below zero (that was not at its start) cut by bisection to 1e-12 s, then the
-    /// discrete-state update; returns the mode changes.
-    fn model_exchange_run(p: VehicleParams, t_end: f64, h: f64) -> Vec<ModeChange> {
-        let mut v = at(p, 0.0);
+    /// An importer's loop: fixed RK4 steps of `h` (cut at the breakpoints of the inputs,
+    /// where the inputs change and an update follows, as at a time event), a step whose end
+    /// has an event indicator below zero (that was not at its start) cut by bisection to
+    /// 1e-12 s, then the discrete-state update; returns the mode changes and the vehicle.
+    fn model_exchange_run(
+        p: VehicleParams,
+        schedule: Schedule,
+        t_end: f64,
+        h: f64,
+    ) -> (Vec<ModeChange>, Vehicle) {
+        let mut v = Vehicle::new(
+            p,
+            me_inputs(schedule, 0.0, 0.0),
+            Settings::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
         v.hand_over_integration();
+        let breaks: Vec<f64> = schedule
+            .iter()
+            .flat_map(|(_, c)| c.0.iter().map(|p| p.0))
+            .collect();
         let mut changes = Vec::new();
         let mut t = 0.0;
         let crossed =
             |z0: &[f64; COUNT], z: &[f64; COUNT]| (0..COUNT).any(|k| z0[k] >= 0.0 && z[k] < 0.0);
-        while t < t_end {
+        while t < t_end - 1e-12 {
+            let next = breaks
+                .iter()
+                .copied()
+                .filter(|&b| b > t + 1e-12)
+                .fold(t_end, f64::min);
+            let step = h.min(next - t);
+            // The segment of the inputs this step lies in.
+            let mid = t + step / 2.0;
+            let u = |tau: f64| me_inputs(schedule, mid, tau);
             let y0 = v.y;
             let z0 = v.exchange_indicators();
-            rk4(&mut v, t, &y0, h);
+            rk4(&mut v, t, &y0, step, &u);
             if !crossed(&z0, &v.exchange_indicators()) {
-                t += h;
+                t = if step == next - t { next } else { t + step };
                 v.completed_step();
+                if t == next {
+                    let value = me_inputs(schedule, t + 1e-9, t);
+                    let slope = VehicleInputs::ZERO;
+                    v.set_inputs(&InputRamp { value, slope }).unwrap();
+                    v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
+                }
                 continue;
             }
-            let (mut lo, mut hi) = (0.0, h);
+            let (mut lo, mut hi) = (0.0, step);
             while hi - lo > 1e-12 {
                 let mid = 0.5 * (lo + hi);
-                rk4(&mut v, t, &y0, mid);
+                rk4(&mut v, t, &y0, mid, &u);
                 if crossed(&z0, &v.exchange_indicators()) {
                     hi = mid;
                 } else {
                     lo = mid;
                 }
             }
-            rk4(&mut v, t, &y0, hi);
+            rk4(&mut v, t, &y0, hi, &u);
             t += hi;
             v.completed_step();
             v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
         }
-        changes
+        (changes, v)
+    }
+
+    /// The inputs of `schedule` at `tau` on the segment between breakpoints that holds `at`,
+    /// with each rail height's rate `zr_rate` its slope there (what a model-exchange importer
+    /// gives: model exchange has no input derivatives).
+    fn me_inputs(schedule: Schedule, at: f64, tau: f64) -> VehicleInputs {
+        let breaks = schedule.iter().flat_map(|(_, c)| c.0.iter().map(|p| p.0));
+        let lo = breaks.clone().filter(|&b| b <= at).fold(0.0, f64::max);
+        let hi = breaks.filter(|&b| b > at).fold(f64::INFINITY, f64::min);
+        let mut u = inputs_at(schedule, tau, tau < hi);
+        if hi.is_finite() {
+            let (a, b) = (
+                inputs_at(schedule, lo, true),
+                inputs_at(schedule, hi, false),
+            );
+            u.zr_rate = std::array::from_fn(|j| (b.zr[j] - a.zr[j]) / (hi - lo));
+        }
+        u
     }
 
     /// warp_beyond's first 0.9 s through Model Exchange: A3 (at zero load) spins and lifts
@@ -274,7 +333,7 @@ mod tests {
                 .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
                 .collect()
         };
-        let me = contacts(&model_exchange_run(p.clone(), 0.9, 1e-5));
+        let me = contacts(&model_exchange_run(p.clone(), &[], 0.9, 1e-5).0);
         let mut v = at(p, 0.0);
         let mut cs = Vec::new();
         let ramp = InputRamp {
@@ -289,5 +348,46 @@ mod tests {
             assert_eq!(a.1, b.1, "{me:?}\n{cs:?}");
             assert!((a.0 - b.0).abs() <= 1e-6, "{a:?} against {b:?}");
         }
+    }
+
+    /// rail_ramps (3 s) through Model Exchange, the rails' rates given as the inputs
+    /// `j.zr_rate` (no input derivatives): co-simulation's twelve contact changes (given the
+    /// rates as input derivatives), each within 1e-6 s (measured 1.3e-8 s), and its W_rail and
+    /// motor work at 3 s within 1e-6 (measured 2.8e-9 and 1.7e-11).
+    #[test]
+    fn model_exchange_takes_the_rails_rates_as_inputs() {
+        let contacts = |changes: &[ModeChange]| -> Vec<(f64, [(bool, i8); 4])> {
+            changes
+                .iter()
+                .filter(|c| {
+                    (0..4).any(|j| {
+                        c.old.wheels[j].on != c.new.wheels[j].on
+                            || c.old.wheels[j].c != c.new.wheels[j].c
+                    })
+                })
+                .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
+                .collect()
+        };
+        let p = VehicleParams::default();
+        let (changes, me) = model_exchange_run(p.clone(), RAIL_RAMPS, 3.0, 1e-5);
+        let me_events = contacts(&changes);
+        let mut cs =
+            Vehicle::new(p, VehicleInputs::default(), Settings::default(), 0.0, None).unwrap();
+        let cs_events = contacts(&run(&mut cs, 3.0, 1e-3, RAIL_RAMPS));
+        assert_eq!(cs_events.len(), 12, "{cs_events:?}");
+        assert_eq!(
+            me_events.len(),
+            cs_events.len(),
+            "{me_events:?}\n{cs_events:?}"
+        );
+        let mut worst = 0.0f64;
+        for (a, b) in me_events.iter().zip(&cs_events) {
+            assert_eq!(a.1, b.1, "{me_events:?}\n{cs_events:?}");
+            worst = worst.max((a.0 - b.0).abs());
+        }
+        let (sm, sc) = (me.reals(), cs.reals());
+        let rel = |k: usize| (sm[k] - sc[k]).abs() / sc[k].abs();
+        assert!(worst <= 1e-6, "{worst}");
+        assert!(rel(signal::W_RAIL) <= 1e-6 && rel(signal::E_MOTOR) <= 1e-6);
     }
 }

@@ -311,6 +311,7 @@ impl Vehicle {
             tau_ext: std::array::from_fn(|g| u.tau_ext[g] + du.tau_ext[g] * dt),
             f0: std::array::from_fn(|j| u.f0[j] + du.f0[j] * dt),
             zr: std::array::from_fn(|j| u.zr[j] + du.zr[j] * dt),
+            zr_rate: std::array::from_fn(|j| u.zr_rate[j] + du.zr_rate[j] * dt),
         }
     }
 

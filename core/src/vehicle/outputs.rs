@@ -117,7 +117,8 @@ impl Vehicle {
     /// The first time derivative of signal `s` at the present, in the present mode (after
     /// an event at its instant): none for the peaks, nor for a sticking wheel's rail force
     /// (a constraint's reaction; at rest statically indeterminate). A load's rate is
-    /// kv d' + dv d'' with d'' = sigma v' - X_j . q'' (a ramp's second derivative is zero).
+    /// kv d' + dv d'' with d'' = zr_rate' + sigma v' - X_j . q'' (a ramp's second derivative
+    /// is zero; the rate input's is its slope).
     pub fn signal_derivative(&self, s: usize) -> Option<f64> {
         use signal::*;
         let (seg, y) = (self.segment(), &self.y);
@@ -133,7 +134,8 @@ impl Vehicle {
             let (_, sigma) = self.fixed.track.line(self.axle[j / 2], RAILS[j]);
             let x = &frame.rows[j];
             let q_dd = &ev.q_ddot;
-            let d_dd = sigma * dy[ix::V] - (x[0] * q_dd[0] + x[1] * q_dd[1] + x[2] * q_dd[2]);
+            let d_dd = self.ramp.slope.zr_rate[j] + sigma * dy[ix::V]
+                - (x[0] * q_dd[0] + x[1] * q_dd[1] + x[2] * q_dd[2]);
             kv * ev.support.d_rate[j] + dv * d_dd
         };
         let slope = &self.ramp.slope;

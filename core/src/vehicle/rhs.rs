@@ -61,12 +61,15 @@ pub fn speed_index(j: usize) -> usize {
 }
 
 /// The inputs: per drive group the external motor torque (N m), per wheel the static
-/// friction coefficient and the rail-height offset (m).
+/// friction coefficient, the rail-height offset (m) and the rate of that offset (m/s) that
+/// an importer gives where it cannot give input derivatives (model exchange; docs/vehicle.md
+/// section 2: the rails' rate is zr_rate plus the input derivative of zr).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct VehicleInputs {
     pub tau_ext: [f64; 2],
     pub f0: [f64; 4],
     pub zr: [f64; 4],
+    pub zr_rate: [f64; 4],
 }
 
 impl VehicleInputs {
@@ -75,6 +78,7 @@ impl VehicleInputs {
         tau_ext: [0.0; 2],
         f0: [0.0; 4],
         zr: [0.0; 4],
+        zr_rate: [0.0; 4],
     };
 }
 
@@ -129,6 +133,7 @@ impl Segment<'_> {
             tau_ext: std::array::from_fn(|g| u.tau_ext[g] + du.tau_ext[g] * dt),
             f0: std::array::from_fn(|j| (u.f0[j] + du.f0[j] * dt).max(0.0)),
             zr: std::array::from_fn(|j| u.zr[j] + du.zr[j] * dt),
+            zr_rate: std::array::from_fn(|j| u.zr_rate[j] + du.zr_rate[j] * dt),
         }
     }
 
@@ -157,7 +162,9 @@ impl Segment<'_> {
         });
         let (x, v) = (y[ix::X], y[ix::V]);
         let rails = std::array::from_fn(|j| {
-            let zr = (u.zr[j], self.inputs.slope.zr[j]);
+            // The rail-height input's rate: its input derivative (co-simulation's ramp) plus
+            // the rate input (model exchange's, where there are no input derivatives).
+            let zr = (u.zr[j], self.inputs.slope.zr[j] + u.zr_rate[j]);
             RailUnder::of_wheel(self.frame, self.track, j, self.axle[j / 2], (x, v), zr)
         });
         let q = [y[ix::Q], y[ix::Q + 1], y[ix::Q + 2]];

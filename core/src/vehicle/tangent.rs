@@ -66,7 +66,7 @@ impl Vehicle {
             let (_, sigma) = seg.track.line(seg.axle[j / 2], super::RAILS[j]);
             let row = &frame.rows[j];
             let dot = |v: &[f64]| row[0] * v[0] + row[1] * v[1] + row[2] * v[2];
-            d_rail_rate[j] = sigma * dx[ix::V];
+            d_rail_rate[j] = du.zr_rate[j] + sigma * dx[ix::V];
             dd[j] = du.zr[j] + sigma * dx[ix::X] - dot(&dx[ix::Q..ix::Q + 3]);
             dd_rate[j] = d_rail_rate[j] - dot(&dx[ix::DQ..ix::DQ + 3]);
             if seg.mode.wheels[j].on && kv * s.d[j] + dv * s.d_rate[j] > 0.0 {
@@ -189,7 +189,7 @@ mod tests {
     /// every unit vector of the states and inputs equals central differences of the
     /// derivatives to 1e-6 of the largest such change of the same derivative at that state,
     /// or, where all are nearly zero there (the track damping's dv d'^2 at d' = 0), of 1e-6
-    /// of its largest change in any visited state (measured: 2.7e-8 at most, over 52 modes).
+    /// of its largest change in any visited state (measured: 1.8e-8 at most, over 52 modes).
     #[test]
     fn the_directional_derivative_is_exact_in_every_visited_mode() {
         let dirs = directions();

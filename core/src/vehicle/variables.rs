@@ -150,6 +150,10 @@ pub static VARIABLES: &[V] = &[
     V::input("A3.zr", field!(I, zr[1]), "m", ANY, "rail height offset under wheel A3, added to the track profile"),
     V::input("B2.zr", field!(I, zr[2]), "m", ANY, "rail height offset under wheel B2, added to the track profile"),
     V::input("B3.zr", field!(I, zr[3]), "m", ANY, "rail height offset under wheel B3, added to the track profile"),
+    V::input("A2.zr_rate", field!(I, zr_rate[0]), "m/s", ANY, "rate of A2.zr for model exchange, which has no input derivatives: the rail under wheel A2 moves at A2.zr_rate plus the input derivative of A2.zr (co-simulation's); give one of the two"),
+    V::input("A3.zr_rate", field!(I, zr_rate[1]), "m/s", ANY, "rate of A3.zr for model exchange, which has no input derivatives: the rail under wheel A3 moves at A3.zr_rate plus the input derivative of A3.zr (co-simulation's); give one of the two"),
+    V::input("B2.zr_rate", field!(I, zr_rate[2]), "m/s", ANY, "rate of B2.zr for model exchange, which has no input derivatives: the rail under wheel B2 moves at B2.zr_rate plus the input derivative of B2.zr (co-simulation's); give one of the two"),
+    V::input("B3.zr_rate", field!(I, zr_rate[3]), "m/s", ANY, "rate of B3.zr for model exchange, which has no input derivatives: the rail under wheel B3 moves at B3.zr_rate plus the input derivative of B3.zr (co-simulation's); give one of the two"),
     V::output("A.M12", group(0, signal::M12), "N.m", "moment in group A's left branch, elastic plus dissipative").display("kN.m"),
     V::output("A.M13", group(0, signal::M13), "N.m", "moment in group A's right branch, elastic plus dissipative").display("kN.m"),
     V::output("A.w1", group(0, signal::W1), "rad/s", "rotor speed of group A, reduced to the wheel axis").display("rpm"),
@@ -162,28 +166,28 @@ pub static VARIABLES: &[V] = &[
     V::output("B.M_motor", group(1, signal::M_MOTOR), "N.m", "motor torque of group B: a - b*w1 + tau_ext").display("kN.m").depends_on(&["B.tau_ext"]).initially_depends_on(&["motor.a", "B.tau_ext"]),
     V::output("B.M12_peak", group(1, signal::M12_PEAK), "N.m", "running maximum of abs(B.M12) over the internal solution").display("kN.m"),
     V::output("B.M13_peak", group(1, signal::M13_PEAK), "N.m", "running maximum of abs(B.M13) over the internal solution").display("kN.m"),
-    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(&["A2.zr"]).initially_depends_on(REST),
+    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(&["A2.zr", "A2.zr_rate"]).initially_depends_on(REST),
     V::output("A2.F", wheel(0, signal::F), "N", "tangential rail force on the vehicle at wheel A2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("A2.v0", wheel(0, signal::V0), "m/s", "slip velocity of wheel A2: v - r_A2*w (> 0 skid, < 0 spin)"),
     V::output("A2.w", wheel(0, signal::W), "rad/s", "speed of wheel A2").display("rpm"),
     V::output("A2.P_peak", wheel(0, signal::P_PEAK), "N", "running maximum of A2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("A2.P_min", wheel(0, signal::P_MIN), "N", "running minimum of A2.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("A2.W_slip", wheel(0, signal::W_SLIP), "J", "friction work dissipated at wheel A2 (a wear indicator)"),
-    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(&["A3.zr"]).initially_depends_on(REST),
+    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(&["A3.zr", "A3.zr_rate"]).initially_depends_on(REST),
     V::output("A3.F", wheel(1, signal::F), "N", "tangential rail force on the vehicle at wheel A3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("A3.v0", wheel(1, signal::V0), "m/s", "slip velocity of wheel A3: v - r_A3*w (> 0 skid, < 0 spin)"),
     V::output("A3.w", wheel(1, signal::W), "rad/s", "speed of wheel A3").display("rpm"),
     V::output("A3.P_peak", wheel(1, signal::P_PEAK), "N", "running maximum of A3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("A3.P_min", wheel(1, signal::P_MIN), "N", "running minimum of A3.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("A3.W_slip", wheel(1, signal::W_SLIP), "J", "friction work dissipated at wheel A3 (a wear indicator)"),
-    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(&["B2.zr"]).initially_depends_on(REST),
+    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(&["B2.zr", "B2.zr_rate"]).initially_depends_on(REST),
     V::output("B2.F", wheel(2, signal::F), "N", "tangential rail force on the vehicle at wheel B2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("B2.v0", wheel(2, signal::V0), "m/s", "slip velocity of wheel B2: v - r_B2*w (> 0 skid, < 0 spin)"),
     V::output("B2.w", wheel(2, signal::W), "rad/s", "speed of wheel B2").display("rpm"),
     V::output("B2.P_peak", wheel(2, signal::P_PEAK), "N", "running maximum of B2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
     V::output("B2.P_min", wheel(2, signal::P_MIN), "N", "running minimum of B2.P over the internal solution").display("kN").initially_depends_on(REST),
     V::output("B2.W_slip", wheel(2, signal::W_SLIP), "J", "friction work dissipated at wheel B2 (a wear indicator)"),
-    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(&["B3.zr"]).initially_depends_on(REST),
+    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(&["B3.zr", "B3.zr_rate"]).initially_depends_on(REST),
     V::output("B3.F", wheel(3, signal::F), "N", "tangential rail force on the vehicle at wheel B3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
     V::output("B3.v0", wheel(3, signal::V0), "m/s", "slip velocity of wheel B3: v - r_B3*w (> 0 skid, < 0 spin)"),
     V::output("B3.w", wheel(3, signal::W), "rad/s", "speed of wheel B3").display("rpm"),
@@ -282,13 +286,28 @@ const TWISTS: &[&str] = &[
     "A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "B.w1", "B.q2", "B2.w", "B.q3", "B3.w",
 ];
 /// What the loads P_j = kv d_j + dv d_j' take (docs/vehicle.md section 2): the frame's
-/// coordinates and rates, the rail heights, and the profile under the wheel at its track
-/// position x + x_j, whose rate is the slope times v. The roll acceleration takes the loads
-/// only: the traction's moment h F_total acts on the pitch (section 3), and about the
-/// centre of mass the roll sees none of it. The track damping's power and the rails' work
-/// take the compressions, their rates and the loads.
+/// coordinates and rates, the rail heights and their rate inputs, and the profile under the
+/// wheel at its track position x + x_j, whose rate is the slope times v. The roll
+/// acceleration takes the loads only: the traction's moment h F_total acts on the pitch
+/// (section 3), and about the centre of mass the roll sees none of it. The track damping's
+/// power and the rails' work take the compressions, their rates and the loads.
 const LOADS: &[&str] = &[
-    "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate", "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
+    "A2.zr",
+    "A3.zr",
+    "B2.zr",
+    "B3.zr",
+    "A2.zr_rate",
+    "A3.zr_rate",
+    "B2.zr_rate",
+    "B3.zr_rate",
 ];
 /// The wheels' and the vehicle's accelerations, the frame's heave and pitch accelerations
 /// and the weight transfer's power, over all modes: a moving vehicle's v' couples every
@@ -296,39 +315,140 @@ const LOADS: &[&str] = &[
 /// slipping wheels' kinetic forces take f0_j P_j, and F_total = M v' drives the pitch. Not
 /// the motor torques: they reach the wheels through the twists only.
 const ACCELERATION: &[&str] = &[
-    "A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "B.w1", "B.q2", "B2.w", "B.q3", "B3.w", "A2.f0",
-    "A3.f0", "B2.f0", "B3.f0", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate", "A2.zr",
-    "A3.zr", "B2.zr", "B3.zr",
+    "A.w1",
+    "A.q2",
+    "A2.w",
+    "A.q3",
+    "A3.w",
+    "B.w1",
+    "B.q2",
+    "B2.w",
+    "B.q3",
+    "B3.w",
+    "A2.f0",
+    "A3.f0",
+    "B2.f0",
+    "B3.f0",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
+    "A2.zr",
+    "A3.zr",
+    "B2.zr",
+    "B3.zr",
+    "A2.zr_rate",
+    "A3.zr_rate",
+    "B2.zr_rate",
+    "B3.zr_rate",
 ];
 /// The rolling losses R_j w_j: a turning wheel's R_j = k P_j s_j takes its load; where
 /// R_j takes the branch moments and the friction (a held wheel, the shared moments at
 /// rest) the wheel stands, w_j = 0.
 const ROLLING: &[&str] = &[
-    "A2.w", "A3.w", "B2.w", "B3.w", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
-    "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+    "A2.w",
+    "A3.w",
+    "B2.w",
+    "B3.w",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
+    "A2.zr",
+    "A3.zr",
+    "B2.zr",
+    "B3.zr",
+    "A2.zr_rate",
+    "A3.zr_rate",
+    "B2.zr_rate",
+    "B3.zr_rate",
 ];
 /// A wheel's friction power -F_j v0_j while it slips: F_j = -c_j fk_ratio f0_j P_j, its own
 /// load, and v0_j = v - r_j w_j.
 const SLIP_A2: &[&str] = &[
-    "A2.w", "A2.f0", "A2.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+    "A2.w",
+    "A2.f0",
+    "A2.zr",
+    "A2.zr_rate",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
 ];
 const SLIP_A3: &[&str] = &[
-    "A3.w", "A3.f0", "A3.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+    "A3.w",
+    "A3.f0",
+    "A3.zr",
+    "A3.zr_rate",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
 ];
 const SLIP_B2: &[&str] = &[
-    "B2.w", "B2.f0", "B2.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+    "B2.w",
+    "B2.f0",
+    "B2.zr",
+    "B2.zr_rate",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
 ];
 const SLIP_B3: &[&str] = &[
-    "B3.w", "B3.f0", "B3.zr", "x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate",
+    "B3.w",
+    "B3.f0",
+    "B3.zr",
+    "B3.zr_rate",
+    "x",
+    "v",
+    "z",
+    "sx",
+    "sy",
+    "z_rate",
+    "sx_rate",
+    "sy_rate",
 ];
 
 /// The inputs the track springs' energy depends on within one instant: the rail-height
 /// inputs' values move the rails under the frame (the compressions follow).
 const ZR: &[&str] = &["A2.zr", "A3.zr", "B2.zr", "B3.zr"];
 /// What a rail force depends on within one instant: the friction coefficients (a slipping
-/// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights.
+/// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights and
+/// their rates.
 const FRICTION: &[&str] = &[
-    "A2.f0", "A3.f0", "B2.f0", "B3.f0", "A2.zr", "A3.zr", "B2.zr", "B3.zr",
+    "A2.f0",
+    "A3.f0",
+    "B2.f0",
+    "B3.f0",
+    "A2.zr",
+    "A3.zr",
+    "B2.zr",
+    "B3.zr",
+    "A2.zr_rate",
+    "A3.zr_rate",
+    "B2.zr_rate",
+    "B3.zr_rate",
 ];
 
 /// What the static start depends on (docs/vehicle.md section 5): the frame, its contacts

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailVehicle"
-  instantiationToken="{86af6d17-dadf-9a9d-fd39-6c43562e4ea5}"
+  instantiationToken="{3c51a1f9-460d-cc89-5403-a997554c36dc}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -118,7 +118,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3" tolerance="0.0000000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="157" causality="independent" variability="continuous" unit="s" description="simulation time"/>
+    <Float64 name="time" valueReference="161" causality="independent" variability="continuous" unit="s" description="simulation time"/>
     <Enumeration name="mechanism" valueReference="0" description="both drive groups: 1 rigid_axle (statically indeterminate, paper eq. 2), 2 differential (paper eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="Mechanism" start="1"/>
     <Float64 name="J1" valueReference="1" description="rotor moment of inertia of each drive group, reduced to the wheel axis" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="850"/>
     <Float64 name="J2" valueReference="2" description="moment of inertia of each group's left branch (wheel 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="400"/>
@@ -162,189 +162,189 @@
     <Float64 name="A3.zr" valueReference="38" description="rail height offset under wheel A3, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="B2.zr" valueReference="39" description="rail height offset under wheel B2, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="B3.zr" valueReference="40" description="rail height offset under wheel B3, added to the track profile" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="A.M12" valueReference="41" description="moment in group A's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A.M13" valueReference="42" description="moment in group A's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A.w1" valueReference="43" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="A.M_motor" valueReference="44" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A.M12_peak" valueReference="45" description="running maximum of abs(A.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A.M13_peak" valueReference="46" description="running maximum of abs(A.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.M12" valueReference="47" description="moment in group B's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.M13" valueReference="48" description="moment in group B's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.w1" valueReference="49" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="B.M_motor" valueReference="50" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.M12_peak" valueReference="51" description="running maximum of abs(B.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="B.M13_peak" valueReference="52" description="running maximum of abs(B.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
-    <Float64 name="A2.P" valueReference="53" description="vertical load on wheel A2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A2.F" valueReference="54" description="tangential rail force on the vehicle at wheel A2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A2.v0" valueReference="55" description="slip velocity of wheel A2: v - r_A2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="A2.w" valueReference="56" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="A2.P_peak" valueReference="57" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A2.P_min" valueReference="58" description="running minimum of A2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A2.W_slip" valueReference="59" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="A3.P" valueReference="60" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A3.F" valueReference="61" description="tangential rail force on the vehicle at wheel A3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A3.v0" valueReference="62" description="slip velocity of wheel A3: v - r_A3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="A3.w" valueReference="63" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="A3.P_peak" valueReference="64" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A3.P_min" valueReference="65" description="running minimum of A3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="A3.W_slip" valueReference="66" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="B2.P" valueReference="67" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B2.F" valueReference="68" description="tangential rail force on the vehicle at wheel B2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B2.v0" valueReference="69" description="slip velocity of wheel B2: v - r_B2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="B2.w" valueReference="70" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="B2.P_peak" valueReference="71" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B2.P_min" valueReference="72" description="running minimum of B2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B2.W_slip" valueReference="73" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="B3.P" valueReference="74" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B3.F" valueReference="75" description="tangential rail force on the vehicle at wheel B3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B3.v0" valueReference="76" description="slip velocity of wheel B3: v - r_B3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
-    <Float64 name="B3.w" valueReference="77" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
-    <Float64 name="B3.P_peak" valueReference="78" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B3.P_min" valueReference="79" description="running minimum of B3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
-    <Float64 name="B3.W_slip" valueReference="80" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Int32 name="A2.mode" valueReference="81" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="A3.mode" valueReference="82" description="contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B2.mode" valueReference="83" description="contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B3.mode" valueReference="84" description="contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Boolean name="A2.contact" valueReference="85" description="wheel A2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Boolean name="A3.contact" valueReference="86" description="wheel A3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Boolean name="B2.contact" valueReference="87" description="wheel B2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Boolean name="B3.contact" valueReference="88" description="wheel B3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="A2.slips" valueReference="89" description="number of stick -&gt; slip transitions of wheel A2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="A3.slips" valueReference="90" description="number of stick -&gt; slip transitions of wheel A3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B2.slips" valueReference="91" description="number of stick -&gt; slip transitions of wheel B2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B3.slips" valueReference="92" description="number of stick -&gt; slip transitions of wheel B3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="A2.lift_offs" valueReference="93" description="number of lift-offs of wheel A2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="A3.lift_offs" valueReference="94" description="number of lift-offs of wheel A3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B2.lift_offs" valueReference="95" description="number of lift-offs of wheel B2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Int32 name="B3.lift_offs" valueReference="96" description="number of lift-offs of wheel B3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Float64 name="v" valueReference="97" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s" nominal="1"/>
-    <Float64 name="x" valueReference="98" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="1"/>
-    <Float64 name="z" valueReference="99" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="0.001"/>
-    <Float64 name="sx" valueReference="100" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
-    <Float64 name="sy" valueReference="101" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
-    <Boolean name="at_rest" valueReference="102" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
-    <Float64 name="E_motor" valueReference="103" description="work done by both motors" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="E_kinetic" valueReference="104" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_elastic" valueReference="105" description="elastic energy: the shafts and the track springs in contact" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_potential" valueReference="106" description="change of the frame's gravity potential since the start" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_damping" valueReference="107" description="energy dissipated by the shaft and track damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="E_rolling" valueReference="108" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="E_released" valueReference="109" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
-    <Float64 name="W_rail" valueReference="110" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="W_transfer" valueReference="111" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
-    <Float64 name="A.phi1" valueReference="112" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
-    <Float64 name="A.q2" valueReference="113" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="A.q3" valueReference="114" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="A.delta" valueReference="115" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="B.phi1" valueReference="116" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
-    <Float64 name="B.q2" valueReference="117" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="B.q3" valueReference="118" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="B.delta" valueReference="119" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
-    <Float64 name="z_rate" valueReference="120" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="sx_rate" valueReference="121" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
-    <Float64 name="sy_rate" valueReference="122" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
-    <Float64 name="E_damping_shafts" valueReference="123" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
-    <Float64 name="E_damping_track" valueReference="124" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
-    <Float64 name="der(A.phi1)" valueReference="125" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="112"/>
-    <Float64 name="der(A.w1)" valueReference="126" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="43"/>
-    <Float64 name="der(A.q2)" valueReference="127" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="113"/>
-    <Float64 name="der(A2.w)" valueReference="128" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="56"/>
-    <Float64 name="der(A.q3)" valueReference="129" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="114"/>
-    <Float64 name="der(A3.w)" valueReference="130" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="63"/>
-    <Float64 name="der(A.delta)" valueReference="131" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="115"/>
-    <Float64 name="der(B.phi1)" valueReference="132" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="116"/>
-    <Float64 name="der(B.w1)" valueReference="133" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="49"/>
-    <Float64 name="der(B.q2)" valueReference="134" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="117"/>
-    <Float64 name="der(B2.w)" valueReference="135" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="70"/>
-    <Float64 name="der(B.q3)" valueReference="136" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="118"/>
-    <Float64 name="der(B3.w)" valueReference="137" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="77"/>
-    <Float64 name="der(B.delta)" valueReference="138" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="119"/>
-    <Float64 name="der(x)" valueReference="139" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="98"/>
-    <Float64 name="der(v)" valueReference="140" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="97"/>
-    <Float64 name="der(z)" valueReference="141" description="heave rate" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="99"/>
-    <Float64 name="der(sx)" valueReference="142" description="pitch rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="100"/>
-    <Float64 name="der(sy)" valueReference="143" description="roll rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="101"/>
-    <Float64 name="der(z_rate)" valueReference="144" description="heave acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="120"/>
-    <Float64 name="der(sx_rate)" valueReference="145" description="pitch acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="121"/>
-    <Float64 name="der(sy_rate)" valueReference="146" description="roll acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="122"/>
-    <Float64 name="der(E_motor)" valueReference="147" description="power of both motors" causality="local" variability="continuous" initial="calculated" unit="W" derivative="103"/>
-    <Float64 name="der(E_damping_shafts)" valueReference="148" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="123"/>
-    <Float64 name="der(E_rolling)" valueReference="149" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W" derivative="108"/>
-    <Float64 name="der(A2.W_slip)" valueReference="150" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="59"/>
-    <Float64 name="der(A3.W_slip)" valueReference="151" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="66"/>
-    <Float64 name="der(B2.W_slip)" valueReference="152" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="73"/>
-    <Float64 name="der(B3.W_slip)" valueReference="153" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="80"/>
-    <Float64 name="der(E_damping_track)" valueReference="154" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="124"/>
-    <Float64 name="der(W_rail)" valueReference="155" description="power of the moving rails" causality="local" variability="continuous" initial="calculated" unit="W" derivative="110"/>
-    <Float64 name="der(W_transfer)" valueReference="156" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated" unit="W" derivative="111"/>
-    <Float64 name="event_indicator_1" valueReference="158" description="switching function 1 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_2" valueReference="159" description="switching function 2 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_3" valueReference="160" description="switching function 3 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_4" valueReference="161" description="switching function 4 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_5" valueReference="162" description="switching function 5 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_6" valueReference="163" description="switching function 6 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_7" valueReference="164" description="switching function 7 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_8" valueReference="165" description="switching function 8 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_9" valueReference="166" description="switching function 9 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_10" valueReference="167" description="switching function 10 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_11" valueReference="168" description="switching function 11 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_12" valueReference="169" description="switching function 12 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_13" valueReference="170" description="switching function 13 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_14" valueReference="171" description="switching function 14 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_15" valueReference="172" description="switching function 15 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_16" valueReference="173" description="switching function 16 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_17" valueReference="174" description="switching function 17 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_18" valueReference="175" description="switching function 18 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_19" valueReference="176" description="switching function 19 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_20" valueReference="177" description="switching function 20 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_21" valueReference="178" description="switching function 21 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_22" valueReference="179" description="switching function 22 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_23" valueReference="180" description="switching function 23 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_24" valueReference="181" description="switching function 24 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_25" valueReference="182" description="switching function 25 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator_26" valueReference="183" description="switching function 26 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="A2.zr_rate" valueReference="41" description="rate of A2.zr for model exchange, which has no input derivatives: the rail under wheel A2 moves at A2.zr_rate plus the input derivative of A2.zr (co-simulation's); give one of the two" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="A3.zr_rate" valueReference="42" description="rate of A3.zr for model exchange, which has no input derivatives: the rail under wheel A3 moves at A3.zr_rate plus the input derivative of A3.zr (co-simulation's); give one of the two" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="B2.zr_rate" valueReference="43" description="rate of B2.zr for model exchange, which has no input derivatives: the rail under wheel B2 moves at B2.zr_rate plus the input derivative of B2.zr (co-simulation's); give one of the two" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="B3.zr_rate" valueReference="44" description="rate of B3.zr for model exchange, which has no input derivatives: the rail under wheel B3 moves at B3.zr_rate plus the input derivative of B3.zr (co-simulation's); give one of the two" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="A.M12" valueReference="45" description="moment in group A's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M13" valueReference="46" description="moment in group A's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.w1" valueReference="47" description="rotor speed of group A, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="A.M_motor" valueReference="48" description="motor torque of group A: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M12_peak" valueReference="49" description="running maximum of abs(A.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A.M13_peak" valueReference="50" description="running maximum of abs(A.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M12" valueReference="51" description="moment in group B's left branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M13" valueReference="52" description="moment in group B's right branch, elastic plus dissipative" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.w1" valueReference="53" description="rotor speed of group B, reduced to the wheel axis" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="B.M_motor" valueReference="54" description="motor torque of group B: a - b*w1 + tau_ext" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M12_peak" valueReference="55" description="running maximum of abs(B.M12) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="B.M13_peak" valueReference="56" description="running maximum of abs(B.M13) over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N.m" displayUnit="kN.m"/>
+    <Float64 name="A2.P" valueReference="57" description="vertical load on wheel A2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.F" valueReference="58" description="tangential rail force on the vehicle at wheel A2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.v0" valueReference="59" description="slip velocity of wheel A2: v - r_A2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="A2.w" valueReference="60" description="speed of wheel A2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="A2.P_peak" valueReference="61" description="running maximum of A2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.P_min" valueReference="62" description="running minimum of A2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A2.W_slip" valueReference="63" description="friction work dissipated at wheel A2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="A3.P" valueReference="64" description="vertical load on wheel A3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.F" valueReference="65" description="tangential rail force on the vehicle at wheel A3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.v0" valueReference="66" description="slip velocity of wheel A3: v - r_A3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="A3.w" valueReference="67" description="speed of wheel A3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="A3.P_peak" valueReference="68" description="running maximum of A3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.P_min" valueReference="69" description="running minimum of A3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="A3.W_slip" valueReference="70" description="friction work dissipated at wheel A3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="B2.P" valueReference="71" description="vertical load on wheel B2; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.F" valueReference="72" description="tangential rail force on the vehicle at wheel B2, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.v0" valueReference="73" description="slip velocity of wheel B2: v - r_B2*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="B2.w" valueReference="74" description="speed of wheel B2" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="B2.P_peak" valueReference="75" description="running maximum of B2.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.P_min" valueReference="76" description="running minimum of B2.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B2.W_slip" valueReference="77" description="friction work dissipated at wheel B2 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="B3.P" valueReference="78" description="vertical load on wheel B3; 0 while lifted" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.F" valueReference="79" description="tangential rail force on the vehicle at wheel B3, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.v0" valueReference="80" description="slip velocity of wheel B3: v - r_B3*w (&gt; 0 skid, &lt; 0 spin)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s"/>
+    <Float64 name="B3.w" valueReference="81" description="speed of wheel B3" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="rad/s" displayUnit="rpm" nominal="1"/>
+    <Float64 name="B3.P_peak" valueReference="82" description="running maximum of B3.P over the internal solution (touch-down shocks)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.P_min" valueReference="83" description="running minimum of B3.P over the internal solution" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="N" displayUnit="kN"/>
+    <Float64 name="B3.W_slip" valueReference="84" description="friction work dissipated at wheel B3 (a wear indicator)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Int32 name="A2.mode" valueReference="85" description="contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.mode" valueReference="86" description="contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.mode" valueReference="87" description="contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.mode" valueReference="88" description="contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="A2.contact" valueReference="89" description="wheel A2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="A3.contact" valueReference="90" description="wheel A3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="B2.contact" valueReference="91" description="wheel B2 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Boolean name="B3.contact" valueReference="92" description="wheel B3 is in contact with its rail" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A2.slips" valueReference="93" description="number of stick -&gt; slip transitions of wheel A2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.slips" valueReference="94" description="number of stick -&gt; slip transitions of wheel A3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.slips" valueReference="95" description="number of stick -&gt; slip transitions of wheel B2 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.slips" valueReference="96" description="number of stick -&gt; slip transitions of wheel B3 (a touch-down in slip is not one)" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A2.lift_offs" valueReference="97" description="number of lift-offs of wheel A2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="A3.lift_offs" valueReference="98" description="number of lift-offs of wheel A3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B2.lift_offs" valueReference="99" description="number of lift-offs of wheel B2" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Int32 name="B3.lift_offs" valueReference="100" description="number of lift-offs of wheel B3" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Float64 name="v" valueReference="101" description="vehicle velocity, forward positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m/s" nominal="1"/>
+    <Float64 name="x" valueReference="102" description="vehicle position along the track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="1"/>
+    <Float64 name="z" valueReference="103" description="heave of the wheel rectangle's centre, from the unloaded perfect track" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="m" nominal="0.001"/>
+    <Float64 name="sx" valueReference="104" description="pitch slope of the frame, front up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
+    <Float64 name="sy" valueReference="105" description="roll slope of the frame, left up positive" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="1" nominal="0.001"/>
+    <Boolean name="at_rest" valueReference="106" description="the vehicle is held at rest by rolling resistance" causality="output" variability="discrete" initial="calculated" intermediateUpdate="true"/>
+    <Float64 name="E_motor" valueReference="107" description="work done by both motors" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="E_kinetic" valueReference="108" description="kinetic energy: rotating parts, translation, frame heave, pitch and roll" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_elastic" valueReference="109" description="elastic energy: the shafts and the track springs in contact" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_potential" valueReference="110" description="change of the frame's gravity potential since the start" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_damping" valueReference="111" description="energy dissipated by the shaft and track damping" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="E_rolling" valueReference="112" description="energy dissipated by rolling resistance" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="E_released" valueReference="113" description="track spring energy released at lift-offs, less that taken up at touch-downs" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J"/>
+    <Float64 name="W_rail" valueReference="114" description="work of the moving rails (rail-height inputs and the profile under a moving wheel)" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="W_transfer" valueReference="115" description="work of the weight-transfer term h*F_total on the frame's pitch" causality="output" variability="continuous" initial="calculated" intermediateUpdate="true" unit="J" nominal="1"/>
+    <Float64 name="A.phi1" valueReference="116" description="rotor angle of group A, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
+    <Float64 name="A.q2" valueReference="117" description="twist of group A's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="A.q3" valueReference="118" description="twist of group A's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="A.delta" valueReference="119" description="differential of group A: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.phi1" valueReference="120" description="rotor angle of group B, reduced to the wheel axis (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="1"/>
+    <Float64 name="B.q2" valueReference="121" description="twist of group B's left branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.q3" valueReference="122" description="twist of group B's right branch (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="B.delta" valueReference="123" description="differential of group B: half the angle between its output shafts, 0 for the rigid axle (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.01"/>
+    <Float64 name="z_rate" valueReference="124" description="heave rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
+    <Float64 name="sx_rate" valueReference="125" description="pitch rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
+    <Float64 name="sy_rate" valueReference="126" description="roll rate of the frame (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="1/s" nominal="0.01"/>
+    <Float64 name="E_damping_shafts" valueReference="127" description="energy dissipated by the shaft damping (a continuous state; E_damping less the track's)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="E_damping_track" valueReference="128" description="energy dissipated by the track damping (a continuous state)" causality="local" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="der(A.phi1)" valueReference="129" description="rotor speed of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="116"/>
+    <Float64 name="der(A.w1)" valueReference="130" description="rotor acceleration of group A" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="47"/>
+    <Float64 name="der(A.q2)" valueReference="131" description="twist rate of group A's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="117"/>
+    <Float64 name="der(A2.w)" valueReference="132" description="acceleration of wheel A2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="60"/>
+    <Float64 name="der(A.q3)" valueReference="133" description="twist rate of group A's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="118"/>
+    <Float64 name="der(A3.w)" valueReference="134" description="acceleration of wheel A3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="67"/>
+    <Float64 name="der(A.delta)" valueReference="135" description="rate of group A's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="119"/>
+    <Float64 name="der(B.phi1)" valueReference="136" description="rotor speed of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="120"/>
+    <Float64 name="der(B.w1)" valueReference="137" description="rotor acceleration of group B" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="53"/>
+    <Float64 name="der(B.q2)" valueReference="138" description="twist rate of group B's left branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="121"/>
+    <Float64 name="der(B2.w)" valueReference="139" description="acceleration of wheel B2" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="74"/>
+    <Float64 name="der(B.q3)" valueReference="140" description="twist rate of group B's right branch" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="122"/>
+    <Float64 name="der(B3.w)" valueReference="141" description="acceleration of wheel B3" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="81"/>
+    <Float64 name="der(B.delta)" valueReference="142" description="rate of group B's differential half angle" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="123"/>
+    <Float64 name="der(x)" valueReference="143" description="vehicle velocity, as the derivative of x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="102"/>
+    <Float64 name="der(v)" valueReference="144" description="vehicle acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="101"/>
+    <Float64 name="der(z)" valueReference="145" description="heave rate" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="103"/>
+    <Float64 name="der(sx)" valueReference="146" description="pitch rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="104"/>
+    <Float64 name="der(sy)" valueReference="147" description="roll rate" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="105"/>
+    <Float64 name="der(z_rate)" valueReference="148" description="heave acceleration" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="124"/>
+    <Float64 name="der(sx_rate)" valueReference="149" description="pitch acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="125"/>
+    <Float64 name="der(sy_rate)" valueReference="150" description="roll acceleration" causality="local" variability="continuous" initial="calculated" unit="1/s2" derivative="126"/>
+    <Float64 name="der(E_motor)" valueReference="151" description="power of both motors" causality="local" variability="continuous" initial="calculated" unit="W" derivative="107"/>
+    <Float64 name="der(E_damping_shafts)" valueReference="152" description="power dissipated by the shaft damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="127"/>
+    <Float64 name="der(E_rolling)" valueReference="153" description="power dissipated by rolling resistance" causality="local" variability="continuous" initial="calculated" unit="W" derivative="112"/>
+    <Float64 name="der(A2.W_slip)" valueReference="154" description="friction power at wheel A2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="63"/>
+    <Float64 name="der(A3.W_slip)" valueReference="155" description="friction power at wheel A3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="70"/>
+    <Float64 name="der(B2.W_slip)" valueReference="156" description="friction power at wheel B2" causality="local" variability="continuous" initial="calculated" unit="W" derivative="77"/>
+    <Float64 name="der(B3.W_slip)" valueReference="157" description="friction power at wheel B3" causality="local" variability="continuous" initial="calculated" unit="W" derivative="84"/>
+    <Float64 name="der(E_damping_track)" valueReference="158" description="power dissipated by the track damping" causality="local" variability="continuous" initial="calculated" unit="W" derivative="128"/>
+    <Float64 name="der(W_rail)" valueReference="159" description="power of the moving rails" causality="local" variability="continuous" initial="calculated" unit="W" derivative="114"/>
+    <Float64 name="der(W_transfer)" valueReference="160" description="power of the weight-transfer term" causality="local" variability="continuous" initial="calculated" unit="W" derivative="115"/>
+    <Float64 name="event_indicator_1" valueReference="162" description="switching function 1 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_2" valueReference="163" description="switching function 2 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_3" valueReference="164" description="switching function 3 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_4" valueReference="165" description="switching function 4 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_5" valueReference="166" description="switching function 5 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_6" valueReference="167" description="switching function 6 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_7" valueReference="168" description="switching function 7 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_8" valueReference="169" description="switching function 8 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_9" valueReference="170" description="switching function 9 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_10" valueReference="171" description="switching function 10 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_11" valueReference="172" description="switching function 11 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_12" valueReference="173" description="switching function 12 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_13" valueReference="174" description="switching function 13 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_14" valueReference="175" description="switching function 14 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_15" valueReference="176" description="switching function 15 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_16" valueReference="177" description="switching function 16 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_17" valueReference="178" description="switching function 17 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_18" valueReference="179" description="switching function 18 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_19" valueReference="180" description="switching function 19 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_20" valueReference="181" description="switching function 20 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_21" valueReference="182" description="switching function 21 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_22" valueReference="183" description="switching function 22 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_23" valueReference="184" description="switching function 23 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_24" valueReference="185" description="switching function 24 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_25" valueReference="186" description="switching function 25 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator_26" valueReference="187" description="switching function 26 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies="31"/>
     <Output valueReference="45" dependencies=""/>
     <Output valueReference="46" dependencies=""/>
     <Output valueReference="47" dependencies=""/>
-    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="48" dependencies="31"/>
     <Output valueReference="49" dependencies=""/>
-    <Output valueReference="50" dependencies="32"/>
+    <Output valueReference="50" dependencies=""/>
     <Output valueReference="51" dependencies=""/>
     <Output valueReference="52" dependencies=""/>
-    <Output valueReference="53" dependencies="37"/>
-    <Output valueReference="54" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies="32"/>
     <Output valueReference="55" dependencies=""/>
     <Output valueReference="56" dependencies=""/>
-    <Output valueReference="57" dependencies=""/>
-    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="57" dependencies="37 41"/>
+    <Output valueReference="58" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
     <Output valueReference="59" dependencies=""/>
-    <Output valueReference="60" dependencies="38"/>
-    <Output valueReference="61" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
     <Output valueReference="63" dependencies=""/>
-    <Output valueReference="64" dependencies=""/>
-    <Output valueReference="65" dependencies=""/>
+    <Output valueReference="64" dependencies="38 42"/>
+    <Output valueReference="65" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
     <Output valueReference="66" dependencies=""/>
-    <Output valueReference="67" dependencies="39"/>
-    <Output valueReference="68" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="67" dependencies=""/>
+    <Output valueReference="68" dependencies=""/>
     <Output valueReference="69" dependencies=""/>
     <Output valueReference="70" dependencies=""/>
-    <Output valueReference="71" dependencies=""/>
-    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="71" dependencies="39 43"/>
+    <Output valueReference="72" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
     <Output valueReference="73" dependencies=""/>
-    <Output valueReference="74" dependencies="40"/>
-    <Output valueReference="75" dependencies="33 34 35 36 37 38 39 40"/>
+    <Output valueReference="74" dependencies=""/>
+    <Output valueReference="75" dependencies=""/>
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
-    <Output valueReference="78" dependencies=""/>
-    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="78" dependencies="40 44"/>
+    <Output valueReference="79" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies=""/>
@@ -370,120 +370,120 @@
     <Output valueReference="102" dependencies=""/>
     <Output valueReference="103" dependencies=""/>
     <Output valueReference="104" dependencies=""/>
-    <Output valueReference="105" dependencies="37 38 39 40"/>
+    <Output valueReference="105" dependencies=""/>
     <Output valueReference="106" dependencies=""/>
     <Output valueReference="107" dependencies=""/>
     <Output valueReference="108" dependencies=""/>
-    <Output valueReference="109" dependencies=""/>
+    <Output valueReference="109" dependencies="37 38 39 40"/>
     <Output valueReference="110" dependencies=""/>
     <Output valueReference="111" dependencies=""/>
-    <ContinuousStateDerivative valueReference="125" dependencies="43"/>
-    <ContinuousStateDerivative valueReference="126" dependencies="31 43 56 63 113 114"/>
-    <ContinuousStateDerivative valueReference="127" dependencies="43 56 63 113 114"/>
-    <ContinuousStateDerivative valueReference="128" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="129" dependencies="43 56 63 113 114"/>
-    <ContinuousStateDerivative valueReference="130" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="131" dependencies="43 56 63 113 114"/>
-    <ContinuousStateDerivative valueReference="132" dependencies="49"/>
-    <ContinuousStateDerivative valueReference="133" dependencies="32 49 70 77 117 118"/>
-    <ContinuousStateDerivative valueReference="134" dependencies="49 70 77 117 118"/>
-    <ContinuousStateDerivative valueReference="135" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="136" dependencies="49 70 77 117 118"/>
-    <ContinuousStateDerivative valueReference="137" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="138" dependencies="49 70 77 117 118"/>
-    <ContinuousStateDerivative valueReference="139" dependencies="97"/>
-    <ContinuousStateDerivative valueReference="140" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="141" dependencies="120"/>
-    <ContinuousStateDerivative valueReference="142" dependencies="121"/>
-    <ContinuousStateDerivative valueReference="143" dependencies="122"/>
-    <ContinuousStateDerivative valueReference="144" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="145" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <ContinuousStateDerivative valueReference="146" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="147" dependencies="31 32 43 49"/>
-    <ContinuousStateDerivative valueReference="148" dependencies="43 49 56 63 70 77 113 114 117 118"/>
-    <ContinuousStateDerivative valueReference="149" dependencies="37 38 39 40 56 63 70 77 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="150" dependencies="33 37 56 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="151" dependencies="34 38 63 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="152" dependencies="35 39 70 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="153" dependencies="36 40 77 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="154" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="155" dependencies="37 38 39 40 97 98 99 100 101 120 121 122"/>
-    <ContinuousStateDerivative valueReference="156" dependencies="33 34 35 36 37 38 39 40 43 49 56 63 70 77 97 98 99 100 101 113 114 117 118 120 121 122"/>
-    <InitialUnknown valueReference="41" dependencies=""/>
-    <InitialUnknown valueReference="42" dependencies=""/>
-    <InitialUnknown valueReference="43" dependencies=""/>
-    <InitialUnknown valueReference="44" dependencies="8 31"/>
+    <Output valueReference="112" dependencies=""/>
+    <Output valueReference="113" dependencies=""/>
+    <Output valueReference="114" dependencies=""/>
+    <Output valueReference="115" dependencies=""/>
+    <ContinuousStateDerivative valueReference="129" dependencies="47"/>
+    <ContinuousStateDerivative valueReference="130" dependencies="31 47 60 67 117 118"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="47 60 67 117 118"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="133" dependencies="47 60 67 117 118"/>
+    <ContinuousStateDerivative valueReference="134" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="135" dependencies="47 60 67 117 118"/>
+    <ContinuousStateDerivative valueReference="136" dependencies="53"/>
+    <ContinuousStateDerivative valueReference="137" dependencies="32 53 74 81 121 122"/>
+    <ContinuousStateDerivative valueReference="138" dependencies="53 74 81 121 122"/>
+    <ContinuousStateDerivative valueReference="139" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="53 74 81 121 122"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="142" dependencies="53 74 81 121 122"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="101"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="124"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="125"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="126"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="37 38 39 40 41 42 43 44 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="151" dependencies="31 32 47 53"/>
+    <ContinuousStateDerivative valueReference="152" dependencies="47 53 60 67 74 81 117 118 121 122"/>
+    <ContinuousStateDerivative valueReference="153" dependencies="37 38 39 40 41 42 43 44 60 67 74 81 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="154" dependencies="33 37 41 60 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="155" dependencies="34 38 42 67 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="156" dependencies="35 39 43 74 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="157" dependencies="36 40 44 81 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="158" dependencies="37 38 39 40 41 42 43 44 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="159" dependencies="37 38 39 40 41 42 43 44 101 102 103 104 105 124 125 126"/>
+    <ContinuousStateDerivative valueReference="160" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
     <InitialUnknown valueReference="45" dependencies=""/>
     <InitialUnknown valueReference="46" dependencies=""/>
     <InitialUnknown valueReference="47" dependencies=""/>
-    <InitialUnknown valueReference="48" dependencies=""/>
+    <InitialUnknown valueReference="48" dependencies="8 31"/>
     <InitialUnknown valueReference="49" dependencies=""/>
-    <InitialUnknown valueReference="50" dependencies="8 32"/>
+    <InitialUnknown valueReference="50" dependencies=""/>
     <InitialUnknown valueReference="51" dependencies=""/>
     <InitialUnknown valueReference="52" dependencies=""/>
-    <InitialUnknown valueReference="53" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="53" dependencies=""/>
+    <InitialUnknown valueReference="54" dependencies="8 32"/>
     <InitialUnknown valueReference="55" dependencies=""/>
     <InitialUnknown valueReference="56" dependencies=""/>
     <InitialUnknown valueReference="57" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="58" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="58" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="59" dependencies=""/>
-    <InitialUnknown valueReference="60" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="62" dependencies=""/>
+    <InitialUnknown valueReference="60" dependencies=""/>
+    <InitialUnknown valueReference="61" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="62" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="63" dependencies=""/>
     <InitialUnknown valueReference="64" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="65" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="66" dependencies=""/>
-    <InitialUnknown valueReference="67" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="69" dependencies=""/>
+    <InitialUnknown valueReference="67" dependencies=""/>
+    <InitialUnknown valueReference="68" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="69" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="70" dependencies=""/>
     <InitialUnknown valueReference="71" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="72" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="72" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="73" dependencies=""/>
-    <InitialUnknown valueReference="74" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="75" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="76" dependencies=""/>
+    <InitialUnknown valueReference="74" dependencies=""/>
+    <InitialUnknown valueReference="75" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="76" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="77" dependencies=""/>
     <InitialUnknown valueReference="78" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="79" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="79" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="80" dependencies=""/>
-    <InitialUnknown valueReference="81" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="82" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="83" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="84" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="85" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="86" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="87" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="88" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="89" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="90" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="91" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="92" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="93" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="94" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="95" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="96" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="97" dependencies=""/>
-    <InitialUnknown valueReference="98" dependencies=""/>
+    <InitialUnknown valueReference="81" dependencies=""/>
+    <InitialUnknown valueReference="82" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="83" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="84" dependencies=""/>
+    <InitialUnknown valueReference="85" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="86" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="87" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="88" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="89" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="90" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="91" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="92" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="93" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="94" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="95" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="96" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="97" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="98" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="99" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="100" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="101" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="102" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="103" dependencies=""/>
-    <InitialUnknown valueReference="104" dependencies=""/>
+    <InitialUnknown valueReference="101" dependencies=""/>
+    <InitialUnknown valueReference="102" dependencies=""/>
+    <InitialUnknown valueReference="103" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
+    <InitialUnknown valueReference="104" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="105" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
-    <InitialUnknown valueReference="106" dependencies=""/>
+    <InitialUnknown valueReference="106" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 25 26 27 28 29 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="107" dependencies=""/>
     <InitialUnknown valueReference="108" dependencies=""/>
-    <InitialUnknown valueReference="109" dependencies=""/>
+    <InitialUnknown valueReference="109" dependencies="16 17 18 19 20 21 22 24 25 26 27 28 29 37 38 39 40"/>
     <InitialUnknown valueReference="110" dependencies=""/>
     <InitialUnknown valueReference="111" dependencies=""/>
-    <InitialUnknown valueReference="112"/>
-    <InitialUnknown valueReference="113"/>
-    <InitialUnknown valueReference="114"/>
-    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="112" dependencies=""/>
+    <InitialUnknown valueReference="113" dependencies=""/>
+    <InitialUnknown valueReference="114" dependencies=""/>
+    <InitialUnknown valueReference="115" dependencies=""/>
     <InitialUnknown valueReference="116"/>
     <InitialUnknown valueReference="117"/>
     <InitialUnknown valueReference="118"/>
@@ -525,10 +525,10 @@
     <InitialUnknown valueReference="154"/>
     <InitialUnknown valueReference="155"/>
     <InitialUnknown valueReference="156"/>
-    <EventIndicator valueReference="158"/>
-    <EventIndicator valueReference="159"/>
-    <EventIndicator valueReference="160"/>
-    <EventIndicator valueReference="161"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
     <EventIndicator valueReference="162"/>
     <EventIndicator valueReference="163"/>
     <EventIndicator valueReference="164"/>
@@ -551,5 +551,9 @@
     <EventIndicator valueReference="181"/>
     <EventIndicator valueReference="182"/>
     <EventIndicator valueReference="183"/>
+    <EventIndicator valueReference="184"/>
+    <EventIndicator valueReference="185"/>
+    <EventIndicator valueReference="186"/>
+    <EventIndicator valueReference="187"/>
   </ModelStructure>
 </fmiModelDescription>

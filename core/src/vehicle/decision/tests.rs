@@ -58,6 +58,7 @@ impl Case {
             tau_ext: [0.0; 2],
             f0: [0.0; 4],
             zr: [0.0; 4],
+            zr_rate: [0.0; 4],
         };
         Segment {
             drives: &self.drives,

@@ -16,6 +16,7 @@ fn start_inputs() -> VehicleInputs {
         tau_ext: [0.0; 2],
         f0: [0.25; 4],
         zr: [0.0; 4],
+        zr_rate: [0.0; 4],
     }
 }
 
@@ -84,6 +85,7 @@ fn energy_balances_in_one_mode() {
         tau_ext: [0.0; 2],
         f0: [0.0; 4],
         zr: [0.0, 0.0, 0.002, 0.0],
+        zr_rate: [0.0; 4],
     };
     let seg = Segment {
         drives: &drives,
@@ -175,6 +177,7 @@ fn each_group_moves_as_the_drive() {
                 tau_ext: [0.0; 2],
                 f0: [0.0; 4],
                 zr: [0.0; 4],
+                zr_rate: [0.0; 4],
             },
         },
     };

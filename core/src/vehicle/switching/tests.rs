@@ -22,11 +22,13 @@ fn inputs() -> InputRamp<VehicleInputs> {
         tau_ext: [0.0; 2],
         f0: [0.25; 4],
         zr: [0.0; 4],
+        zr_rate: [0.0; 4],
     };
     let slope = VehicleInputs {
         tau_ext: [0.0; 2],
         f0: [0.0; 4],
         zr: [0.0; 4],
+        zr_rate: [0.0; 4],
     };
     InputRamp { value, slope }
 }
