@@ -313,6 +313,21 @@ mod tests {
         u
     }
 
+    /// The changes of contact (on, c) among `changes`: their times and the wheels' new
+    /// (on, c).
+    fn contacts(changes: &[ModeChange]) -> Vec<(f64, [(bool, i8); 4])> {
+        changes
+            .iter()
+            .filter(|c| {
+                (0..4).any(|j| {
+                    let (o, n) = (c.old.wheels[j], c.new.wheels[j]);
+                    o.on != n.on || o.c != n.c
+                })
+            })
+            .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
+            .collect()
+    }
+
     /// warp_beyond's first 0.9 s through Model Exchange: A3 (at zero load) spins and lifts
     /// off, the traction rocks the frame onto B2, which touches down, sticks and slips, as
     /// in co-simulation: the same six contact changes, each within 1e-6 s of co-simulation's
@@ -321,18 +336,6 @@ mod tests {
     fn model_exchange_finds_co_simulation_s_events() {
         let mut p = VehicleParams::default();
         p.frame.e[0] = 0.03;
-        let contacts = |changes: &[ModeChange]| -> Vec<(f64, [(bool, i8); 4])> {
-            changes
-                .iter()
-                .filter(|c| {
-                    (0..4).any(|j| {
-                        let (o, n) = (c.old.wheels[j], c.new.wheels[j]);
-                        o.on != n.on || o.c != n.c
-                    })
-                })
-                .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
-                .collect()
-        };
         let me = contacts(&model_exchange_run(p.clone(), &[], 0.9, 1e-5).0);
         let mut v = at(p, 0.0);
         let mut cs = Vec::new();
@@ -356,18 +359,6 @@ mod tests {
     /// motor work at 3 s within 1e-6 (measured 2.8e-9 and 1.7e-11).
     #[test]
     fn model_exchange_takes_the_rails_rates_as_inputs() {
-        let contacts = |changes: &[ModeChange]| -> Vec<(f64, [(bool, i8); 4])> {
-            changes
-                .iter()
-                .filter(|c| {
-                    (0..4).any(|j| {
-                        c.old.wheels[j].on != c.new.wheels[j].on
-                            || c.old.wheels[j].c != c.new.wheels[j].c
-                    })
-                })
-                .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
-                .collect()
-        };
         let p = VehicleParams::default();
         let (changes, me) = model_exchange_run(p.clone(), RAIL_RAMPS, 3.0, 1e-5);
         let me_events = contacts(&changes);
