@@ -18,7 +18,7 @@ const SIMULTANEOUS: f64 = 1e-9;
 
 impl Vehicle {
     /// f(t, y) in the current modes with the inputs `ramp` (the present's by default).
-    fn rates(&self, y: &Vector, ramp: InputRamp<VehicleInputs>) -> Vector {
+    pub(super) fn rates(&self, y: &Vector, ramp: InputRamp<VehicleInputs>) -> Vector {
         let seg = super::model::segment(&self.fixed, self.mode, self.axle, self.t_in, ramp);
         let mut f = [0.0; DIM];
         seg.eval(self.t, y, &mut f);
@@ -111,6 +111,8 @@ mod tests {
     use super::*;
     use crate::boundary::{Model as _, Settings};
     use crate::vehicle::VehicleParams;
+    use crate::vehicle::cases::{RAIL_RAMPS, Schedule, inputs_at, run};
+    use crate::vehicle::outputs::signal;
     use crate::vehicle::rhs::{ix, speed_index};
 
     /// The vehicle of `p` advanced to `t` with the default inputs.
@@ -123,85 +125,6 @@ mod tests {
         };
         v.advance_to(t, &ramp, &mut |_| {}).unwrap();
         v
-    }
-
-    /// The largest component of |a - b| relative to the largest of |b| (1 at least).
-    fn distance(a: &Vector, b: &Vector) -> f64 {
-        let scale = b.iter().fold(1.0, |m: f64, x| m.max(x.abs()));
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max)
-            / scale
-    }
-
-    /// The exact directional derivative against central differences (a step of 1e-6 of the
-    /// nominal scales along a direction in every state and input: they agree to 1e-6,
-    /// measured 1e-10), in the modes of the differential with a spinning wheel, a rolling
-    /// vehicle, a lifted and a slipping wheel, and a vehicle at rest; along a pure speed
-    /// direction der(x) = v gives exactly 1.
-    #[test]
-    fn the_directional_derivative_agrees_with_central_differences() {
-        let mut warped = VehicleParams::default();
-        warped.frame.e[0] = 0.03;
-        let mut dip = VehicleParams::default();
-        dip.drive.motor_a = 40e3;
-        dip.track = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../validation/tracks/dip_left.csv"
-        )
-        .into();
-        let mut differential = VehicleParams::default();
-        differential.drive.mechanism = crate::model::Mechanism::Differential;
-        differential.drive.motor_a = 40e3;
-        differential.frame.cx = 0.4;
-        differential.frame.cy = 0.5;
-        let cases = [
-            at(differential, 0.1),
-            at(VehicleParams::default(), 1.0),
-            at(warped, 0.5),
-            at(VehicleParams::default(), 0.0),
-            at(dip, 1.27),
-        ];
-        assert!(
-            cases[0].mode.wheels[3].c != 0,
-            "B3 spins on the differential"
-        );
-        assert!(!cases[2].mode.wheels[1].on, "A3 lifted");
-        assert!(
-            cases[4].mode.wheels.iter().any(|w| w.on && w.c != 0),
-            "a wheel slips"
-        );
-        assert_eq!(cases[3].mode.veh, 0, "at rest");
-        for v in &cases {
-            let n = v.exchange_nominals();
-            let dx: Vector = std::array::from_fn(|i| n[i] * ((i * 7 % 11) as f64 - 5.0) / 5.0);
-            let du = VehicleInputs {
-                tau_ext: [300.0, -200.0],
-                f0: [0.01, -0.02, 0.015, 0.005],
-                zr: [1e-5, -2e-5, 0.0, 3e-5],
-            };
-            let exact = v.exchange_tangent(&dx, &du);
-            let h = 1e-6;
-            let side = |s: f64| {
-                let y: Vector = std::array::from_fn(|i| v.y[i] + s * h * dx[i]);
-                let u = &v.ramp.value;
-                let value = VehicleInputs {
-                    tau_ext: std::array::from_fn(|g| u.tau_ext[g] + s * h * du.tau_ext[g]),
-                    f0: std::array::from_fn(|j| u.f0[j] + s * h * du.f0[j]),
-                    zr: std::array::from_fn(|j| u.zr[j] + s * h * du.zr[j]),
-                };
-                v.rates(&y, InputRamp { value, ..v.ramp })
-            };
-            let (plus, minus) = (side(1.0), side(-1.0));
-            let central: Vector = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
-            let d = distance(&exact, &central);
-            assert!(d <= 1e-6, "t = {}: {d:e}", v.t);
-            let mut speed = [0.0; DIM];
-            speed[ix::V] = 1.0;
-            let along = v.exchange_tangent(&speed, &VehicleInputs::ZERO);
-            assert!((along[ix::X] - 1.0).abs() <= 1e-9, "{}", along[ix::X]);
-        }
     }
 
     /// Every event indicator is finite on the perfect track, whose one interval is
@@ -274,12 +197,19 @@ mod tests {
         assert_eq!(saved.validate().unwrap_err().name, "event guard");
     }
 
+    /// The inputs an importer sets at time t: held values, no input derivatives.
+    type Inputs<'a> = &'a dyn Fn(f64) -> VehicleInputs;
+
     /// One classical Runge-Kutta step of length `h` from (t, y0) through the model-exchange
-    /// calls an importer makes; leaves the vehicle at (t + h, y1).
-    fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64) -> Vector {
+    /// calls an importer makes, the inputs `u` set at every evaluation; leaves the vehicle
+    /// at (t + h, y1).
+    fn rk4(v: &mut Vehicle, t: f64, y0: &Vector, h: f64, u: Inputs) -> Vector {
         let f = |v: &mut Vehicle, t: f64, y: &Vector| {
             v.set_time(t);
             v.set_continuous_states(y);
+            let value = u(t);
+            let slope = VehicleInputs::ZERO;
+            v.set_inputs(&InputRamp { value, slope }).unwrap();
             let mut dx = [0.0; DIM];
             v.derivatives(&mut dx);
             dx
@@ -296,46 +226,107 @@ mod tests {
         y1
     }
 
-    /// An importer's loop: fixed RK4 steps of `h`, a step whose end has an event indicator
-    /// below zero (that was not at its start) cut by bisection to `tol` s, then the
-    /// discrete-state update; returns the mode changes and the vehicle at `t_end`.
+    /// An importer's loop: fixed RK4 steps of `h` (cut at the breakpoints of the inputs,
+    /// where the inputs change and an update follows, as at a time event), a step whose end
+    /// has an event indicator below zero (that was not at its start) cut by bisection to
+    /// `tol` s, then the discrete-state update; returns the mode changes and the vehicle.
     fn model_exchange_run(
         p: VehicleParams,
+        schedule: Schedule,
         t_end: f64,
         h: f64,
         tol: f64,
     ) -> (Vec<ModeChange>, Vehicle) {
-        let mut v = at(p, 0.0);
+        let mut v = Vehicle::new(
+            p,
+            me_inputs(schedule, 0.0, 0.0),
+            Settings::default(),
+            0.0,
+            None,
+        )
+        .unwrap();
         v.hand_over_integration();
+        let breaks: Vec<f64> = schedule
+            .iter()
+            .flat_map(|(_, c)| c.0.iter().map(|p| p.0))
+            .collect();
         let mut changes = Vec::new();
         let mut t = 0.0;
         let crossed =
             |z0: &[f64; COUNT], z: &[f64; COUNT]| (0..COUNT).any(|k| z0[k] >= 0.0 && z[k] < 0.0);
-        while t < t_end {
+        while t < t_end - 1e-12 {
+            let next = breaks
+                .iter()
+                .copied()
+                .filter(|&b| b > t + 1e-12)
+                .fold(t_end, f64::min);
+            let step = h.min(next - t);
+            // The segment of the inputs this step lies in.
+            let mid = t + step / 2.0;
+            let u = |tau: f64| me_inputs(schedule, mid, tau);
             let y0 = v.y;
             let z0 = v.exchange_indicators();
-            rk4(&mut v, t, &y0, h);
+            rk4(&mut v, t, &y0, step, &u);
             if !crossed(&z0, &v.exchange_indicators()) {
-                t += h;
+                t = if step == next - t { next } else { t + step };
                 v.completed_step();
+                if t == next {
+                    let value = me_inputs(schedule, t + 1e-9, t);
+                    let slope = VehicleInputs::ZERO;
+                    v.set_inputs(&InputRamp { value, slope }).unwrap();
+                    v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
+                }
                 continue;
             }
-            let (mut lo, mut hi) = (0.0, h);
+            let (mut lo, mut hi) = (0.0, step);
             while hi - lo > tol {
                 let mid = 0.5 * (lo + hi);
-                rk4(&mut v, t, &y0, mid);
+                rk4(&mut v, t, &y0, mid, &u);
                 if crossed(&z0, &v.exchange_indicators()) {
                     hi = mid;
                 } else {
                     lo = mid;
                 }
             }
-            rk4(&mut v, t, &y0, hi);
+            rk4(&mut v, t, &y0, hi, &u);
             t += hi;
             v.completed_step();
             v.update_discrete_states(&mut |c| changes.push(*c)).unwrap();
         }
         (changes, v)
+    }
+
+    /// The inputs of `schedule` at `tau` on the segment between breakpoints that holds `at`,
+    /// with each rail height's rate `zr_rate` its slope there (what a model-exchange importer
+    /// gives: model exchange has no input derivatives).
+    fn me_inputs(schedule: Schedule, at: f64, tau: f64) -> VehicleInputs {
+        let breaks = schedule.iter().flat_map(|(_, c)| c.0.iter().map(|p| p.0));
+        let lo = breaks.clone().filter(|&b| b <= at).fold(0.0, f64::max);
+        let hi = breaks.filter(|&b| b > at).fold(f64::INFINITY, f64::min);
+        let mut u = inputs_at(schedule, tau, tau < hi);
+        if hi.is_finite() {
+            let (a, b) = (
+                inputs_at(schedule, lo, true),
+                inputs_at(schedule, hi, false),
+            );
+            u.zr_rate = std::array::from_fn(|j| (b.zr[j] - a.zr[j]) / (hi - lo));
+        }
+        u
+    }
+
+    /// The changes of contact (on, c) among `changes`: their times and the wheels' new
+    /// (on, c).
+    fn contacts(changes: &[ModeChange]) -> Vec<(f64, [(bool, i8); 4])> {
+        changes
+            .iter()
+            .filter(|c| {
+                (0..4).any(|j| {
+                    let (o, n) = (c.old.wheels[j], c.new.wheels[j]);
+                    o.on != n.on || o.c != n.c
+                })
+            })
+            .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
+            .collect()
     }
 
     /// warp_beyond's first 0.9 s through Model Exchange: A3 (at zero load) spins and lifts
@@ -346,19 +337,7 @@ mod tests {
     fn model_exchange_finds_co_simulation_s_events() {
         let mut p = VehicleParams::default();
         p.frame.e[0] = 0.03;
-        let contacts = |changes: &[ModeChange]| -> Vec<(f64, [(bool, i8); 4])> {
-            changes
-                .iter()
-                .filter(|c| {
-                    (0..4).any(|j| {
-                        let (o, n) = (c.old.wheels[j], c.new.wheels[j]);
-                        o.on != n.on || o.c != n.c
-                    })
-                })
-                .map(|c| (c.time, c.new.wheels.map(|w| (w.on, w.c))))
-                .collect()
-        };
-        let me = contacts(&model_exchange_run(p.clone(), 0.9, 1e-5, 1e-12).0);
+        let me = contacts(&model_exchange_run(p.clone(), &[], 0.9, 1e-5, 1e-12).0);
         let mut v = at(p, 0.0);
         let mut cs = Vec::new();
         let ramp = InputRamp {
@@ -375,6 +354,35 @@ mod tests {
         }
     }
 
+    /// rail_ramps (3 s) through Model Exchange, the rails' rates given as the inputs
+    /// `j.zr_rate` (no input derivatives): co-simulation's twelve contact changes (given the
+    /// rates as input derivatives), each within 1e-6 s (measured 1.3e-8 s), and its W_rail and
+    /// motor work at 3 s within 1e-6 (measured 2.8e-9 and 1.7e-11).
+    #[test]
+    fn model_exchange_takes_the_rails_rates_as_inputs() {
+        let p = VehicleParams::default();
+        let (changes, me) = model_exchange_run(p.clone(), RAIL_RAMPS, 3.0, 1e-5, 1e-12);
+        let me_events = contacts(&changes);
+        let mut cs =
+            Vehicle::new(p, VehicleInputs::default(), Settings::default(), 0.0, None).unwrap();
+        let cs_events = contacts(&run(&mut cs, 3.0, 1e-3, RAIL_RAMPS));
+        assert_eq!(cs_events.len(), 12, "{cs_events:?}");
+        assert_eq!(
+            me_events.len(),
+            cs_events.len(),
+            "{me_events:?}\n{cs_events:?}"
+        );
+        let mut worst = 0.0f64;
+        for (a, b) in me_events.iter().zip(&cs_events) {
+            assert_eq!(a.1, b.1, "{me_events:?}\n{cs_events:?}");
+            worst = worst.max((a.0 - b.0).abs());
+        }
+        let (sm, sc) = (me.reals(), cs.reals());
+        let rel = |k: usize| (sm[k] - sc[k]).abs() / sc[k].abs();
+        assert!(worst <= 1e-6, "{worst}");
+        assert!(rel(signal::W_RAIL) <= 1e-6 && rel(signal::E_MOTOR) <= 1e-6);
+    }
+
     /// warp_beyond's start: the frame rests on A2-B3 and A3 touches with zero load, so its
     /// friction limit f0 P and its rolling limit k P are 0 and the drive's moment M13 turns
     /// it from the start (J3 w' = M13), while the vehicle stays at rest (it moves off at
@@ -389,7 +397,7 @@ mod tests {
         p.frame.e[0] = 0.03;
         let t = 5e-3;
         let cs = at(p.clone(), t);
-        let (_, me) = model_exchange_run(p, t, 1e-5, 1e-16);
+        let (_, me) = model_exchange_run(p, &[], t, 1e-5, 1e-16);
         let a3 = 1;
         for (how, v) in [("co-simulation", &cs), ("model exchange", &me)] {
             let w = v.mode.wheels[a3];
