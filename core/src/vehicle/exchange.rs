@@ -125,6 +125,25 @@ mod tests {
         v
     }
 
+    /// Under model exchange the importer sets the time, past the stop time too (solvers
+    /// evaluate ahead of it): such a state is one some run reaches, so what
+    /// fmi3GetFMUState gives restores (found by fuzzing RailVehicle's model exchange: the
+    /// restore check refused it, as RailDrive's once did).
+    #[test]
+    fn a_state_with_the_importer_s_time_past_the_stop_time_restores() {
+        let u = VehicleInputs::default();
+        let settings = Settings::default();
+        let mut v = Vehicle::new(VehicleParams::default(), u, settings, 0.0, Some(1e-302)).unwrap();
+        v.hand_over_integration();
+        v.set_time(0.5);
+        v.validate().unwrap();
+        let mut co_simulation =
+            Vehicle::new(VehicleParams::default(), u, settings, 0.0, Some(1.0)).unwrap();
+        co_simulation.t = 2.0;
+        let e = co_simulation.validate().unwrap_err();
+        assert_eq!(e.name, "stopTime", "{e}");
+    }
+
     /// The largest component of |a - b| relative to the largest of |b| (1 at least).
     fn distance(a: &Vector, b: &Vector) -> f64 {
         let scale = b.iter().fold(1.0, |m: f64, x| m.max(x.abs()));

@@ -46,8 +46,10 @@ impl Vehicle {
         if !self.peaks.is_valid() {
             return Err(bad("peaks", f64::NAN));
         }
+        // (Under Model Exchange the importer sets the time, past the stop time too: solvers
+        // evaluate ahead of it.)
         if let Some(ts) = self.stop_time
-            && (!ts.is_finite() || self.t > ts)
+            && (!ts.is_finite() || (self.t > ts && !self.external))
         {
             return Err(bad("stopTime", ts));
         }
