@@ -267,7 +267,9 @@ pub unsafe fn check_strings_read_back(values: &[*const std::ffi::c_char], track:
 
 /// What both versions check of leaving Initialization Mode with the prepared track file
 /// `track`: a bad one is `refused`, and (with error messages on) a message logged since
-/// message `logged` names its path.
+/// message `logged` that is about a track file names its path. (A refusal may be for
+/// something checked before the file is read, another parameter or their proportions; its
+/// message then says nothing of the track.)
 pub fn check_track_refused(track: u8, refused: bool, errors_logged: bool, logged: usize) {
     let file = tracks::track_file(track);
     if file.valid {
@@ -278,8 +280,10 @@ pub fn check_track_refused(track: u8, refused: bool, errors_logged: bool, logged
     if errors_logged {
         let said = messages_since(logged);
         assert!(
-            said.iter().any(|m| m.text.contains(path)),
-            "the refusal of track file {} does not name it: {said:?}",
+            said.iter()
+                .filter(|m| m.text.contains("track file"))
+                .all(|m| m.text.contains(path)),
+            "the refusal of track file {} names another: {said:?}",
             file.name
         );
     }

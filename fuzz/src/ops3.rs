@@ -20,7 +20,7 @@
 //! - a serialized state deserializes to the same bytes; one corrupted byte is refused;
 //! - a String parameter (RailVehicle's `track`) reads back as the prepared file set last,
 //!   also after an FMU state is restored, and a bad file is refused at
-//!   fmi3ExitInitializationMode with a message naming its path.
+//!   fmi3ExitInitializationMode, a message about it naming its path.
 //!
 //! Instances may be for model exchange (bit 5 of `Instantiate`'s flag byte), and op codes
 //! from [`ME_CODE`] on are the model-exchange calls ([`MeCall`]): the phases then follow the
