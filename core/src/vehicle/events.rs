@@ -138,11 +138,13 @@ pub fn static_start(seg: &Segment) -> Result<(Vector, VehicleMode, [isize; 2]), 
 }
 
 /// The first slot whose function crosses zero on `dense` (non-negative at its start, `h0`,
-/// negative at an inner point or the end), located to 1e-12 s: (theta just past it, slot).
+/// negative at an inner point or the end, `h1`), located to 1e-12 s: (theta just past it,
+/// slot).
 pub(super) fn first_crossing(
     seg: &Segment,
     dense: &Dense<DIM>,
     h0: &[f64; COUNT],
+    h1: &[f64; COUNT],
 ) -> Option<(f64, usize)> {
     let at = |theta: f64| {
         let mut y = [0.0; DIM];
@@ -154,7 +156,7 @@ pub(super) fn first_crossing(
     };
     let mut lo = (0.0, *h0);
     for theta in INNER.into_iter().chain([1.0]) {
-        let h = at(theta);
+        let h = if theta == 1.0 { *h1 } else { at(theta) };
         let crossed = (0..COUNT).filter(|&k| lo.1[k] >= 0.0 && h[k] < 0.0);
         let tol = 1e-12 * dense.t0.abs().max(1.0) / dense.h;
         let first = crossed

@@ -13,6 +13,7 @@ pub mod events;
 mod exchange;
 pub mod forces;
 pub mod frame;
+mod memo;
 mod model;
 mod model_boundary;
 pub mod outputs;

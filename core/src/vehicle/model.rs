@@ -14,6 +14,7 @@ use super::events::{
 };
 use super::forces::{RunningGear, VehicleMode};
 use super::frame::Frame;
+use super::memo::Memo;
 use super::params::VehicleParams;
 use super::peaks::{LOADS, Peaks, TRACKED};
 use super::rhs::{DIM, Evaluation, Segment, Vector, VehicleInputs, ix};
@@ -23,7 +24,7 @@ use crate::boundary::{
     AdvanceError, Burst, InputRamp, Model as _, Reached, Settings, check_target, check_times,
 };
 use crate::model::Params;
-use crate::solver::{Attempt, Controller, Dense, Rhs as _, Tolerance, initial_step};
+use crate::solver::{Attempt, Controller, Dense, Tolerance, initial_step};
 use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
 
@@ -147,6 +148,12 @@ pub struct Vehicle {
     pub(super) burst: Burst,
     /// The importer integrates (Model Exchange): `t` and `y` are what it set.
     pub(super) external: bool,
+    /// The evaluation at the present after an advance (the outputs read it) and at the end
+    /// of the last step (the next one starts from it); not part of the state (`memo`).
+    #[serde(skip)]
+    pub(super) present: Memo,
+    #[serde(skip)]
+    pub(super) end: Memo,
 }
 
 /// The tracked signals of the peaks ([`TRACKED`]) in an evaluation.
@@ -232,6 +239,8 @@ impl Vehicle {
             restart_pending: false,
             burst: Burst::NONE,
             external: false,
+            present: Memo::default(),
+            end: Memo::default(),
         };
         vehicle
             .decide_now(None, &mut |_| {})
@@ -269,6 +278,12 @@ impl Vehicle {
             let t_end = self.seg_t_end();
             if t < t_end || (t == t_end && self.seg_event.is_none()) {
                 self.serve(t);
+                let (seg, y) = (
+                    segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+                    self.y,
+                );
+                let ev = self.end.evaluate(&seg, t, &y);
+                self.present.keep(&seg, t, &y, ev);
                 return Ok(Reached::Target);
             }
             self.peaks.close(self.seg_end);
@@ -388,7 +403,14 @@ impl Vehicle {
         self.seg_end = 1.0;
         self.seg_event = None;
         self.ctrl = None;
-        self.peaks.restart(tracked(&self.now()));
+        let (seg, y) = (
+            segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+            self.y,
+        );
+        let ev = seg.evaluate(self.t, &y);
+        self.present.keep(&seg, self.t, &y, ev);
+        self.end.keep(&seg, self.t, &y, ev);
+        self.peaks.restart(tracked(&ev));
     }
 
     /// Takes one accepted step from the end of the segment, at most [`MAX_STEP`] long, cut
@@ -396,7 +418,9 @@ impl Vehicle {
     fn step(&mut self, steps: &mut u64) -> Result<(), AdvanceError> {
         let (ctrl, result) = self.attempt_step(steps);
         self.ctrl = Some(ctrl);
-        let (dense, crossing, samples) = result?;
+        let (dense, crossing, samples, end) = result?;
+        let seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
+        self.end.keep(&seg, dense.t1(), &dense.end(), end);
         self.seg = dense;
         self.seg_end = 1.0;
         self.seg_event = None;
@@ -409,20 +433,30 @@ impl Vehicle {
     }
 
     /// The step of [`Vehicle::step`] with its controller: the accepted segment, the first
-    /// crossing on it and the tracked signals' samples at θ = 0, 1/4, 1/2, 3/4, 1.
+    /// crossing on it, the tracked signals' samples at θ = 0, 1/4, 1/2, 3/4, 1 and the
+    /// evaluation at its end. The evaluation at its start is the last step's end (`end`).
     #[allow(clippy::type_complexity)]
     fn attempt_step(
         &self,
         steps: &mut u64,
     ) -> (
         Controller,
-        Result<(Dense<DIM>, Option<(f64, usize)>, [[f64; 5]; TRACKED]), AdvanceError>,
+        Result<
+            (
+                Dense<DIM>,
+                Option<(f64, usize)>,
+                [[f64; 5]; TRACKED],
+                Evaluation,
+            ),
+            AdvanceError,
+        >,
     ) {
         let t0 = self.seg_t_end();
         let y0 = self.state_at(self.seg_end);
         let seg = self.segment();
+        let start = self.end.evaluate(&seg, t0, &y0);
         let mut f = [0.0; DIM];
-        seg.eval(t0, &y0, &mut f);
+        seg.derivatives(&y0, &start, &mut f);
         let h_max = MAX_STEP.min(self.stop_time.map_or(f64::INFINITY, |ts| ts - t0));
         let tiny = 1e-14 * t0.abs().max(1.0);
         let mut ctrl = self
@@ -454,21 +488,27 @@ impl Vehicle {
         if dense.end().iter().any(|v| !v.is_finite()) {
             return (ctrl, Err(AdvanceError::NonFinite { reached: t0 }));
         }
-        let h0 = switching(&seg, &y0, &seg.evaluate(t0, &y0));
-        let crossing = first_crossing(&seg, &dense, &h0);
+        let y1 = dense.end();
+        let end = seg.evaluate(dense.t1(), &y1);
+        let h0 = switching(&seg, &y0, &start);
+        let crossing = first_crossing(&seg, &dense, &h0, &switching(&seg, &y1, &end));
         let mut samples = [[0.0; 5]; TRACKED];
         for i in 0..5 {
-            let theta = i as f64 / 4.0;
-            let mut y = dense.end();
-            if i < 4 {
-                dense.eval(theta, &mut y);
-            }
-            let x = tracked(&seg.evaluate(dense.t0 + theta * dense.h, &y));
+            let x = match i {
+                0 => tracked(&start),
+                4 => tracked(&end),
+                _ => {
+                    let theta = i as f64 / 4.0;
+                    let mut y = [0.0; DIM];
+                    dense.eval(theta, &mut y);
+                    tracked(&seg.evaluate(dense.t0 + theta * dense.h, &y))
+                }
+            };
             for (row, value) in samples.iter_mut().zip(x) {
                 row[i] = value;
             }
         }
-        (ctrl, Ok((dense, crossing, samples)))
+        (ctrl, Ok((dense, crossing, samples, end)))
     }
 }
 

@@ -73,8 +73,8 @@ impl Vehicle {
     pub fn signals(&self) -> [f64; signal::COUNT] {
         use signal::*;
         let (seg, y) = (self.segment(), &self.y);
-        let ev = seg.evaluate(self.t, y);
-        let energy = seg.energy(self.t, y);
+        let ev = self.present.evaluate(&seg, self.t, y);
+        let energy = seg.energy_of(y, &ev);
         let mut s = [0.0; COUNT];
         for g in 0..2 {
             let b = &ev.branches[g];

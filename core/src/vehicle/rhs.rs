@@ -187,7 +187,11 @@ impl Segment<'_> {
 
     /// The energy terms of docs/vehicle.md section 6 at state `y`.
     pub fn energy(&self, t: f64, y: &Vector) -> EnergyTerms {
-        let ev = self.evaluate(t, y);
+        self.energy_of(y, &self.evaluate(t, y))
+    }
+
+    /// The energy terms at state `y` with its evaluation `ev`.
+    pub fn energy_of(&self, y: &Vector, ev: &Evaluation) -> EnergyTerms {
         let mut kinetic = 0.5 * self.gear.mass * y[ix::V] * y[ix::V]
             + self
                 .frame
@@ -247,7 +251,13 @@ impl EnergyTerms {
 
 impl crate::solver::Rhs<DIM> for Segment<'_> {
     fn eval(&self, t: f64, y: &Vector, dy: &mut Vector) {
-        let ev = self.evaluate(t, y);
+        self.derivatives(y, &self.evaluate(t, y), dy);
+    }
+}
+
+impl Segment<'_> {
+    /// The right-hand side f(t, y) from the evaluation `ev` at (t, y).
+    pub fn derivatives(&self, y: &Vector, ev: &Evaluation, dy: &mut Vector) {
         let f = &ev.forces;
         let mut motor = 0.0;
         let mut shaft = 0.0;

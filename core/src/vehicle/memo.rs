@@ -1,0 +1,101 @@
+//! Evaluations the event loop has already made, kept for the next use at the same point: the
+//! step's end evaluation is the next step's start (its right-hand side, switching functions
+//! and first peak sample), and the present's evaluation after an advance serves the outputs
+//! of `fmi2DoStep`'s finiteness check and of every `fmi2GetReal` until the next change.
+//!
+//! A kept evaluation is used only where its key is bit for bit the one asked for (time,
+//! state, mode, axle intervals and input ramp: everything [`Segment::evaluate`] reads), so
+//! the results are those without it, bit for bit; nothing needs to forget it when the state
+//! changes by another way. It is not part of the saved state: it is neither serialized nor
+//! compared (a restored vehicle evaluates again and gets the same bits).
+
+use super::forces::VehicleMode;
+use super::model::VehicleRamp;
+use super::rhs::{Evaluation, Segment, Vector};
+
+/// What an evaluation was made for.
+#[derive(Clone, Copy, Debug)]
+struct Key {
+    t: f64,
+    y: Vector,
+    mode: VehicleMode,
+    axle: [isize; 2],
+    t_in: f64,
+    ramp: VehicleRamp,
+}
+
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+impl Key {
+    fn of(seg: &Segment, t: f64, y: &Vector) -> Key {
+        Key {
+            t,
+            y: *y,
+            mode: seg.mode,
+            axle: seg.axle,
+            t_in: seg.t0,
+            ramp: seg.inputs,
+        }
+    }
+
+    fn is(&self, other: &Key) -> bool {
+        let inputs = |r: &VehicleRamp| {
+            let (u, du) = (&r.value, &r.slope);
+            [
+                u.tau_ext[0],
+                u.tau_ext[1],
+                u.f0[0],
+                u.f0[1],
+                u.f0[2],
+                u.f0[3],
+                u.zr[0],
+                u.zr[1],
+                u.zr[2],
+                u.zr[3],
+                du.tau_ext[0],
+                du.tau_ext[1],
+                du.f0[0],
+                du.f0[1],
+                du.f0[2],
+                du.f0[3],
+                du.zr[0],
+                du.zr[1],
+                du.zr[2],
+                du.zr[3],
+            ]
+        };
+        self.mode == other.mode
+            && self.axle == other.axle
+            && same_bits(&[self.t, self.t_in], &[other.t, other.t_in])
+            && same_bits(&self.y, &other.y)
+            && same_bits(&inputs(&self.ramp), &inputs(&other.ramp))
+    }
+}
+
+/// One kept evaluation.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Memo(Option<(Key, Evaluation)>);
+
+impl Memo {
+    /// `seg`'s evaluation at (t, y): the kept one if it was made there, else a new one.
+    pub fn evaluate(&self, seg: &Segment, t: f64, y: &Vector) -> Evaluation {
+        match &self.0 {
+            Some((key, ev)) if key.is(&Key::of(seg, t, y)) => *ev,
+            _ => seg.evaluate(t, y),
+        }
+    }
+
+    /// Keeps `ev`, `seg`'s evaluation at (t, y).
+    pub fn keep(&mut self, seg: &Segment, t: f64, y: &Vector, ev: Evaluation) {
+        self.0 = Some((Key::of(seg, t, y), ev));
+    }
+}
+
+/// Not part of the state: any two memos are equal (see the module's documentation).
+impl PartialEq for Memo {
+    fn eq(&self, _: &Memo) -> bool {
+        true
+    }
+}
