@@ -1,26 +1,31 @@
 //! The pieces of the vehicle's event-exact integration (docs/vehicle.md sections 4 and 5),
 //! which the event loop of [`super::Vehicle`] and its Model Exchange share: the static start,
 //! the step bound [`MAX_STEP`] and the error weights, the location of the first crossing
-//! (every switching function is checked at the end of each step and at four points inside
-//! it, the crossing located on the dense output), and the decision at an instant
-//! ([`decide`], with every function of the old mode already negative at that instant decided
-//! in turn: simultaneous events, bounded by [`MAX_EVENTS_AT_ONCE`]) with what it books.
+//! (every switching function sampled at θ = 0, 1/4, 1/2, 3/4, 1 of each step; between the
+//! samples, on a segment where they are all affine in the state ([`affine`]), the quartic
+//! each of them is along the dense output excludes a zero or gives the point to check
+//! ([`quartic_dips`]), elsewhere the step is bounded and checked at its eighths; the crossing
+//! located on the dense output), and the decision at an instant ([`decide`], with every
+//! function of the old mode already negative at that instant decided in turn: simultaneous
+//! events, bounded by [`MAX_EVENTS_AT_ONCE`]) with what it books.
 
+use super::contact::LIFT_MARGIN;
 use super::decision::{Fired, Unsettled, decide, project};
 use super::forces::{VehicleMode, WheelMode};
 use super::frame::CannotRest;
 use super::rhs::{DIM, Segment, Vector, ix};
 use super::support::RailUnder;
-use super::switching::{AXLES, COUNT, switching};
+use super::switching::{AXLES, COUNT, PER_WHEEL, VEHICLE, switching};
+use crate::model::peaks::Quartic;
 use crate::solver::{Dense, Tolerance, bracket_crossing};
 use serde::{Deserialize, Serialize};
 
-/// The largest internal step, s (the reference's bound).
+/// The largest internal step where the switching functions are not all affine in the state
+/// ([`affine`], [`quartic_dips`]), s: the reference's bound, everywhere. Where they are,
+/// the error control alone sets the step (docs/vehicle.md section 4).
 pub const MAX_STEP: f64 = 2e-3;
 /// Decisions at one instant before a run gives up (the modes chatter).
 pub const MAX_EVENTS_AT_ONCE: usize = 32;
-/// Inner points of a step where the switching functions are checked.
-const INNER: [f64; 4] = [0.2, 0.4, 0.6, 0.8];
 
 /// A change of the mode at `time`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -137,38 +142,187 @@ pub fn static_start(seg: &Segment) -> Result<(Vector, VehicleMode, [isize; 2]), 
     Ok((y, mode, axle))
 }
 
-/// The first slot whose function crosses zero on `dense` (non-negative at its start, `h0`,
-/// negative at an inner point or the end, `h1`), located to 1e-12 s: (theta just past it,
-/// slot).
+/// The points of a step where the switching functions are sampled: θ = i / 4 (the peaks'
+/// samples, [`crate::model::peaks::Quartic::through`], use the same evaluations).
+pub const SAMPLES: usize = 5;
+
+/// The switching functions at the samples θ = i / 4 of a step, `[i][slot]`.
+pub type Samples = [[f64; COUNT]; SAMPLES];
+
+/// Check points of a step at most: the samples, and dips of the quartics between them.
+const MAX_POINTS: usize = 16;
+
+/// Whether every switching function of `seg` is affine in the state and in time, so that on
+/// any step it is a quartic in θ (the dense output is one, docs/vehicle.md section 4): the
+/// vehicle moving (at rest the rolling moments' share N / Dk is a quotient), every wheel in
+/// contact (a lifted wheel's touch-down function is a maximum of two) and no friction
+/// coefficient ramped (f0_j P_j would be a quintic). Within it, [`quartic_dips`] must still
+/// find every load in contact clear of the clamp max(P, 0).
+pub fn affine(seg: &Segment) -> bool {
+    seg.mode.veh != 0
+        && seg.mode.wheels.iter().all(|w| w.on)
+        && seg.inputs.slope.f0.iter().all(|&s| s == 0.0)
+}
+
+/// The slot whose function forms a pair with `k`'s (the two sides of a friction limit,
+/// limit - F and limit + F; the two ends of an axle's interval): their scale is shared.
+fn partner(k: usize) -> usize {
+    // VEHICLE and AXLES are even: their pairs are (2i, 2i + 1).
+    match k {
+        _ if k >= VEHICLE => k ^ 1,
+        _ => match k % PER_WHEEL {
+            0 => k,
+            1 | 3 => k + 1,
+            _ => k - 1,
+        },
+    }
+}
+
+/// Where the switching functions of an affine segment ([`affine`]) may dip below zero
+/// between the samples of a step, from the quartics through them: the θ of every interior
+/// minimum of a quartic that comes within its margin of zero, ascending; None where the
+/// quartics do not give the functions (a load in contact within its margin of the clamp, a
+/// value that is not finite, more dips than a step checks).
+///
+/// On an affine segment every switching function g is affine in (y, t) (the loads
+/// kv d_j + dv d_j' and the compressions are linear in the frame's state and the rail's
+/// height on the axle's track interval, the branch moments in the twists and speeds, the
+/// rail forces and rolling moments of the mode's linear solve in the moments and loads with
+/// f0 held, the slip velocities and speeds in the state); y(θ) of the dense output is a
+/// quartic and t linear in θ, so g(θ) is a quartic, exactly the one through its five
+/// samples. Its minimum on [0, 1] is at a sample or at an interior extremum: a function
+/// non-negative at the samples and above its margin at every interior minimum does not
+/// reach zero within the step, and every dip below the margin is checked by a full
+/// evaluation at its minimum. The margin, 1e-6 of the function's (or its pair's) largest
+/// sample, is far above the rounding of the samples (about 1e-16 of the terms, times the
+/// interpolation's Lebesgue constant 3.1 on five equidistant points). The clamp
+/// max(kv d_j + dv d_j', 0) of a load is affine where it is not active: the raw load's own
+/// quartic (slot 0 less LIFT_MARGIN) must stay above its margin over the whole step.
+pub fn quartic_dips(h: &Samples) -> Option<([f64; MAX_POINTS], usize)> {
+    let column = |k: usize| -> [f64; SAMPLES] { std::array::from_fn(|i| h[i][k]) };
+    let size = |v: &[f64; SAMPLES]| v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    let mut dips = [0.0; MAX_POINTS];
+    let mut n = 0;
+    for k in 0..COUNT {
+        let v = column(k);
+        // A raw load must stay clear of the clamp (slot 0 is P + LIFT_MARGIN): else, or at a
+        // lift-off within the step, it is not affine there.
+        let load = k < VEHICLE && k % PER_WHEEL == 0;
+        if !load && v.iter().all(|&x| x == v[0]) && v[0] >= 0.0 {
+            // Constant: a slot the mode does not use, an axle's interval without an end.
+            continue;
+        }
+        if v.iter().any(|x| !x.is_finite()) {
+            return None;
+        }
+        let pair = size(&column(partner(k)));
+        let scale = if pair.is_finite() {
+            size(&v).max(pair)
+        } else {
+            size(&v)
+        };
+        let floor = if load { LIFT_MARGIN } else { 0.0 } + 1e-6 * scale;
+        let lowest = v.iter().fold(f64::INFINITY, |m: f64, &x| m.min(x));
+        if load && lowest < floor {
+            return None;
+        }
+        if lowest < 0.0 {
+            // Seen at a sample: the scan over the samples brackets it.
+            continue;
+        }
+        let bernstein = |(w, d): &([f64; SAMPLES], f64)| {
+            (w[0] * v[0] + w[1] * v[1] + w[2] * v[2] + w[3] * v[3] + w[4] * v[4]) / d
+        };
+        if INNER_BERNSTEIN.iter().all(|row| bernstein(row) >= floor) {
+            continue;
+        }
+        let q = Quartic::through(v);
+        let ext = q.extrema();
+        for th in (0..ext.n)
+            .map(|e| ext.theta[e])
+            .filter(|&th| q.at(th) < floor)
+        {
+            if load || n == MAX_POINTS - SAMPLES {
+                return None;
+            }
+            dips[n] = th;
+            n += 1;
+        }
+    }
+    dips[..n].sort_by(f64::total_cmp);
+    Some((dips, n))
+}
+
+/// The inner Bernstein coefficients b1, b2, b3 of the quartic through the values v_i at
+/// θ = i / 4, each (sum_i w_i v_i) / d (b0 = v0, b4 = v4): the rows of the inverse of the
+/// Bernstein basis at the five nodes, exact fractions. The quartic lies in the convex hull
+/// of its Bernstein coefficients on [0, 1]: it is at least the smallest b_j there.
+const INNER_BERNSTEIN: [([f64; SAMPLES], f64); 3] = [
+    ([-13.0, 48.0, -36.0, 16.0, -3.0], 12.0),
+    ([13.0, -64.0, 120.0, -64.0, 13.0], 18.0),
+    ([-3.0, 16.0, -36.0, 48.0, -13.0], 12.0),
+];
+
+/// The first slot whose function crosses zero on `dense` (non-negative at its start,
+/// negative at a check point), located to 1e-12 s: (θ just past it, slot). The check points
+/// are the samples `h` and, on an affine segment, the dips `dips` of [`quartic_dips`]
+/// (`None`: not affine there); otherwise the samples and the midpoints between them (the
+/// step is then at most [`MAX_STEP`]: checks at most 0.25 ms apart).
 pub(super) fn first_crossing(
     seg: &Segment,
     dense: &Dense<DIM>,
-    h0: &[f64; COUNT],
-    h1: &[f64; COUNT],
+    h: &Samples,
+    dips: Option<([f64; MAX_POINTS], usize)>,
 ) -> Option<(f64, usize)> {
     let at = |theta: f64| {
         let mut y = [0.0; DIM];
         dense.eval(theta, &mut y);
-        if theta == 1.0 {
-            y = dense.end();
-        }
         switching(seg, &y, &seg.evaluate(dense.t0 + theta * dense.h, &y))
     };
-    let mut lo = (0.0, *h0);
-    for theta in INNER.into_iter().chain([1.0]) {
-        let h = if theta == 1.0 { *h1 } else { at(theta) };
-        let crossed = (0..COUNT).filter(|&k| lo.1[k] >= 0.0 && h[k] < 0.0);
-        let tol = 1e-12 * dense.t0.abs().max(1.0) / dense.h;
-        let first = crossed
+    let sample = |i: usize| (i as f64 / (SAMPLES - 1) as f64, Some(i));
+    let mut points = [(0.0, None); MAX_POINTS];
+    let mut n = 0;
+    let mut push = |p: (f64, Option<usize>)| {
+        points[n] = p;
+        n += 1;
+    };
+    match dips {
+        Some((dips, m)) => {
+            let mut d = dips[..m].iter().peekable();
+            for i in 1..SAMPLES {
+                let s = sample(i);
+                while let Some(&&th) = d.peek() {
+                    if th >= s.0 {
+                        break;
+                    }
+                    push((th, None));
+                    d.next();
+                }
+                push(s);
+            }
+        }
+        None => {
+            for i in 1..SAMPLES {
+                push(((2 * i - 1) as f64 / (2 * (SAMPLES - 1)) as f64, None));
+                push(sample(i));
+            }
+        }
+    }
+    let tol = 1e-12 * dense.t0.abs().max(1.0) / dense.h;
+    let mut lo = (0.0, h[0]);
+    for &(theta, i) in &points[..n] {
+        let hi = i.map_or_else(|| at(theta), |i| h[i]);
+        let first = (0..COUNT)
+            .filter(|&k| lo.1[k] >= 0.0 && hi[k] < 0.0)
             .map(|k| {
-                let (_, hi) = bracket_crossing(|th| at(th)[k], lo.0, lo.1[k], theta, h[k], tol);
-                (hi, k)
+                let (_, past) = bracket_crossing(|th| at(th)[k], lo.0, lo.1[k], theta, hi[k], tol);
+                (past, k)
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         if first.is_some() {
             return first;
         }
-        lo = (theta, h);
+        lo = (theta, hi);
     }
     None
 }
@@ -216,10 +370,20 @@ pub(super) fn settle(
     Err(RunError::Chattering { time: t })
 }
 
-/// Error weights: the dynamic states controlled with absolute tolerances rtol times a
-/// scale (twists 0.01 rad, speeds 1, frame 1 mm and 1 cm/s); angles, the position and the
-/// energy integrals are quadratures and left out.
-pub(super) fn tolerance(rtol: f64) -> Tolerance<DIM> {
+/// The fraction of the requested tolerance the step-size control works to (down to the
+/// smallest tolerance the settings allow, 1e-13). Where the error control alone sets the
+/// step ([`affine`]) the steps are long and the outputs and event times come from the
+/// dense output between their ends (4th order); at a tenth of the tolerance every case of
+/// docs/vehicle.md section 9 is at least as accurate as with the 2 ms bound everywhere at the
+/// full tolerance (BENCHMARKS.md, "RailVehicle").
+const CONTROL: f64 = 0.1;
+
+/// Error weights for the requested relative tolerance `requested`: the dynamic states
+/// controlled with absolute tolerances rtol times a scale (twists 0.01 rad, speeds 1, frame
+/// 1 mm and 1 cm/s), rtol = [`CONTROL`] `requested`; angles, the position and the energy
+/// integrals are quadratures and left out.
+pub(super) fn tolerance(requested: f64) -> Tolerance<DIM> {
+    let rtol = (CONTROL * requested).max(1e-13).min(requested);
     let mut atol = [0.0; DIM];
     let mut controlled = [false; DIM];
     let mut set = |i: usize, scale: f64| {
@@ -248,5 +412,94 @@ pub(super) fn tolerance(rtol: f64) -> Tolerance<DIM> {
         rtol,
         atol,
         controlled,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Samples of a moving mode far from every threshold: loads of 100 kN, every other slot
+    /// at +1.
+    fn quiet() -> Samples {
+        let mut h = [[1.0; COUNT]; SAMPLES];
+        for row in &mut h {
+            for j in 0..4 {
+                row[PER_WHEEL * j] = 1e5;
+            }
+        }
+        h
+    }
+
+    fn sampled(h: &mut Samples, k: usize, g: impl Fn(f64) -> f64) {
+        for (i, row) in h.iter_mut().enumerate() {
+            row[k] = g(i as f64 / 4.0);
+        }
+    }
+
+    /// The rows give a quartic's Bernstein coefficients from its values at θ = i / 4.
+    #[test]
+    fn the_inner_rows_give_the_bernstein_coefficients() {
+        let b = [0.3, -1.2, 2.5, 0.7, -3.1];
+        let binomial = [1.0, 4.0, 6.0, 4.0, 1.0];
+        let q = |t: f64| {
+            (0..5)
+                .map(|j| b[j] * binomial[j] * t.powi(j as i32) * (1.0 - t).powi(4 - j as i32))
+                .sum::<f64>()
+        };
+        let v: [f64; SAMPLES] = std::array::from_fn(|i| q(i as f64 / 4.0));
+        for (j, (w, d)) in INNER_BERNSTEIN.iter().enumerate() {
+            let bj = (0..SAMPLES).map(|i| w[i] * v[i]).sum::<f64>() / d;
+            assert!((bj - b[j + 1]).abs() < 1e-12, "b{}: {bj}", j + 1);
+        }
+    }
+
+    /// Far from zero everywhere: nothing to check between the samples.
+    #[test]
+    fn functions_clear_of_zero_have_no_dips() {
+        let mut h = quiet();
+        sampled(&mut h, 1, |t| 2e4 - 5e3 * t * t);
+        sampled(&mut h, AXLES, |t| 0.3 - 0.01 * t);
+        assert_eq!(quartic_dips(&h).map(|d| d.1), Some(0));
+    }
+
+    /// A function that falls through zero and rises again between two samples (positive at
+    /// all five): its dip is a check point, at the quartic's minimum; a dip that stays above
+    /// zero but within the margin is one too, one well above it is not.
+    #[test]
+    fn a_crossing_and_recrossing_between_samples_is_a_check_point() {
+        for (depth, dips) in [(-1e-3, 1), (1e-9, 1), (1e-3, 0)] {
+            let mut h = quiet();
+            // Minimum `depth` at θ = 0.375, between the samples 1/4 and 1/2, of a quartic.
+            let g = |t: f64| depth + (t - 0.375).powi(2) * (1.0 + (t - 0.375).powi(2));
+            sampled(&mut h, PER_WHEEL + 1, g);
+            assert!((0..SAMPLES).all(|i| g(i as f64 / 4.0) > 0.0));
+            let (points, n) = quartic_dips(&h).expect("affine");
+            assert_eq!(n, dips, "depth {depth}");
+            if n == 1 {
+                assert!((points[0] - 0.375).abs() < 1e-9, "{}", points[0]);
+            }
+        }
+    }
+
+    /// A load within its margin of the clamp, a lift-off within the step or a value that is
+    /// not finite: the quartics do not give the functions there.
+    #[test]
+    fn a_load_near_its_clamp_is_not_affine() {
+        let mut h = quiet();
+        sampled(&mut h, 2 * PER_WHEEL, |t| 1e5 * (1.0 - t) + LIFT_MARGIN);
+        assert!(quartic_dips(&h).is_none(), "a lift-off at the step's end");
+        let mut h = quiet();
+        sampled(&mut h, 2 * PER_WHEEL, |_| 0.5 * LIFT_MARGIN);
+        assert!(quartic_dips(&h).is_none(), "a constant load at zero");
+        let mut h = quiet();
+        h[2][3] = f64::NAN;
+        assert!(quartic_dips(&h).is_none(), "NaN");
+        let mut h = quiet();
+        sampled(&mut h, AXLES + 1, |_| f64::INFINITY);
+        assert!(
+            quartic_dips(&h).is_some(),
+            "an interval without an end is never crossed"
+        );
     }
 }

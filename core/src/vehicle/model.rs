@@ -9,8 +9,8 @@
 
 use super::decision::Fired;
 use super::events::{
-    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, Tally, first_crossing, settle,
-    static_start, tolerance,
+    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, SAMPLES, Samples, Tally, affine,
+    first_crossing, quartic_dips, settle, static_start, tolerance,
 };
 use super::forces::{RunningGear, VehicleMode};
 use super::frame::Frame;
@@ -18,7 +18,7 @@ use super::memo::Memo;
 use super::params::VehicleParams;
 use super::peaks::{LOADS, Peaks, TRACKED};
 use super::rhs::{DIM, Evaluation, Segment, Vector, VehicleInputs, ix};
-use super::switching::switching;
+use super::switching::{COUNT, switching};
 use super::track::Track;
 use crate::boundary::{
     AdvanceError, Burst, InputRamp, Model as _, Reached, Settings, check_target, check_times,
@@ -413,8 +413,8 @@ impl Vehicle {
         self.peaks.restart(tracked(&ev));
     }
 
-    /// Takes one accepted step from the end of the segment, at most [`MAX_STEP`] long, cut
-    /// at the first crossing of a switching function in it.
+    /// Takes one accepted step from the end of the segment (see [`Vehicle::attempt_step`]),
+    /// cut at the first crossing of a switching function in it.
     fn step(&mut self, steps: &mut u64) -> Result<(), AdvanceError> {
         let (ctrl, result) = self.attempt_step(steps);
         self.ctrl = Some(ctrl);
@@ -435,6 +435,12 @@ impl Vehicle {
     /// The step of [`Vehicle::step`] with its controller: the accepted segment, the first
     /// crossing on it, the tracked signals' samples at θ = 0, 1/4, 1/2, 3/4, 1 and the
     /// evaluation at its end. The evaluation at its start is the last step's end (`end`).
+    ///
+    /// On an affine segment ([`affine`]) the step is as long as the error control allows
+    /// (the quartics of the switching functions cover all of it, [`quartic_dips`]); a step
+    /// longer than [`MAX_STEP`] on which they turn out not to hold (a load near its clamp) is
+    /// taken again at [`MAX_STEP`], the bound of every other segment, where the switching
+    /// functions are checked at most 0.25 ms apart.
     #[allow(clippy::type_complexity)]
     fn attempt_step(
         &self,
@@ -445,7 +451,7 @@ impl Vehicle {
             (
                 Dense<DIM>,
                 Option<(f64, usize)>,
-                [[f64; 5]; TRACKED],
+                [[f64; SAMPLES]; TRACKED],
                 Evaluation,
             ),
             AdvanceError,
@@ -457,58 +463,90 @@ impl Vehicle {
         let start = self.end.evaluate(&seg, t0, &y0);
         let mut f = [0.0; DIM];
         seg.derivatives(&y0, &start, &mut f);
-        let h_max = MAX_STEP.min(self.stop_time.map_or(f64::INFINITY, |ts| ts - t0));
+        let stop = self.stop_time.map_or(f64::INFINITY, |ts| ts - t0);
+        let affine = affine(&seg);
+        let h_max = if affine { stop } else { MAX_STEP.min(stop) };
         let tiny = 1e-14 * t0.abs().max(1.0);
         let mut ctrl = self
             .ctrl
             .unwrap_or_else(|| Controller::new(initial_step(&seg, &self.tol, t0, &y0, &f, h_max)));
-        let dense = loop {
+        let mut take = |ctrl: &mut Controller, h_max: f64| loop {
             if *steps >= self.settings.max_steps_per_advance {
-                return (
-                    ctrl,
-                    Err(AdvanceError::StepLimit {
-                        reached: t0,
-                        steps: *steps,
-                    }),
-                );
+                return Err(AdvanceError::StepLimit {
+                    reached: t0,
+                    steps: *steps,
+                });
             }
             *steps += 1;
             if ctrl.h.min(h_max) < tiny {
                 let step = ctrl.h;
-                return (
-                    ctrl,
-                    Err(AdvanceError::StepSizeUnderflow { reached: t0, step }),
-                );
+                return Err(AdvanceError::StepSizeUnderflow { reached: t0, step });
             }
-            match ctrl.attempt(&seg, &self.tol, t0, &y0, &f, h_max) {
-                Attempt::Rejected => continue,
-                Attempt::Accepted { dense, .. } => break dense,
+            if let Attempt::Accepted { dense, .. } =
+                ctrl.attempt(&seg, &self.tol, t0, &y0, &f, h_max)
+            {
+                if dense.end().iter().any(|v| !v.is_finite()) {
+                    return Err(AdvanceError::NonFinite { reached: t0 });
+                }
+                return Ok(dense);
             }
         };
-        if dense.end().iter().any(|v| !v.is_finite()) {
-            return (ctrl, Err(AdvanceError::NonFinite { reached: t0 }));
+        let before = ctrl;
+        let mut dense = match take(&mut ctrl, h_max) {
+            Ok(dense) => dense,
+            Err(e) => return (ctrl, Err(e)),
+        };
+        let mut sampled = self.sample(&seg, &dense, &start);
+        let mut dips = quartic_dips(&sampled.1).filter(|_| affine);
+        if dips.is_none() && dense.h > MAX_STEP {
+            ctrl = before;
+            dense = match take(&mut ctrl, MAX_STEP.min(stop)) {
+                Ok(dense) => dense,
+                Err(e) => return (ctrl, Err(e)),
+            };
+            sampled = self.sample(&seg, &dense, &start);
+            dips = quartic_dips(&sampled.1).filter(|_| affine);
         }
+        let (end, h, samples) = sampled;
+        let crossing = first_crossing(&seg, &dense, &h, dips);
+        (ctrl, Ok((dense, crossing, samples, end)))
+    }
+
+    /// The evaluation at the end of step `dense` of `seg` (from `start`), the switching
+    /// functions and the tracked signals at θ = i / 4.
+    #[allow(clippy::type_complexity)]
+    fn sample(
+        &self,
+        seg: &Segment,
+        dense: &Dense<DIM>,
+        start: &Evaluation,
+    ) -> (Evaluation, Samples, [[f64; SAMPLES]; TRACKED]) {
         let y1 = dense.end();
         let end = seg.evaluate(dense.t1(), &y1);
-        let h0 = switching(&seg, &y0, &start);
-        let crossing = first_crossing(&seg, &dense, &h0, &switching(&seg, &y1, &end));
-        let mut samples = [[0.0; 5]; TRACKED];
-        for i in 0..5 {
-            let x = match i {
-                0 => tracked(&start),
-                4 => tracked(&end),
+        let mut h = [[0.0; COUNT]; SAMPLES];
+        let mut samples = [[0.0; SAMPLES]; TRACKED];
+        for i in 0..SAMPLES {
+            let mut y = y1;
+            let inner;
+            let ev = match i {
+                0 => {
+                    y = dense.r[0];
+                    start
+                }
+                4 => &end,
                 _ => {
                     let theta = i as f64 / 4.0;
-                    let mut y = [0.0; DIM];
                     dense.eval(theta, &mut y);
-                    tracked(&seg.evaluate(dense.t0 + theta * dense.h, &y))
+                    inner = seg.evaluate(dense.t0 + theta * dense.h, &y);
+                    &inner
                 }
             };
-            for (row, value) in samples.iter_mut().zip(x) {
+            h[i] = switching(seg, &y, ev);
+            for (row, value) in samples.iter_mut().zip(tracked(ev)) {
                 row[i] = value;
             }
         }
-        (ctrl, Ok((dense, crossing, samples, end)))
+        (end, h, samples)
     }
 }
 
