@@ -9,7 +9,7 @@
 //! function of the old mode already negative at that instant decided in turn: simultaneous
 //! events, bounded by [`MAX_EVENTS_AT_ONCE`]) with what it books.
 
-use super::contact::LIFT_MARGIN;
+use super::contact::{ContactLaw, LIFT_MARGIN, TOUCH_LEVEL};
 use super::decision::{Fired, Unsettled, decide, project};
 use super::forces::{VehicleMode, WheelMode};
 use super::frame::CannotRest;
@@ -154,14 +154,40 @@ const MAX_POINTS: usize = 16;
 
 /// Whether every switching function of `seg` is affine in the state and in time, so that on
 /// any step it is a quartic in θ (the dense output is one, docs/vehicle.md section 4): the
-/// vehicle moving (at rest the rolling moments' share N / Dk is a quotient), every wheel in
-/// contact (a lifted wheel's touch-down function is a maximum of two) and no friction
+/// vehicle moving (at rest the rolling moments' share N / Dk is a quotient) and no friction
 /// coefficient ramped (f0_j P_j would be a quintic). Within it, [`quartic_dips`] must still
-/// find every load in contact clear of the clamp max(P, 0).
+/// find every load in contact clear of the clamp max(P, 0), and every lifted wheel's
+/// touch-down function, a maximum of two affine parts, clear of zero by one of them.
 pub fn affine(seg: &Segment) -> bool {
-    seg.mode.veh != 0
-        && seg.mode.wheels.iter().all(|w| w.on)
-        && seg.inputs.slope.f0.iter().all(|&s| s == 0.0)
+    seg.mode.veh != 0 && seg.inputs.slope.f0.iter().all(|&s| s == 0.0)
+}
+
+/// The two affine parts of each wheel's touch-down function TOUCH_LEVEL - min(kv d_j,
+/// kv d_j + dv d_j') at the samples, `[i][j]`: TOUCH_LEVEL - kv d_j and
+/// TOUCH_LEVEL - (kv d_j + dv d_j') (the function is their maximum).
+pub type Touch = [[[f64; 2]; 4]; SAMPLES];
+
+/// The parts of [`Touch`] at one sample, from the compressions `d` and their rates.
+pub fn touch_parts(law: &ContactLaw, d: &[f64; 4], d_rate: &[f64; 4]) -> [[f64; 2]; 4] {
+    std::array::from_fn(|j| {
+        [
+            TOUCH_LEVEL - law.kv * d[j],
+            TOUCH_LEVEL - law.force(d[j], d_rate[j]),
+        ]
+    })
+}
+
+/// The lowest value, lowest inner Bernstein coefficient and largest size of the quartic
+/// through the samples `v`.
+fn bounds(v: &[f64; SAMPLES]) -> (f64, f64, f64) {
+    let lowest = v.iter().fold(f64::INFINITY, |m: f64, &x| m.min(x));
+    let size = v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    let bernstein = INNER_BERNSTEIN
+        .iter()
+        .fold(f64::INFINITY, |m: f64, (w, d)| {
+            m.min((w[0] * v[0] + w[1] * v[1] + w[2] * v[2] + w[3] * v[3] + w[4] * v[4]) / d)
+        });
+    (lowest, bernstein, size)
 }
 
 /// The slot whose function forms a pair with `k`'s (the two sides of a friction limit,
@@ -197,14 +223,32 @@ fn partner(k: usize) -> usize {
 /// sample, is far above the rounding of the samples (about 1e-16 of the terms, times the
 /// interpolation's Lebesgue constant 3.1 on five equidistant points). The clamp
 /// max(kv d_j + dv d_j', 0) of a load is affine where it is not active: the raw load's own
-/// quartic (slot 0 less LIFT_MARGIN) must stay above its margin over the whole step.
-pub fn quartic_dips(h: &Samples) -> Option<([f64; MAX_POINTS], usize)> {
+/// quartic (slot 0 less LIFT_MARGIN) must stay above its margin over the whole step. A
+/// lifted wheel (`on` false) has the touch-down function max(a, b) of two affine parts
+/// (`touch`): it stays positive where one of them provably does (samples and Bernstein
+/// coefficients above the margin); else the quartics are left out.
+pub fn quartic_dips(
+    h: &Samples,
+    touch: &Touch,
+    on: [bool; 4],
+) -> Option<([f64; MAX_POINTS], usize)> {
     let column = |k: usize| -> [f64; SAMPLES] { std::array::from_fn(|i| h[i][k]) };
     let size = |v: &[f64; SAMPLES]| v.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
     let mut dips = [0.0; MAX_POINTS];
     let mut n = 0;
     for k in 0..COUNT {
         let v = column(k);
+        if k < VEHICLE && k % PER_WHEEL == 0 && !on[k / PER_WHEEL] {
+            let clear = |part: usize| {
+                let p: [f64; SAMPLES] = std::array::from_fn(|i| touch[i][k / PER_WHEEL][part]);
+                let (lowest, bernstein, size) = bounds(&p);
+                size.is_finite() && lowest.min(bernstein) >= 1e-6 * size
+            };
+            if clear(0) || clear(1) {
+                continue;
+            }
+            return None;
+        }
         // A raw load must stay clear of the clamp (slot 0 is P + LIFT_MARGIN): else, or at a
         // lift-off within the step, it is not affine there.
         let load = k < VEHICLE && k % PER_WHEEL == 0;
@@ -222,7 +266,7 @@ pub fn quartic_dips(h: &Samples) -> Option<([f64; MAX_POINTS], usize)> {
             size(&v)
         };
         let floor = if load { LIFT_MARGIN } else { 0.0 } + 1e-6 * scale;
-        let lowest = v.iter().fold(f64::INFINITY, |m: f64, &x| m.min(x));
+        let (lowest, bernstein, _) = bounds(&v);
         if load && lowest < floor {
             return None;
         }
@@ -230,10 +274,7 @@ pub fn quartic_dips(h: &Samples) -> Option<([f64; MAX_POINTS], usize)> {
             // Seen at a sample: the scan over the samples brackets it.
             continue;
         }
-        let bernstein = |(w, d): &([f64; SAMPLES], f64)| {
-            (w[0] * v[0] + w[1] * v[1] + w[2] * v[2] + w[3] * v[3] + w[4] * v[4]) / d
-        };
-        if INNER_BERNSTEIN.iter().all(|row| bernstein(row) >= floor) {
+        if bernstein >= floor {
             continue;
         }
         let q = Quartic::through(v);
@@ -460,7 +501,10 @@ mod tests {
         let mut h = quiet();
         sampled(&mut h, 1, |t| 2e4 - 5e3 * t * t);
         sampled(&mut h, AXLES, |t| 0.3 - 0.01 * t);
-        assert_eq!(quartic_dips(&h).map(|d| d.1), Some(0));
+        assert_eq!(
+            quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).map(|d| d.1),
+            Some(0)
+        );
     }
 
     /// A function that falls through zero and rises again between two samples (positive at
@@ -474,7 +518,8 @@ mod tests {
             let g = |t: f64| depth + (t - 0.375).powi(2) * (1.0 + (t - 0.375).powi(2));
             sampled(&mut h, PER_WHEEL + 1, g);
             assert!((0..SAMPLES).all(|i| g(i as f64 / 4.0) > 0.0));
-            let (points, n) = quartic_dips(&h).expect("affine");
+            let (points, n) =
+                quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).expect("affine");
             assert_eq!(n, dips, "depth {depth}");
             if n == 1 {
                 assert!((points[0] - 0.375).abs() < 1e-9, "{}", points[0]);
@@ -488,17 +533,39 @@ mod tests {
     fn a_load_near_its_clamp_is_not_affine() {
         let mut h = quiet();
         sampled(&mut h, 2 * PER_WHEEL, |t| 1e5 * (1.0 - t) + LIFT_MARGIN);
-        assert!(quartic_dips(&h).is_none(), "a lift-off at the step's end");
+        assert!(
+            quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).is_none(),
+            "a lift-off at the step's end"
+        );
         let mut h = quiet();
         sampled(&mut h, 2 * PER_WHEEL, |_| 0.5 * LIFT_MARGIN);
-        assert!(quartic_dips(&h).is_none(), "a constant load at zero");
+        assert!(
+            quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).is_none(),
+            "a constant load at zero"
+        );
         let mut h = quiet();
         h[2][3] = f64::NAN;
-        assert!(quartic_dips(&h).is_none(), "NaN");
+        assert!(
+            quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).is_none(),
+            "NaN"
+        );
+        let h = quiet();
+        let mut touch = [[[1.0; 2]; 4]; SAMPLES];
+        for (i, parts) in touch.iter_mut().enumerate() {
+            // Lifted B2: the spring part approaches the rail and reaches it, the
+            // spring-damper part stays clear: the function stays positive.
+            parts[2] = [0.5 - 0.5 * i as f64 / 4.0, 2.0];
+        }
+        let lifted = [true, true, false, true];
+        assert_eq!(quartic_dips(&h, &touch, lifted).map(|d| d.1), Some(0));
+        for parts in &mut touch {
+            parts[2][1] = 0.1 * parts[2][0];
+        }
+        assert!(quartic_dips(&h, &touch, lifted).is_none(), "touching down");
         let mut h = quiet();
         sampled(&mut h, AXLES + 1, |_| f64::INFINITY);
         assert!(
-            quartic_dips(&h).is_some(),
+            quartic_dips(&h, &[[[1.0; 2]; 4]; SAMPLES], [true; 4]).is_some(),
             "an interval without an end is never crossed"
         );
     }

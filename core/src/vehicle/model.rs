@@ -7,10 +7,11 @@
 //! [`first_crossing`], [`settle`]). What it reports is in `outputs`, the checks of a restored
 //! state in `restore`, Model Exchange in `exchange`.
 
+use super::contact::ContactLaw;
 use super::decision::Fired;
 use super::events::{
-    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, SAMPLES, Samples, Tally, affine,
-    first_crossing, quartic_dips, settle, static_start, tolerance,
+    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, SAMPLES, Samples, Tally, Touch, affine,
+    first_crossing, quartic_dips, settle, static_start, tolerance, touch_parts,
 };
 use super::forces::{RunningGear, VehicleMode};
 use super::frame::Frame;
@@ -465,6 +466,7 @@ impl Vehicle {
         seg.derivatives(&y0, &start, &mut f);
         let stop = self.stop_time.map_or(f64::INFINITY, |ts| ts - t0);
         let affine = affine(&seg);
+        let on = seg.mode.wheels.map(|w| w.on);
         let h_max = if affine { stop } else { MAX_STEP.min(stop) };
         let tiny = 1e-14 * t0.abs().max(1.0);
         let mut ctrl = self
@@ -497,7 +499,7 @@ impl Vehicle {
             Err(e) => return (ctrl, Err(e)),
         };
         let mut sampled = self.sample(&seg, &dense, &start);
-        let mut dips = quartic_dips(&sampled.1).filter(|_| affine);
+        let mut dips = quartic_dips(&sampled.1, &sampled.3, on).filter(|_| affine);
         if dips.is_none() && dense.h > MAX_STEP {
             ctrl = before;
             dense = match take(&mut ctrl, MAX_STEP.min(stop)) {
@@ -505,22 +507,27 @@ impl Vehicle {
                 Err(e) => return (ctrl, Err(e)),
             };
             sampled = self.sample(&seg, &dense, &start);
-            dips = quartic_dips(&sampled.1).filter(|_| affine);
+            dips = quartic_dips(&sampled.1, &sampled.3, on).filter(|_| affine);
         }
-        let (end, h, samples) = sampled;
+        let (end, h, samples, _) = sampled;
         let crossing = first_crossing(&seg, &dense, &h, dips);
         (ctrl, Ok((dense, crossing, samples, end)))
     }
 
     /// The evaluation at the end of step `dense` of `seg` (from `start`), the switching
-    /// functions and the tracked signals at θ = i / 4.
+    /// functions, the tracked signals and the touch-down functions' parts at θ = i / 4.
     #[allow(clippy::type_complexity)]
     fn sample(
         &self,
         seg: &Segment,
         dense: &Dense<DIM>,
         start: &Evaluation,
-    ) -> (Evaluation, Samples, [[f64; SAMPLES]; TRACKED]) {
+    ) -> (Evaluation, Samples, [[f64; SAMPLES]; TRACKED], Touch) {
+        let law = ContactLaw {
+            kv: seg.frame.params.kv,
+            dv: seg.frame.params.dv,
+        };
+        let mut touch = [[[0.0; 2]; 4]; SAMPLES];
         let y1 = dense.end();
         let end = seg.evaluate(dense.t1(), &y1);
         let mut h = [[0.0; COUNT]; SAMPLES];
@@ -542,11 +549,14 @@ impl Vehicle {
                 }
             };
             h[i] = switching(seg, &y, ev);
+            if seg.mode.wheels.iter().any(|w| !w.on) {
+                touch[i] = touch_parts(&law, &ev.support.d, &ev.support.d_rate);
+            }
             for (row, value) in samples.iter_mut().zip(tracked(ev)) {
                 row[i] = value;
             }
         }
-        (end, h, samples)
+        (end, h, samples, touch)
     }
 }
 
