@@ -40,7 +40,8 @@ impl Key {
         }
     }
 
-    fn is(&self, other: &Key) -> bool {
+    /// Whether this is the key of `seg` at (t, y), compared in place.
+    fn is(&self, seg: &Segment, t: f64, y: &Vector) -> bool {
         let inputs = |r: &VehicleRamp| {
             let (u, du) = (&r.value, &r.slope);
             [
@@ -66,11 +67,11 @@ impl Key {
                 du.zr[3],
             ]
         };
-        self.mode == other.mode
-            && self.axle == other.axle
-            && same_bits(&[self.t, self.t_in], &[other.t, other.t_in])
-            && same_bits(&self.y, &other.y)
-            && same_bits(&inputs(&self.ramp), &inputs(&other.ramp))
+        same_bits(&[self.t, self.t_in], &[t, seg.t0])
+            && same_bits(&self.y, y)
+            && self.mode == seg.mode
+            && self.axle == seg.axle
+            && same_bits(&inputs(&self.ramp), &inputs(&seg.inputs))
     }
 }
 
@@ -79,12 +80,19 @@ impl Key {
 pub(super) struct Memo(Option<(Key, Evaluation)>);
 
 impl Memo {
+    /// The kept evaluation if it is `seg`'s at (t, y).
+    pub fn get(&self, seg: &Segment, t: f64, y: &Vector) -> Option<&Evaluation> {
+        match &self.0 {
+            Some((key, ev)) if key.is(seg, t, y) => Some(ev),
+            _ => None,
+        }
+    }
+
     /// `seg`'s evaluation at (t, y): the kept one if it was made there, else a new one.
     pub fn evaluate(&self, seg: &Segment, t: f64, y: &Vector) -> Evaluation {
-        match &self.0 {
-            Some((key, ev)) if key.is(&Key::of(seg, t, y)) => *ev,
-            _ => seg.evaluate(t, y),
-        }
+        self.get(seg, t, y)
+            .copied()
+            .unwrap_or_else(|| seg.evaluate(t, y))
     }
 
     /// Keeps `ev`, `seg`'s evaluation at (t, y).

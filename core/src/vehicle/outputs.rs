@@ -73,8 +73,15 @@ impl Vehicle {
     pub fn signals(&self) -> [f64; signal::COUNT] {
         use signal::*;
         let (seg, y) = (self.segment(), &self.y);
-        let ev = self.present.evaluate(&seg, self.t, y);
-        let energy = seg.energy_of(y, &ev);
+        let fresh;
+        let ev = match self.present.get(&seg, self.t, y) {
+            Some(ev) => ev,
+            None => {
+                fresh = seg.evaluate(self.t, y);
+                &fresh
+            }
+        };
+        let energy = seg.energy_of(y, ev);
         let mut s = [0.0; COUNT];
         for g in 0..2 {
             let b = &ev.branches[g];
