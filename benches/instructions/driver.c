@@ -10,7 +10,9 @@
  * (fmi2SetFMUstate), `serialize` (fmi2SerializeFMUstate), `deserialize`
  * (fmi2DeSerializeFMUstate + fmi2FreeFMUstate). Any failing call exits with status 1. Run
  * natively, the time per call of WHAT goes to stderr (the figures "through the .so" in
- * BENCHMARKS.md: best of several runs). */
+ * BENCHMARKS.md: best of several runs). With TRACK and TRACK_VR set in the environment, the
+ * string parameter of value reference TRACK_VR is set to TRACK first (RailVehicle's track
+ * file: `TRACK=validation/tracks/dip_left.csv TRACK_VR=30`). */
 
 #include <dlfcn.h>
 #include <stdio.h>
@@ -95,6 +97,13 @@ int main(int argc, char **argv) {
     if (!c) {
         fprintf(stderr, "fmi2Instantiate failed (is the GUID the binary's?)\n");
         return 1;
+    }
+    if (getenv("TRACK") && getenv("TRACK_VR")) {
+        fmi2Status (*set_string)(fmi2Component, const fmi2ValueReference *, size_t,
+                                 const char **) = function("fmi2SetString");
+        fmi2ValueReference vr = (fmi2ValueReference)atoi(getenv("TRACK_VR"));
+        const char *path = getenv("TRACK");
+        CHECK(set_string(c, &vr, 1, &path));
     }
     CHECK(setup(c, 0, 0.0, 0.0, 1, 60.0));
     CHECK(enter(c));
