@@ -439,9 +439,9 @@ impl Vehicle {
     ///
     /// On an affine segment ([`affine`]) the step is as long as the error control allows
     /// (the quartics of the switching functions cover all of it, [`quartic_dips`]); a step
-    /// longer than [`MAX_STEP`] on which they turn out not to hold (a load near its clamp) is
-    /// taken again at [`MAX_STEP`], the bound of every other segment, where the switching
-    /// functions are checked at most 0.25 ms apart.
+    /// longer than [`MAX_STEP`] on which they turn out not to hold (a load near its clamp, a
+    /// lifted wheel near its rail) is taken again at [`MAX_STEP`], the bound of every other
+    /// segment, where the switching functions are checked at most 0.25 ms apart.
     #[allow(clippy::type_complexity)]
     fn attempt_step(
         &self,
