@@ -7,23 +7,25 @@
 //! [`first_crossing`], [`settle`]). What it reports is in `outputs`, the checks of a restored
 //! state in `restore`, Model Exchange in `exchange`.
 
+use super::contact::ContactLaw;
 use super::decision::Fired;
 use super::events::{
-    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, Tally, first_crossing, settle,
-    static_start, tolerance,
+    MAX_EVENTS_AT_ONCE, MAX_STEP, ModeChange, RunError, SAMPLES, Samples, Tally, Touch, affine,
+    first_crossing, quartic_dips, settle, static_start, tolerance, touch_parts,
 };
 use super::forces::{RunningGear, VehicleMode};
 use super::frame::Frame;
+use super::memo::Memo;
 use super::params::VehicleParams;
 use super::peaks::{LOADS, Peaks, TRACKED};
 use super::rhs::{DIM, Evaluation, Segment, Vector, VehicleInputs, ix};
-use super::switching::switching;
+use super::switching::{COUNT, switching};
 use super::track::Track;
 use crate::boundary::{
     AdvanceError, Burst, InputRamp, Model as _, Reached, Settings, check_target, check_times,
 };
 use crate::model::Params;
-use crate::solver::{Attempt, Controller, Dense, Rhs as _, Tolerance, initial_step};
+use crate::solver::{Attempt, Controller, Dense, Tolerance, initial_step};
 use fmu_interface::ValueError;
 use serde::{Deserialize, Serialize};
 
@@ -147,6 +149,12 @@ pub struct Vehicle {
     pub(super) burst: Burst,
     /// The importer integrates (Model Exchange): `t` and `y` are what it set.
     pub(super) external: bool,
+    /// The evaluation at the present after an advance (the outputs read it) and at the end
+    /// of the last step (the next one starts from it); not part of the state (`memo`).
+    #[serde(skip)]
+    pub(super) present: Memo,
+    #[serde(skip)]
+    pub(super) end: Memo,
 }
 
 /// The tracked signals of the peaks ([`TRACKED`]) in an evaluation.
@@ -232,6 +240,8 @@ impl Vehicle {
             restart_pending: false,
             burst: Burst::NONE,
             external: false,
+            present: Memo::default(),
+            end: Memo::default(),
         };
         vehicle
             .decide_now(None, &mut |_| {})
@@ -269,6 +279,12 @@ impl Vehicle {
             let t_end = self.seg_t_end();
             if t < t_end || (t == t_end && self.seg_event.is_none()) {
                 self.serve(t);
+                let (seg, y) = (
+                    segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+                    self.y,
+                );
+                let ev = self.end.evaluate(&seg, t, &y);
+                self.present.keep(&seg, t, &y, ev);
                 return Ok(Reached::Target);
             }
             self.peaks.close(self.seg_end);
@@ -376,15 +392,24 @@ impl Vehicle {
         self.seg_end = 1.0;
         self.seg_event = None;
         self.ctrl = None;
-        self.peaks.restart(tracked(&self.now()));
+        let (seg, y) = (
+            segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+            self.y,
+        );
+        let ev = seg.evaluate(self.t, &y);
+        self.present.keep(&seg, self.t, &y, ev);
+        self.end.keep(&seg, self.t, &y, ev);
+        self.peaks.restart(tracked(&ev));
     }
 
-    /// Takes one accepted step from the end of the segment, at most [`MAX_STEP`] long, cut
-    /// at the first crossing of a switching function in it.
+    /// Takes one accepted step from the end of the segment (see [`Vehicle::attempt_step`]),
+    /// cut at the first crossing of a switching function in it.
     fn step(&mut self, steps: &mut u64) -> Result<(), AdvanceError> {
         let (ctrl, result) = self.attempt_step(steps);
         self.ctrl = Some(ctrl);
-        let (dense, crossing, samples) = result?;
+        let (dense, crossing, samples, end) = result?;
+        let seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
+        self.end.keep(&seg, dense.t1(), &dense.end(), end);
         self.seg = dense;
         self.seg_end = 1.0;
         self.seg_event = None;
@@ -397,66 +422,129 @@ impl Vehicle {
     }
 
     /// The step of [`Vehicle::step`] with its controller: the accepted segment, the first
-    /// crossing on it and the tracked signals' samples at θ = 0, 1/4, 1/2, 3/4, 1.
+    /// crossing on it, the tracked signals' samples at θ = 0, 1/4, 1/2, 3/4, 1 and the
+    /// evaluation at its end. The evaluation at its start is the last step's end (`end`).
+    ///
+    /// On an affine segment ([`affine`]) the step is as long as the error control allows
+    /// (the quartics of the switching functions cover all of it, [`quartic_dips`]); a step
+    /// longer than [`MAX_STEP`] on which they turn out not to hold (a load near its clamp, a
+    /// lifted wheel near its rail) is taken again at [`MAX_STEP`], the bound of every other
+    /// segment, where the switching functions are checked at most 0.25 ms apart.
     #[allow(clippy::type_complexity)]
     fn attempt_step(
         &self,
         steps: &mut u64,
     ) -> (
         Controller,
-        Result<(Dense<DIM>, Option<(f64, usize)>, [[f64; 5]; TRACKED]), AdvanceError>,
+        Result<
+            (
+                Dense<DIM>,
+                Option<(f64, usize)>,
+                [[f64; SAMPLES]; TRACKED],
+                Evaluation,
+            ),
+            AdvanceError,
+        >,
     ) {
         let t0 = self.seg_t_end();
         let y0 = self.seg.state_at(self.seg_end);
         let seg = self.segment();
+        let start = self.end.evaluate(&seg, t0, &y0);
         let mut f = [0.0; DIM];
-        seg.eval(t0, &y0, &mut f);
-        let h_max = MAX_STEP.min(self.stop_time.map_or(f64::INFINITY, |ts| ts - t0));
+        seg.derivatives(&y0, &start, &mut f);
+        let stop = self.stop_time.map_or(f64::INFINITY, |ts| ts - t0);
+        let affine = affine(&seg);
+        let on = seg.mode.wheels.map(|w| w.on);
+        let h_max = if affine { stop } else { MAX_STEP.min(stop) };
         let tiny = 1e-14 * t0.abs().max(1.0);
         let mut ctrl = self
             .ctrl
             .unwrap_or_else(|| Controller::new(initial_step(&seg, &self.tol, t0, &y0, &f, h_max)));
-        let dense = loop {
+        let mut take = |ctrl: &mut Controller, h_max: f64| loop {
             if *steps >= self.settings.max_steps_per_advance {
-                return (
-                    ctrl,
-                    Err(AdvanceError::StepLimit {
-                        reached: t0,
-                        steps: *steps,
-                    }),
-                );
+                return Err(AdvanceError::StepLimit {
+                    reached: t0,
+                    steps: *steps,
+                });
             }
             *steps += 1;
             if ctrl.h.min(h_max) < tiny {
                 let step = ctrl.h;
-                return (
-                    ctrl,
-                    Err(AdvanceError::StepSizeUnderflow { reached: t0, step }),
-                );
+                return Err(AdvanceError::StepSizeUnderflow { reached: t0, step });
             }
-            match ctrl.attempt(&seg, &self.tol, t0, &y0, &f, h_max) {
-                Attempt::Rejected => continue,
-                Attempt::Accepted { dense, .. } => break dense,
+            if let Attempt::Accepted { dense, .. } =
+                ctrl.attempt(&seg, &self.tol, t0, &y0, &f, h_max)
+            {
+                if dense.end().iter().any(|v| !v.is_finite()) {
+                    return Err(AdvanceError::NonFinite { reached: t0 });
+                }
+                return Ok(dense);
             }
         };
-        if dense.end().iter().any(|v| !v.is_finite()) {
-            return (ctrl, Err(AdvanceError::NonFinite { reached: t0 }));
+        let before = ctrl;
+        let mut dense = match take(&mut ctrl, h_max) {
+            Ok(dense) => dense,
+            Err(e) => return (ctrl, Err(e)),
+        };
+        let mut sampled = self.sample(&seg, &dense, &start);
+        let mut dips = quartic_dips(&sampled.1, &sampled.3, on).filter(|_| affine);
+        if dips.is_none() && dense.h > MAX_STEP {
+            ctrl = before;
+            dense = match take(&mut ctrl, MAX_STEP.min(stop)) {
+                Ok(dense) => dense,
+                Err(e) => return (ctrl, Err(e)),
+            };
+            sampled = self.sample(&seg, &dense, &start);
+            dips = quartic_dips(&sampled.1, &sampled.3, on).filter(|_| affine);
         }
-        let h0 = switching(&seg, &y0, &seg.evaluate(t0, &y0));
-        let crossing = first_crossing(&seg, &dense, &h0);
-        let mut samples = [[0.0; 5]; TRACKED];
-        for i in 0..5 {
-            let theta = i as f64 / 4.0;
-            let mut y = dense.end();
-            if i < 4 {
-                dense.eval(theta, &mut y);
+        let (end, h, samples, _) = sampled;
+        let crossing = first_crossing(&seg, &dense, &h, dips);
+        (ctrl, Ok((dense, crossing, samples, end)))
+    }
+
+    /// The evaluation at the end of step `dense` of `seg` (from `start`), the switching
+    /// functions, the tracked signals and the touch-down functions' parts at θ = i / 4.
+    #[allow(clippy::type_complexity)]
+    fn sample(
+        &self,
+        seg: &Segment,
+        dense: &Dense<DIM>,
+        start: &Evaluation,
+    ) -> (Evaluation, Samples, [[f64; SAMPLES]; TRACKED], Touch) {
+        let law = ContactLaw {
+            kv: seg.frame.params.kv,
+            dv: seg.frame.params.dv,
+        };
+        let mut touch = [[[0.0; 2]; 4]; SAMPLES];
+        let y1 = dense.end();
+        let end = seg.evaluate(dense.t1(), &y1);
+        let mut h = [[0.0; COUNT]; SAMPLES];
+        let mut samples = [[0.0; SAMPLES]; TRACKED];
+        for i in 0..SAMPLES {
+            let mut y = y1;
+            let inner;
+            let ev = match i {
+                0 => {
+                    y = dense.r[0];
+                    start
+                }
+                4 => &end,
+                _ => {
+                    let theta = i as f64 / 4.0;
+                    dense.eval(theta, &mut y);
+                    inner = seg.evaluate(dense.t0 + theta * dense.h, &y);
+                    &inner
+                }
+            };
+            h[i] = switching(seg, &y, ev);
+            if seg.mode.wheels.iter().any(|w| !w.on) {
+                touch[i] = touch_parts(&law, &ev.support.d, &ev.support.d_rate);
             }
-            let x = tracked(&seg.evaluate(dense.t0 + theta * dense.h, &y));
-            for (row, value) in samples.iter_mut().zip(x) {
+            for (row, value) in samples.iter_mut().zip(tracked(ev)) {
                 row[i] = value;
             }
         }
-        (ctrl, Ok((dense, crossing, samples)))
+        (end, h, samples, touch)
     }
 }
 
