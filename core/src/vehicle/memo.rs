@@ -11,7 +11,7 @@
 
 use super::forces::VehicleMode;
 use super::model::VehicleRamp;
-use super::rhs::{Evaluation, Segment, Vector};
+use super::rhs::{Evaluation, Segment, Vector, VehicleInputs};
 
 /// What an evaluation was made for.
 #[derive(Clone, Copy, Debug)]
@@ -22,6 +22,27 @@ struct Key {
     axle: [isize; 2],
     t_in: f64,
     ramp: VehicleRamp,
+}
+
+/// How many numbers [`VehicleInputs`] holds (all of them f64).
+const INPUTS: usize = std::mem::size_of::<VehicleInputs>() / std::mem::size_of::<f64>();
+
+/// Every input's bits. The destructuring names every field, so that an input added to
+/// [`VehicleInputs`] cannot be left out of the key (it fails to compile here until it is in),
+/// and the array holds as many numbers as the struct.
+fn input_bits(u: &VehicleInputs) -> [u64; INPUTS] {
+    let VehicleInputs {
+        tau_ext,
+        f0,
+        zr,
+        zr_rate,
+    } = u;
+    let mut bits = [0; INPUTS];
+    let all = tau_ext.iter().chain(f0).chain(zr).chain(zr_rate);
+    for (b, x) in bits.iter_mut().zip(all) {
+        *b = x.to_bits();
+    }
+    bits
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
@@ -42,36 +63,12 @@ impl Key {
 
     /// Whether this is the key of `seg` at (t, y), compared in place.
     fn is(&self, seg: &Segment, t: f64, y: &Vector) -> bool {
-        let inputs = |r: &VehicleRamp| {
-            let (u, du) = (&r.value, &r.slope);
-            [
-                u.tau_ext[0],
-                u.tau_ext[1],
-                u.f0[0],
-                u.f0[1],
-                u.f0[2],
-                u.f0[3],
-                u.zr[0],
-                u.zr[1],
-                u.zr[2],
-                u.zr[3],
-                du.tau_ext[0],
-                du.tau_ext[1],
-                du.f0[0],
-                du.f0[1],
-                du.f0[2],
-                du.f0[3],
-                du.zr[0],
-                du.zr[1],
-                du.zr[2],
-                du.zr[3],
-            ]
-        };
+        let inputs = |r: &VehicleRamp| [input_bits(&r.value), input_bits(&r.slope)];
         same_bits(&[self.t, self.t_in], &[t, seg.t0])
             && same_bits(&self.y, y)
             && self.mode == seg.mode
             && self.axle == seg.axle
-            && same_bits(&inputs(&self.ramp), &inputs(&seg.inputs))
+            && inputs(&self.ramp) == inputs(&seg.inputs)
     }
 }
 
