@@ -102,14 +102,29 @@ fn capture_log() {
     });
 }
 
-/// One co-simulation instance, named uniquely per test so that its log can be told apart.
+/// One instance (co-simulation unless made by [`Fmu::model_exchange`]), named uniquely per
+/// test so that its log can be told apart.
 pub struct Fmu {
     pub c: fmi2Component,
     pub name: String,
 }
 
+/// RailVehicle's numbers of continuous states and event indicators (Model Exchange), checked
+/// against the model's description by `exchange`'s tests.
+pub const NX: usize = 32;
+pub const NZ: usize = 26;
+
 impl Fmu {
     pub fn new(name: &str) -> Fmu {
+        Fmu::instantiate(name, sys::fmi2Type_fmi2CoSimulation)
+    }
+
+    /// A model-exchange instance, just instantiated.
+    pub fn model_exchange(name: &str) -> Fmu {
+        Fmu::instantiate(name, sys::fmi2Type_fmi2ModelExchange)
+    }
+
+    fn instantiate(name: &str, kind: sys::fmi2Type) -> Fmu {
         capture_log();
         let guid = railvehicle::fmi::guid();
         let (cname, cguid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
@@ -125,7 +140,7 @@ impl Fmu {
         let c = unsafe {
             lib().fmi2Instantiate(
                 cname.as_ptr(),
-                sys::fmi2Type_fmi2CoSimulation,
+                kind,
                 cguid.as_ptr(),
                 null(),
                 &callbacks,
