@@ -2,7 +2,8 @@
 //! FMI 2.0 ME bad-input rules (its 32 states and 26 event indicators, checked against the
 //! model's description; each refused with fmi2Error and a message naming function, what and
 //! why, and changing nothing: states, derivatives, event indicators and the serialized FMU
-//! state read the same bits before and after), a spot check of the state machine (fmi2DoStep
+//! state read the same bits before and after) and a few of FMI 3.0's (fmi3SetContinuousStates'
+//! length and NaN, the derivatives' and indicators' lengths), a spot check of the state machine (fmi2DoStep
 //! on an ME instance, fmi2SetContinuousStates on a CS instance), the FMU state of an ME
 //! instance integrated by a forward-Euler master (`euler.rs`, over the C API here): kept,
 //! serialized, deserialized and restored, the continuations are bit-identical; and ME
@@ -326,4 +327,137 @@ fn me_instances_in_threads_equal_serial_ones_bit_for_bit() {
         record.into_iter().skip(399).step_by(400).collect()
     };
     parallel::assert_parallel_runs_equal_serial_ones(INSTANCES, run, |r| r.last().cloned());
+}
+
+/// The packaged FMI 3.0 binary, unpacked beside the FMI 2.0 one.
+fn lib3() -> &'static fmi_sys::fmi3::Fmi3Binding {
+    static LIB: std::sync::OnceLock<fmi_sys::fmi3::Fmi3Binding> = std::sync::OnceLock::new();
+    LIB.get_or_init(|| {
+        let archive = fmu()
+            .parent()
+            .expect("a folder")
+            .join("fmi3/RailVehicle.fmu");
+        let dir = unpacked().with_extension("fmi3");
+        let _ = std::fs::remove_dir_all(&dir);
+        fmi_rs::zip::extract_zip_archive(&archive, &dir).expect("unpack the FMI 3.0 FMU");
+        let so = dir.join("binaries/x86_64-linux/RailVehicle.so");
+        // SAFETY: the FMU binary has no initialization side effects.
+        unsafe { fmi_sys::fmi3::Fmi3Binding::new(so) }.expect("load the FMI 3.0 binary")
+    })
+}
+
+/// The FMI 3.0 messages, as (instance environment, message).
+static MESSAGES3: std::sync::Mutex<Vec<(usize, String)>> = std::sync::Mutex::new(Vec::new());
+
+unsafe extern "C" fn log3(
+    env: *mut std::ffi::c_void,
+    _status: fmi_sys::fmi3::fmi3Status,
+    _category: *const std::ffi::c_char,
+    message: *const std::ffi::c_char,
+) {
+    // SAFETY: the FMU passes a NUL-terminated string.
+    let m = unsafe { std::ffi::CStr::from_ptr(message) };
+    let mut all = MESSAGES3.lock().unwrap_or_else(|e| e.into_inner());
+    all.push((env as usize, m.to_string_lossy().into()));
+}
+
+/// An FMI 3.0 ME instance in Continuous-Time Mode, its environment `env` (non-zero).
+fn me3(env: usize) -> fmi_sys::fmi3::fmi3Instance {
+    let l = lib3();
+    let name = std::ffi::CString::new(format!("ME3 {env}")).unwrap();
+    let token = std::ffi::CString::new(railvehicle::fmi3::instantiation_token()).unwrap();
+    // SAFETY: valid strings, callback and environment (never dereferenced by the logger);
+    // then a live instance and output slots.
+    unsafe {
+        let c = l.fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            env as *mut std::ffi::c_void,
+            Some(log3),
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            l.fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            0
+        );
+        assert_eq!(l.fmi3ExitInitializationMode(c), 0);
+        loop {
+            let [mut a, mut t, mut n, mut v, mut d] = [false; 5];
+            let mut next = 0.0;
+            let status =
+                l.fmi3UpdateDiscreteStates(c, &mut a, &mut t, &mut n, &mut v, &mut d, &mut next);
+            assert_eq!(status, 0);
+            if !a {
+                break;
+            }
+        }
+        assert_eq!(l.fmi3EnterContinuousTimeMode(c), 0);
+        c
+    }
+}
+
+type Call3 = fn(fmi_sys::fmi3::fmi3Instance) -> fmi_sys::fmi3::fmi3Status;
+
+#[test]
+fn bad_fmi3_model_exchange_inputs_are_refused_with_a_reason_and_change_nothing() {
+    let l = lib3();
+    #[rustfmt::skip]
+    let rows: Vec<(&str, String, Call3)> = vec![
+        ("fmi3SetContinuousStates", format!("nContinuousStates = {} is not the number of continuous states, {NX}", NX - 1),
+            |c| unsafe { lib3().fmi3SetContinuousStates(c, [0.0; NX].as_ptr(), NX - 1) }),
+        ("fmi3SetContinuousStates", format!("continuousStates[3] = NaN ({}) is invalid: must be a finite number", state_name(3)),
+            |c| { let mut x = [0.0; NX]; x[3] = f64::NAN; unsafe { lib3().fmi3SetContinuousStates(c, x.as_ptr(), NX) } }),
+        ("fmi3GetContinuousStateDerivatives", format!("nContinuousStates = {} is not the number of continuous states, {NX}", NX + 1),
+            |c| unsafe { lib3().fmi3GetContinuousStateDerivatives(c, [0.0; NX + 1].as_mut_ptr(), NX + 1) }),
+        ("fmi3GetEventIndicators", format!("nEventIndicators = {} is not the number of event indicators, {NZ}", NZ - 1),
+            |c| unsafe { lib3().fmi3GetEventIndicators(c, [0.0; NZ].as_mut_ptr(), NZ - 1) }),
+    ];
+    let reads = |c| {
+        let (mut x, mut dx, mut z) = ([0.0; NX], [0.0; NX], [0.0; NZ]);
+        // SAFETY: a live instance and arrays of their lengths.
+        unsafe {
+            assert_eq!(l.fmi3GetContinuousStates(c, x.as_mut_ptr(), NX), 0);
+            assert_eq!(
+                l.fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), NX),
+                0
+            );
+            assert_eq!(l.fmi3GetEventIndicators(c, z.as_mut_ptr(), NZ), 0);
+        }
+        x.iter()
+            .chain(&dx)
+            .chain(&z)
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    for (i, (function, says, call)) in rows.into_iter().enumerate() {
+        let env = 1 + i;
+        let c = me3(env);
+        let before = reads(c);
+        let status = call(c);
+        let message = MESSAGES3
+            .lock()
+            .unwrap()
+            .iter()
+            .rfind(|(e, _)| *e == env)
+            .map(|(_, m)| m.clone())
+            .unwrap_or_default();
+        // FMI 3.0's messages name the instance first (its callback does not).
+        let prefix = format!("ME3 {env}: ");
+        assert!(message.starts_with(&prefix), "{message:?}");
+        let message = &message[prefix.len()..];
+        let context = format!("{function}: {message:?}");
+        assert_eq!(status, fmi_sys::fmi3::fmi3Status_fmi3Error, "{context}");
+        assert!(message.starts_with(&format!("{function}: ")), "{context}");
+        assert!(message.contains(&says), "{context} should say {says:?}");
+        assert_eq!(
+            reads(c),
+            before,
+            "{context}: the refused call changed a value"
+        );
+        // SAFETY: a live instance, freed once.
+        unsafe { l.fmi3FreeInstance(c) };
+    }
 }
