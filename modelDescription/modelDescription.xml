@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailDrive"
-  guid="{0365deef-b89d-5c8e-8da7-0505efa46db2}"
+  guid="{e0260394-0bc1-6aa9-9500-1615149c0842}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -372,32 +372,32 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="17 18 19 20"/>
-      <Unknown index="31" dependencies="17 18 19 20"/>
-      <Unknown index="32" dependencies="16"/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
+      <Unknown index="21" dependencies="25 26 27 52 53"/>
+      <Unknown index="22" dependencies="25 26 27 52 53"/>
+      <Unknown index="23" dependencies="26 28"/>
+      <Unknown index="24" dependencies="27 28"/>
+      <Unknown index="25" dependencies="25"/>
+      <Unknown index="26" dependencies="26"/>
+      <Unknown index="27" dependencies="27"/>
+      <Unknown index="28" dependencies="28"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="17 18 19 20 25 26 27 52 53"/>
+      <Unknown index="31" dependencies="17 18 19 20 25 26 27 52 53"/>
+      <Unknown index="32" dependencies="16 25"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40" dependencies="40"/>
+      <Unknown index="41" dependencies="41"/>
+      <Unknown index="42" dependencies="42"/>
+      <Unknown index="43" dependencies="25 26 27 28"/>
+      <Unknown index="44" dependencies="52 53"/>
+      <Unknown index="45" dependencies="45"/>
+      <Unknown index="46" dependencies="46"/>
     </Outputs>
     <Derivatives>
       <Unknown index="54" dependencies="25"/>

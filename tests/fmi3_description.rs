@@ -79,14 +79,13 @@ fn every_variable_is_declared_as_in_fmi2_with_its_fmi3_type() {
     ] {
         assert!(xml.contains(&format!("{flag}=\"true\"")), "{flag}");
     }
-    // Every output in ModelStructure, by value reference, once as output, once as initial
-    // unknown.
-    for (vr, _) in RAILDRIVE.of(fmu_interface::Causality::Output) {
-        assert_eq!(
-            xml.matches(&format!("<Output valueReference=\"{vr}\" "))
-                .count(),
-            1
-        );
+    // Every output in ModelStructure, by value reference, once as output (with its
+    // dependencies, or none for one declared on all knowns), once as initial unknown.
+    for (vr, v) in RAILDRIVE.of(fmu_interface::Causality::Output) {
+        let listed = format!("<Output valueReference=\"{vr}\" dependencies=");
+        let on_all = format!("<Output valueReference=\"{vr}\"/>");
+        assert_eq!(xml.matches(&listed).count(), usize::from(!v.on_all_knowns));
+        assert_eq!(xml.matches(&on_all).count(), usize::from(v.on_all_knowns));
         assert_eq!(
             xml.matches(&format!("<InitialUnknown valueReference=\"{vr}\" "))
                 .count(),

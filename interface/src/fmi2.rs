@@ -271,7 +271,8 @@ fn render<Q: Quantities>(
     }
     w.push_str("  </ModelVariables>\n");
 
-    // Outputs and derivatives with their dependencies; the initial unknowns are the outputs,
+    // Outputs (inputs and states; none for an output declared on all knowns) and derivatives
+    // with their dependencies; the initial unknowns are the outputs,
     // the continuous states and their derivatives (FMI 2.0, 2.2.8), in index order: those that
     // are outputs with their declared initial dependencies, the others on all knowns (no
     // `dependencies` attribute).
@@ -284,7 +285,7 @@ fn render<Q: Quantities>(
     };
     w.push_str("  <ModelStructure>\n    <Outputs>\n");
     for (vr, v) in m.of(Causality::Output) {
-        unknown(w, vr, Some(v.depends_on));
+        unknown(w, vr, (!v.on_all_knowns).then_some(v.depends_on));
     }
     w.push_str("    </Outputs>\n");
     if !states.is_empty() {

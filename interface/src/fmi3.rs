@@ -283,17 +283,22 @@ fn render<Q: Quantities>(
     }
     w.push_str("  </ModelVariables>\n");
 
+    // The outputs on their inputs and states (no `dependencies`: on all knowns, as declared).
     // The initial unknowns are the outputs and, with model exchange, the continuous states and
     // their derivatives (on all knowns: no `dependencies`), in value-reference order, as in
     // FMI 2.0; no calculated parameters.
     w.push_str("  <ModelStructure>\n");
     let outputs: Vec<(u32, &Variable<Q>)> = m.of(Causality::Output).collect();
     for (vr, v) in &outputs {
-        let _ = writeln!(
-            w,
-            "    <Output valueReference=\"{vr}\" dependencies=\"{}\"/>",
-            references(m, v.depends_on)
-        );
+        if v.on_all_knowns {
+            let _ = writeln!(w, "    <Output valueReference=\"{vr}\"/>");
+        } else {
+            let _ = writeln!(
+                w,
+                "    <Output valueReference=\"{vr}\" dependencies=\"{}\"/>",
+                references(m, v.depends_on)
+            );
+        }
     }
     for &(_, der) in &states {
         let _ = writeln!(

@@ -170,10 +170,16 @@ pub struct Variable<Q: Quantities> {
     pub description: &'static str,
     /// What a value of a Real parameter or input must satisfy.
     pub rule: Rule,
-    /// Outputs: the inputs the output depends on directly, within one instant (its
-    /// `ModelStructure/Outputs` dependencies). Empty: a function of the state only.
+    /// Outputs: the knowns the output depends on (its `ModelStructure/Outputs`
+    /// dependencies): the inputs it depends on directly, within one instant, and, for a model
+    /// with continuous states, the states it is a function of (FMI 2.0 2.2.8: the knowns are
+    /// the inputs, the continuous states and time). Empty: it depends on none of them.
     /// Derivatives: the states and inputs it depends on (`ModelStructure/Derivatives`).
     pub depends_on: &'static [&'static str],
+    /// Outputs: declared to depend on all knowns (no `dependencies` attribute), for an output
+    /// that is not a function of the present knowns (a running peak, a counter, a mode):
+    /// `depends_on` is then what the output's own tests check, not what is written.
+    pub on_all_knowns: bool,
     /// Outputs: the parameters and inputs the output's value at the start depends on (its
     /// `InitialUnknowns` dependencies).
     pub initially_depends_on: &'static [&'static str],
@@ -189,6 +195,7 @@ impl<Q: Quantities> Variable<Q> {
             description,
             rule: Rule::FINITE,
             depends_on: &[],
+            on_all_knowns: false,
             initially_depends_on: &[],
         }
     }
@@ -344,10 +351,18 @@ impl<Q: Quantities> Variable<Q> {
         }
     }
 
-    /// With the direct dependencies `inputs` (outputs only).
-    pub const fn depends_on(self, inputs: &'static [&'static str]) -> Self {
+    /// With the dependencies `knowns`: inputs and states (outputs and derivatives).
+    pub const fn depends_on(self, knowns: &'static [&'static str]) -> Self {
         Variable {
-            depends_on: inputs,
+            depends_on: knowns,
+            ..self
+        }
+    }
+
+    /// Declared to depend on all knowns: no `dependencies` attribute (outputs only).
+    pub const fn on_all_knowns(self) -> Self {
+        Variable {
+            on_all_knowns: true,
             ..self
         }
     }

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailDrive"
-  instantiationToken="{0c1710a9-bb71-9d99-5eb3-6f0450dbbc5b}"
+  instantiationToken="{8ce439fa-cdaf-e922-55c8-882bb66e4e91}"
   description="Rail vehicle drive with a redundant frictional constraint (rigid axle, self-oscillating) or an ideal differential; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -183,32 +183,32 @@
     <Float64 name="event_indicator_8" valueReference="75" description="switching function 8 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies="16 17 18 19"/>
-    <Output valueReference="30" dependencies="16 17 18 19"/>
-    <Output valueReference="31" dependencies="15"/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
-    <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies=""/>
-    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="20" dependencies="24 25 26 51 52"/>
+    <Output valueReference="21" dependencies="24 25 26 51 52"/>
+    <Output valueReference="22" dependencies="25 27"/>
+    <Output valueReference="23" dependencies="26 27"/>
+    <Output valueReference="24" dependencies="24"/>
+    <Output valueReference="25" dependencies="25"/>
+    <Output valueReference="26" dependencies="26"/>
+    <Output valueReference="27" dependencies="27"/>
+    <Output valueReference="28" dependencies="28"/>
+    <Output valueReference="29" dependencies="16 17 18 19 24 25 26 51 52"/>
+    <Output valueReference="30" dependencies="16 17 18 19 24 25 26 51 52"/>
+    <Output valueReference="31" dependencies="15 24"/>
+    <Output valueReference="32"/>
+    <Output valueReference="33"/>
+    <Output valueReference="34"/>
+    <Output valueReference="35"/>
+    <Output valueReference="36"/>
+    <Output valueReference="37"/>
+    <Output valueReference="38"/>
+    <Output valueReference="39" dependencies="39"/>
+    <Output valueReference="40" dependencies="40"/>
+    <Output valueReference="41" dependencies="41"/>
+    <Output valueReference="42" dependencies="24 25 26 27"/>
+    <Output valueReference="43" dependencies="51 52"/>
+    <Output valueReference="44" dependencies="44"/>
+    <Output valueReference="45" dependencies="45"/>
     <ContinuousStateDerivative valueReference="53" dependencies="24"/>
     <ContinuousStateDerivative valueReference="54" dependencies="15 24 25 26 51 52"/>
     <ContinuousStateDerivative valueReference="55" dependencies="24 25 26 51 52"/>

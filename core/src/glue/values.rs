@@ -637,10 +637,13 @@ mod tests {
         differential.do_step(0.0, 5.0, &mut |_| {}).unwrap();
         let mut all = probes.to_vec();
         all.push(differential);
-        assert_eq!(
-            observed(&all, &names_of(Causality::Input)),
-            declared(|v| v.depends_on)
-        );
+        // The declared inputs: the states among the dependencies are `model::tangent`'s.
+        let inputs = names_of(Causality::Input);
+        let mut expected = declared(|v| v.depends_on);
+        for deps in expected.values_mut() {
+            deps.retain(|d| inputs.contains(d));
+        }
+        assert_eq!(observed(&all, &inputs), expected);
     }
 
     /// ModelStructure/InitialUnknowns: what each output at the start depends on.

@@ -6,7 +6,7 @@ pub(crate) mod dynamics;
 mod exchange;
 mod inputs;
 mod modes;
-mod outputs;
+pub(crate) mod outputs;
 mod params;
 pub(crate) mod peaks;
 mod restore;

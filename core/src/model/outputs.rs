@@ -3,8 +3,9 @@
 
 use super::Drive;
 use super::dynamics::{
-    C2, C3, DIM, Limits, Mode, R2, R3, applied_forces, branches, contact_of, ix,
+    C2, C3, DIM, Eval, Limits, Mode, R2, R3, Vector, applied_forces, branches, contact_of, ix,
 };
+use super::params::Params;
 use super::{Signal, Wheel};
 use crate::solver::Rhs as _;
 
@@ -12,39 +13,7 @@ impl Drive {
     /// A real output or local at the current time.
     #[inline]
     pub fn real(&self, s: Signal) -> f64 {
-        let (p, y, ev) = (&self.params, &self.y, &self.now);
-        match s {
-            Signal::M12 => ev.m12,
-            Signal::M13 => ev.m13,
-            Signal::V20 => ev.g[C2],
-            Signal::V30 => ev.g[C3],
-            Signal::W1 => y[ix::W1],
-            Signal::W2 => y[ix::W2],
-            Signal::W3 => y[ix::W3],
-            Signal::V => y[ix::V],
-            Signal::X => y[ix::X],
-            Signal::F2 => ev.force(C2),
-            Signal::F3 => ev.force(C3),
-            Signal::MMotor => ev.m_motor,
-            Signal::M12Peak => self.peaks[0],
-            Signal::M13Peak => self.peaks[1],
-            Signal::WSlip2 => y[ix::W_SLIP2],
-            Signal::WSlip3 => y[ix::W_SLIP3],
-            Signal::EMotor => y[ix::E_MOTOR],
-            Signal::Phi1 => y[ix::PHI1],
-            Signal::Phi2 => y[ix::PHI1] + y[ix::DELTA] - y[ix::E2],
-            Signal::Phi3 => y[ix::PHI1] - y[ix::DELTA] - y[ix::E3],
-            Signal::Delta => y[ix::DELTA],
-            Signal::EKinetic => {
-                0.5 * (p.j1 * y[ix::W1].powi(2)
-                    + p.j2 * y[ix::W2].powi(2)
-                    + p.j3 * y[ix::W3].powi(2)
-                    + p.m * y[ix::V].powi(2))
-            }
-            Signal::EElastic => 0.5 * (p.c12 * y[ix::E2].powi(2) + p.c13 * y[ix::E3].powi(2)),
-            Signal::EDamping => y[ix::E_DAMP],
-            Signal::ERolling => y[ix::E_ROLL],
-        }
+        real_at(&self.params, &self.y, &self.now, &self.peaks, s)
     }
 
     /// The first time derivative of `s` at the current time, where it is defined: not for the
@@ -125,5 +94,46 @@ impl Drive {
         let m = &self.sys.modes;
         (m[C2] == Mode::Stuck && m[R2] == Mode::Stuck)
             || (m[C3] == Mode::Stuck && m[R3] == Mode::Stuck)
+    }
+}
+
+/// A real output or local as a function of the present: the parameters, the continuous state
+/// `y`, its evaluation `ev` (of `y` and the inputs in the present modes) and the running
+/// peaks. In model exchange this is every real output's value in Continuous-Time Mode
+/// (the peaks are held between steps and events); `model::tangent`'s tests perturb it to
+/// check the outputs' declared dependencies.
+#[inline]
+pub(crate) fn real_at(p: &Params, y: &Vector, ev: &Eval, peaks: &[f64; 2], s: Signal) -> f64 {
+    match s {
+        Signal::M12 => ev.m12,
+        Signal::M13 => ev.m13,
+        Signal::V20 => ev.g[C2],
+        Signal::V30 => ev.g[C3],
+        Signal::W1 => y[ix::W1],
+        Signal::W2 => y[ix::W2],
+        Signal::W3 => y[ix::W3],
+        Signal::V => y[ix::V],
+        Signal::X => y[ix::X],
+        Signal::F2 => ev.force(C2),
+        Signal::F3 => ev.force(C3),
+        Signal::MMotor => ev.m_motor,
+        Signal::M12Peak => peaks[0],
+        Signal::M13Peak => peaks[1],
+        Signal::WSlip2 => y[ix::W_SLIP2],
+        Signal::WSlip3 => y[ix::W_SLIP3],
+        Signal::EMotor => y[ix::E_MOTOR],
+        Signal::Phi1 => y[ix::PHI1],
+        Signal::Phi2 => y[ix::PHI1] + y[ix::DELTA] - y[ix::E2],
+        Signal::Phi3 => y[ix::PHI1] - y[ix::DELTA] - y[ix::E3],
+        Signal::Delta => y[ix::DELTA],
+        Signal::EKinetic => {
+            0.5 * (p.j1 * y[ix::W1].powi(2)
+                + p.j2 * y[ix::W2].powi(2)
+                + p.j3 * y[ix::W3].powi(2)
+                + p.m * y[ix::V].powi(2))
+        }
+        Signal::EElastic => 0.5 * (p.c12 * y[ix::E2].powi(2) + p.c13 * y[ix::E3].powi(2)),
+        Signal::EDamping => y[ix::E_DAMP],
+        Signal::ERolling => y[ix::E_ROLL],
     }
 }

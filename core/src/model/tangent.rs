@@ -203,4 +203,62 @@ mod tests {
         }
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
+
+    /// Every real output's `depends_on` is exactly the states and inputs its value in
+    /// Continuous-Time Mode (a function of the present state, evaluated with the inputs in the
+    /// present modes) moves with, in some mode set of either mechanism: perturbed both ways
+    /// along each known. The peaks are held between steps and events: declared on all knowns
+    /// (no `dependencies` attribute), with nothing in `depends_on`.
+    #[test]
+    fn the_declared_output_dependencies_are_the_true_ones() {
+        use crate::model::Signal;
+        use crate::model::outputs::real_at;
+        let names = directions();
+        let outputs: Vec<_> = RAILDRIVE
+            .variables
+            .iter()
+            .filter_map(|v| match v.access {
+                Access::Output(s) => Some((v, Signal::ALL[s])),
+                _ => None,
+            })
+            .collect();
+        let mut union = vec![vec![false; names.len()]; outputs.len()];
+        let peaks = [1.0e4, 2.0e4];
+        for (p, sys, y, u) in every_mode_set() {
+            let ev = evaluate(&p, &sys, &y, &u);
+            for (j, (dy, du, _)) in names.iter().enumerate() {
+                let h = 1e-3 * if *du == Inputs::ZERO { 1.0 } else { 1.0e3 };
+                let (yp, up) = (axpy(&y, h, dy), add(&u, h, du));
+                let (ym, um) = (axpy(&y, -h, dy), add(&u, -h, du));
+                let evp = evaluate(&p, &sys, &yp, &up);
+                let evm = evaluate(&p, &sys, &ym, &um);
+                for (i, &(_, s)) in outputs.iter().enumerate() {
+                    let base = real_at(&p, &y, &ev, &peaks, s);
+                    union[i][j] |= real_at(&p, &yp, &evp, &peaks, s) != base
+                        || real_at(&p, &ym, &evm, &peaks, s) != base;
+                }
+            }
+        }
+        let mut wrong = Vec::new();
+        for (i, &(v, _)) in outputs.iter().enumerate() {
+            let mut found: Vec<&str> = (0..names.len())
+                .filter(|&j| union[i][j])
+                .map(|j| names[j].2)
+                .collect();
+            let mut declared: Vec<&str> = v.depends_on.to_vec();
+            found.sort_unstable();
+            declared.sort_unstable();
+            if v.on_all_knowns {
+                if !(declared.is_empty() && found.is_empty()) {
+                    wrong.push(format!("{}: on all knowns, found {found:?}", v.name));
+                }
+            } else if found != declared {
+                wrong.push(format!(
+                    "{}: found {found:?}, declared {declared:?}",
+                    v.name
+                ));
+            }
+        }
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    }
 }

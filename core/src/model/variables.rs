@@ -192,9 +192,10 @@ const POS: Rule = Rule::POSITIVE;
 const NONNEG: Rule = Rule::NON_NEGATIVE;
 const ANY: Rule = Rule::FINITE;
 
-/// The inputs the rail forces depend on directly. (The contact modes they decide change only
-/// inside steps: the model decides them when time next advances.)
-const FRICTION_INPUTS: &[&str] = &["f0_2", "f0_3", "P2", "P3"];
+/// What the rail forces depend on, over all contact modes: a slipping contact's force on its
+/// friction coefficient and load, a sticking one's (a constraint reaction) on everything the
+/// accelerations do. (The contact modes they decide change only at events.)
+const RAIL_FORCE: &[&str] = ACCELERATION;
 
 /// What the rotor's acceleration depends on: the branch moments (twists and speeds) and the
 /// motor's torque; no constraint acts on the rotor. Every dependency list is checked against
@@ -231,32 +232,32 @@ pub static VARIABLES: &[V] = &[
     V::input("f0_3", field!(Inputs, f0_3), "1", NONNEG, "static friction (adhesion) coefficient of the rail under wheel 3"),
     V::input("P2", field!(Inputs, p2), "N", NONNEG, "vertical load on wheel 2; 0 = wheel lifted off the rail"),
     V::input("P3", field!(Inputs, p3), "N", NONNEG, "vertical load on wheel 3; 0 = wheel lifted off the rail"),
-    V::output("M12", Signal::M12 as usize, "N.m", "moment in the left branch, elastic plus dissipative (paper M12R)").display("kN.m"),
-    V::output("M13", Signal::M13 as usize, "N.m", "moment in the right branch, elastic plus dissipative (paper M13R)").display("kN.m"),
-    V::output("v20", Signal::V20 as usize, "m/s", "slip velocity of contact 2: v - r2*w2 (> 0 skid, < 0 spin)"),
-    V::output("v30", Signal::V30 as usize, "m/s", "slip velocity of contact 3: v - r3*w3 (> 0 skid, < 0 spin)"),
-    V::output("w1", Signal::W1 as usize, "rad/s", "rotor speed, reduced to the wheel axis").display("rpm"),
-    V::output("w2", Signal::W2 as usize, "rad/s", "speed of wheel 2").display("rpm"),
-    V::output("w3", Signal::W3 as usize, "rad/s", "speed of wheel 3").display("rpm"),
-    V::output("v", Signal::V as usize, "m/s", "vehicle velocity, forward positive"),
-    V::output("x", Signal::X as usize, "m", "vehicle position"),
-    V::output("F2", Signal::F2 as usize, "N", "tangential rail force on the vehicle at wheel 2, forward positive").depends_on(FRICTION_INPUTS),
-    V::output("F3", Signal::F3 as usize, "N", "tangential rail force on the vehicle at wheel 3, forward positive").depends_on(FRICTION_INPUTS),
-    V::output("M_motor", Signal::MMotor as usize, "N.m", "total motor torque a - b*w1 + tau_ext").display("kN.m").depends_on(&["tau_ext"]).initially_depends_on(&["motor.a", "tau_ext"]),
-    V::integer_output("mode_2", |d| d.mode(Wheel::Left), "contact mode of wheel 2: 0 stick, +1 skid (v20 > 0), -1 spin (v20 < 0)"),
-    V::integer_output("mode_3", |d| d.mode(Wheel::Right), "contact mode of wheel 3: 0 stick, +1 skid (v30 > 0), -1 spin (v30 < 0)"),
-    V::boolean_output("at_rest", Drive::at_rest, "the vehicle is held at rest by rolling resistance"),
-    V::output("M12_peak", Signal::M12Peak as usize, "N.m", "running maximum of abs(M12) over the internal solution").display("kN.m"),
-    V::output("M13_peak", Signal::M13Peak as usize, "N.m", "running maximum of abs(M13) over the internal solution").display("kN.m"),
-    V::integer_output("slips_2", |d| d.slips(Wheel::Left) as i32, "number of stick -> slip transitions of wheel 2"),
-    V::integer_output("slips_3", |d| d.slips(Wheel::Right) as i32, "number of stick -> slip transitions of wheel 3"),
-    V::output("W_slip_2", Signal::WSlip2 as usize, "J", "friction work dissipated at contact 2 (a wear indicator)"),
-    V::output("W_slip_3", Signal::WSlip3 as usize, "J", "friction work dissipated at contact 3 (a wear indicator)"),
-    V::output("E_motor", Signal::EMotor as usize, "J", "work done by the motor"),
-    V::output("E_kinetic", Signal::EKinetic as usize, "J", "kinetic energy of rotor, wheels and vehicle"),
-    V::output("E_elastic", Signal::EElastic as usize, "J", "elastic energy stored in the two branches"),
-    V::output("E_damping", Signal::EDamping as usize, "J", "energy dissipated by the branch damping"),
-    V::output("E_rolling", Signal::ERolling as usize, "J", "energy dissipated by rolling resistance"),
+    V::output("M12", Signal::M12 as usize, "N.m", "moment in the left branch, elastic plus dissipative (paper M12R)").display("kN.m").depends_on(TWIST_RATE),
+    V::output("M13", Signal::M13 as usize, "N.m", "moment in the right branch, elastic plus dissipative (paper M13R)").display("kN.m").depends_on(TWIST_RATE),
+    V::output("v20", Signal::V20 as usize, "m/s", "slip velocity of contact 2: v - r2*w2 (> 0 skid, < 0 spin)").depends_on(&["w2", "v"]),
+    V::output("v30", Signal::V30 as usize, "m/s", "slip velocity of contact 3: v - r3*w3 (> 0 skid, < 0 spin)").depends_on(&["w3", "v"]),
+    V::output("w1", Signal::W1 as usize, "rad/s", "rotor speed, reduced to the wheel axis").display("rpm").depends_on(&["w1"]),
+    V::output("w2", Signal::W2 as usize, "rad/s", "speed of wheel 2").display("rpm").depends_on(&["w2"]),
+    V::output("w3", Signal::W3 as usize, "rad/s", "speed of wheel 3").display("rpm").depends_on(&["w3"]),
+    V::output("v", Signal::V as usize, "m/s", "vehicle velocity, forward positive").depends_on(&["v"]),
+    V::output("x", Signal::X as usize, "m", "vehicle position").depends_on(&["x"]),
+    V::output("F2", Signal::F2 as usize, "N", "tangential rail force on the vehicle at wheel 2, forward positive").depends_on(RAIL_FORCE),
+    V::output("F3", Signal::F3 as usize, "N", "tangential rail force on the vehicle at wheel 3, forward positive").depends_on(RAIL_FORCE),
+    V::output("M_motor", Signal::MMotor as usize, "N.m", "total motor torque a - b*w1 + tau_ext").display("kN.m").depends_on(&["w1", "tau_ext"]).initially_depends_on(&["motor.a", "tau_ext"]),
+    V::integer_output("mode_2", |d| d.mode(Wheel::Left), "contact mode of wheel 2: 0 stick, +1 skid (v20 > 0), -1 spin (v20 < 0)").on_all_knowns(),
+    V::integer_output("mode_3", |d| d.mode(Wheel::Right), "contact mode of wheel 3: 0 stick, +1 skid (v30 > 0), -1 spin (v30 < 0)").on_all_knowns(),
+    V::boolean_output("at_rest", Drive::at_rest, "the vehicle is held at rest by rolling resistance").on_all_knowns(),
+    V::output("M12_peak", Signal::M12Peak as usize, "N.m", "running maximum of abs(M12) over the internal solution").display("kN.m").on_all_knowns(),
+    V::output("M13_peak", Signal::M13Peak as usize, "N.m", "running maximum of abs(M13) over the internal solution").display("kN.m").on_all_knowns(),
+    V::integer_output("slips_2", |d| d.slips(Wheel::Left) as i32, "number of stick -> slip transitions of wheel 2").on_all_knowns(),
+    V::integer_output("slips_3", |d| d.slips(Wheel::Right) as i32, "number of stick -> slip transitions of wheel 3").on_all_knowns(),
+    V::output("W_slip_2", Signal::WSlip2 as usize, "J", "friction work dissipated at contact 2 (a wear indicator)").depends_on(&["W_slip_2"]),
+    V::output("W_slip_3", Signal::WSlip3 as usize, "J", "friction work dissipated at contact 3 (a wear indicator)").depends_on(&["W_slip_3"]),
+    V::output("E_motor", Signal::EMotor as usize, "J", "work done by the motor").depends_on(&["E_motor"]),
+    V::output("E_kinetic", Signal::EKinetic as usize, "J", "kinetic energy of rotor, wheels and vehicle").depends_on(&["w1", "w2", "w3", "v"]),
+    V::output("E_elastic", Signal::EElastic as usize, "J", "elastic energy stored in the two branches").depends_on(&["e2", "e3"]),
+    V::output("E_damping", Signal::EDamping as usize, "J", "energy dissipated by the branch damping").depends_on(&["E_damping"]),
+    V::output("E_rolling", Signal::ERolling as usize, "J", "energy dissipated by rolling resistance").depends_on(&["E_rolling"]),
     V::local("phi1", Signal::Phi1 as usize, "rad", "rotor angle, reduced to the wheel axis"),
     V::local("phi2", Signal::Phi2 as usize, "rad", "angle of wheel 2"),
     V::local("phi3", Signal::Phi3 as usize, "rad", "angle of wheel 3"),
