@@ -156,8 +156,8 @@ fn the_derivatives_depend_on_what_they_declare() {
 }
 
 /// Every Real output's `depends_on` is exactly the inputs it moved with in the visited
-/// modes (the direct feedthrough; the states are the outputs' other knowns in model
-/// exchange, not listed, as RailDrive's).
+/// modes (the direct feedthrough; the states, the outputs' other knowns in model exchange,
+/// are not listed yet: docs/vehicle.md section 11).
 #[test]
 fn the_outputs_depend_on_the_inputs_they_declare() {
     let inputs: Vec<_> = directions()
