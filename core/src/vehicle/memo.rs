@@ -24,25 +24,20 @@ struct Key {
     ramp: VehicleRamp,
 }
 
-/// How many numbers [`VehicleInputs`] holds (all of them f64).
-const INPUTS: usize = std::mem::size_of::<VehicleInputs>() / std::mem::size_of::<f64>();
-
-/// Every input's bits. The destructuring names every field, so that an input added to
-/// [`VehicleInputs`] cannot be left out of the key (it fails to compile here until it is in),
-/// and the array holds as many numbers as the struct.
-fn input_bits(u: &VehicleInputs) -> [u64; INPUTS] {
+/// Whether two inputs are the same bit for bit. The destructuring names every field, so that
+/// an input added to [`VehicleInputs`] cannot be left out of the key (it fails to compile
+/// here until it is compared).
+fn same_inputs(a: &VehicleInputs, b: &VehicleInputs) -> bool {
     let VehicleInputs {
         tau_ext,
         f0,
         zr,
         zr_rate,
-    } = u;
-    let mut bits = [0; INPUTS];
-    let all = tau_ext.iter().chain(f0).chain(zr).chain(zr_rate);
-    for (b, x) in bits.iter_mut().zip(all) {
-        *b = x.to_bits();
-    }
-    bits
+    } = a;
+    same_bits(tau_ext, &b.tau_ext)
+        && same_bits(f0, &b.f0)
+        && same_bits(zr, &b.zr)
+        && same_bits(zr_rate, &b.zr_rate)
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
@@ -63,12 +58,12 @@ impl Key {
 
     /// Whether this is the key of `seg` at (t, y), compared in place.
     fn is(&self, seg: &Segment, t: f64, y: &Vector) -> bool {
-        let inputs = |r: &VehicleRamp| [input_bits(&r.value), input_bits(&r.slope)];
         same_bits(&[self.t, self.t_in], &[t, seg.t0])
             && same_bits(&self.y, y)
             && self.mode == seg.mode
             && self.axle == seg.axle
-            && inputs(&self.ramp) == inputs(&seg.inputs)
+            && same_inputs(&self.ramp.value, &seg.inputs.value)
+            && same_inputs(&self.ramp.slope, &seg.inputs.slope)
     }
 }
 
