@@ -30,7 +30,9 @@ our own on fmpy's FMU2Model and CVode (me_simulate: the inputs exact at every ev
 their breakpoints time events, the rail heights' rates j.zr_rate the slopes of j.zr): the
 contact events within 1 ms, the sampled contact states, moments and loads within 0.5 %, the
 counters. The energy balance in model exchange at rtol 1e-10 over the first 1.5 s
-of every case within 1e-6.
+of every case within 1e-6. fmpy's fixed-step forward Euler (0.1 ms) in model exchange as a
+smoke check on warp_beyond and dip_left: every call OK, the sampled contact states the
+reference's 5 ms away from events.
 
 Besides: fmpy.validation.validate_fmu, FMU state get/set and serialization (bitwise), a track
 path with spaces (bitwise the same run), and the track-file errors at initialization
@@ -41,6 +43,7 @@ import functools
 import os
 import re
 import shutil
+import types
 import sys
 import tempfile
 
@@ -324,10 +327,10 @@ def contact_states(out, wheel):
     return [(1, int(round(m))) if o else (0, None) for o, m in zip(on, mode)]
 
 
-def check_sampled_states(name, ref, res, event_times):
+def check_sampled_states(name, ref, res, event_times, window=EVENT_TIME_TOL):
     """The sampled outputs j.contact and j.mode agree with the reference at every sample
-    more than EVENT_TIME_TOL away from an event."""
-    keep = away_from_events(res.t, event_times, EVENT_TIME_TOL)
+    more than `window` away from an event."""
+    keep = away_from_events(res.t, event_times, window)
     problems = []
     for j in WHEELS:
         a, b = contact_states(res.out, j), contact_states(ref.out, j)
@@ -494,6 +497,33 @@ def test_model_exchange_against_reference(name):
             problems.append("%s: model exchange: %s at t = %g s is %d, the reference's %d" % (
                 name, k, ME_STOP, out[k][-1], ref_out[k][-1]))
     report(problems)
+
+
+EULER_CASES = ("warp_beyond", "dip_left")
+EULER_WINDOW = 5e-3  # s
+
+
+@pytest.mark.parametrize("name", EULER_CASES)
+def test_model_exchange_euler_smoke(name):
+    """fmpy's fixed-step forward Euler (0.1 ms) in model exchange, a smoke check: every call
+    OK (fmpy raises otherwise) and the sampled contact states and modes of every wheel those
+    of the reference at every sample more than EULER_WINDOW from an event, over the first
+    1.5 s (the dip's lift-offs and touch-downs in dip_left, the diagonal rest and rocking of
+    warp_beyond). Forward Euler is first order: its contact changes come up to a few ms from
+    the reference's (dip_left's first lift-off of A2 2-3 ms late)."""
+    from fmpy import simulate_fmu
+    c = VEHICLE_CASES[name]
+    start = {k: v for k, v in c["params"].to_fmu().items() if not (k == "track" and v == "")}
+    names = [f"{j}.{k}" for j in WHEELS for k in ("contact", "mode")]
+    r = simulate_fmu(fmu(), fmi_type="ModelExchange", solver="Euler", step_size=1e-4,
+                     stop_time=ME_STOP, output_interval=FINE, record_events=False, start_values=start,
+                     output=names)
+    ref = reference(name)
+    n = len(r["time"])
+    assert n == int(round(ME_STOP / FINE)) + 1 and np.allclose(r["time"], ref.t[:n], atol=1e-9)
+    res = types.SimpleNamespace(t=np.asarray(r["time"]), out={k: np.asarray(r[k]) for k in names})
+    ref_n = types.SimpleNamespace(t=ref.t[:n], out={k: ref.out[k][:n] for k in names})
+    report(check_sampled_states(name, ref_n, res, reference_event_times(ref), EULER_WINDOW))
 
 
 # --------------------------------------------------------------------------------------------
