@@ -272,6 +272,22 @@ pub static VARIABLES: &[V] = &[
     V::derivative("der(W_transfer)", (ix::W_TRANSFER, "W_transfer"), "W", ACCELERATION, "power of the weight-transfer term"),
 ];
 
+/// The lists below joined, at compile time: `N` must be the sum of their lengths.
+const fn union<const N: usize>(parts: &[&[&'static str]]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut k, mut i) = (0, 0);
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            out[k] = parts[i][j];
+            (k, j) = (k + 1, j + 1);
+        }
+        i += 1;
+    }
+    assert!(k == N, "the length of a dependency union");
+    out
+}
+
 /// The arguments of drive group A's branch moments and twist rates: its rotor and wheel
 /// speeds and its twists (`model::dynamics::branches`; with the differential the rates of
 /// both twists take all five). The angles and the energy integrals enter no equation.
@@ -279,229 +295,83 @@ const TWIST_A: &[&str] = &["A.w1", "A.q2", "A2.w", "A.q3", "A3.w"];
 const TWIST_B: &[&str] = &["B.w1", "B.q2", "B2.w", "B.q3", "B3.w"];
 /// The rotor's acceleration: the branch moments and the motor torque (no constraint acts
 /// on the rotor).
-const ROTOR_A: &[&str] = &["A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "A.tau_ext"];
-const ROTOR_B: &[&str] = &["B.w1", "B.q2", "B2.w", "B.q3", "B3.w", "B.tau_ext"];
+const ROTOR_A: &[&str] = &union::<6>(&[TWIST_A, &["A.tau_ext"]]);
+const ROTOR_B: &[&str] = &union::<6>(&[TWIST_B, &["B.tau_ext"]]);
 /// The shaft damping's power: both groups' twist rates.
-const TWISTS: &[&str] = &[
-    "A.w1", "A.q2", "A2.w", "A.q3", "A3.w", "B.w1", "B.q2", "B2.w", "B.q3", "B3.w",
-];
+const TWISTS: &[&str] = &union::<10>(&[TWIST_A, TWIST_B]);
+/// The frame's position along the track (the profile under each wheel), speed, coordinates
+/// and their rates.
+const FRAME: &[&str] = &["x", "v", "z", "sx", "sy", "z_rate", "sx_rate", "sy_rate"];
+/// The rail-height inputs and their rates.
+const ZR: &[&str] = &["A2.zr", "A3.zr", "B2.zr", "B3.zr"];
+const ZR_RATE: &[&str] = &["A2.zr_rate", "A3.zr_rate", "B2.zr_rate", "B3.zr_rate"];
+/// The friction coefficients.
+const F0: &[&str] = &["A2.f0", "A3.f0", "B2.f0", "B3.f0"];
 /// What the loads P_j = kv d_j + dv d_j' take (docs/vehicle.md section 2): the frame's
 /// coordinates and rates, the rail heights and their rate inputs, and the profile under the
 /// wheel at its track position x + x_j, whose rate is the slope times v. The roll
 /// acceleration takes the loads only: the traction's moment h F_total acts on the pitch
 /// (section 3), and about the centre of mass the roll sees none of it. The track damping's
 /// power and the rails' work take the compressions, their rates and the loads.
-const LOADS: &[&str] = &[
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
-    "A2.zr_rate",
-    "A3.zr_rate",
-    "B2.zr_rate",
-    "B3.zr_rate",
-];
+const LOADS: &[&str] = &union::<16>(&[FRAME, ZR, ZR_RATE]);
 /// The wheels' and the vehicle's accelerations, the frame's heave and pitch accelerations
 /// and the weight transfer's power, over all modes: a moving vehicle's v' couples every
 /// sticking wheel of both groups (their branch moments and rolling resistances k P_j), the
 /// slipping wheels' kinetic forces take f0_j P_j, and F_total = M v' drives the pitch. Not
 /// the motor torques: they reach the wheels through the twists only.
-const ACCELERATION: &[&str] = &[
-    "A.w1",
-    "A.q2",
-    "A2.w",
-    "A.q3",
-    "A3.w",
-    "B.w1",
-    "B.q2",
-    "B2.w",
-    "B.q3",
-    "B3.w",
-    "A2.f0",
-    "A3.f0",
-    "B2.f0",
-    "B3.f0",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
-    "A2.zr_rate",
-    "A3.zr_rate",
-    "B2.zr_rate",
-    "B3.zr_rate",
-];
+const ACCELERATION: &[&str] = &union::<30>(&[TWISTS, F0, LOADS]);
 /// The rolling losses R_j w_j: a turning wheel's R_j = k P_j s_j takes its load; where
 /// R_j takes the branch moments and the friction (a held wheel, the shared moments at
 /// rest) the wheel stands, w_j = 0.
-const ROLLING: &[&str] = &[
-    "A2.w",
-    "A3.w",
-    "B2.w",
-    "B3.w",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
-    "A2.zr_rate",
-    "A3.zr_rate",
-    "B2.zr_rate",
-    "B3.zr_rate",
-];
+const ROLLING: &[&str] = &union::<20>(&[&["A2.w", "A3.w", "B2.w", "B3.w"], LOADS]);
 /// A wheel's friction power -F_j v0_j while it slips: F_j = -c_j fk_ratio f0_j P_j, its own
 /// load, and v0_j = v - r_j w_j.
-const SLIP_A2: &[&str] = &[
-    "A2.w",
-    "A2.f0",
-    "A2.zr",
-    "A2.zr_rate",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-];
-const SLIP_A3: &[&str] = &[
-    "A3.w",
-    "A3.f0",
-    "A3.zr",
-    "A3.zr_rate",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-];
-const SLIP_B2: &[&str] = &[
-    "B2.w",
-    "B2.f0",
-    "B2.zr",
-    "B2.zr_rate",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-];
-const SLIP_B3: &[&str] = &[
-    "B3.w",
-    "B3.f0",
-    "B3.zr",
-    "B3.zr_rate",
-    "x",
-    "v",
-    "z",
-    "sx",
-    "sy",
-    "z_rate",
-    "sx_rate",
-    "sy_rate",
-];
+const SLIP_A2: &[&str] = &union::<12>(&[&["A2.w", "A2.f0", "A2.zr", "A2.zr_rate"], FRAME]);
+const SLIP_A3: &[&str] = &union::<12>(&[&["A3.w", "A3.f0", "A3.zr", "A3.zr_rate"], FRAME]);
+const SLIP_B2: &[&str] = &union::<12>(&[&["B2.w", "B2.f0", "B2.zr", "B2.zr_rate"], FRAME]);
+const SLIP_B3: &[&str] = &union::<12>(&[&["B3.w", "B3.f0", "B3.zr", "B3.zr_rate"], FRAME]);
 
-/// The inputs the track springs' energy depends on within one instant: the rail-height
-/// inputs' values move the rails under the frame (the compressions follow).
-const ZR: &[&str] = &["A2.zr", "A3.zr", "B2.zr", "B3.zr"];
 /// What a rail force depends on within one instant: the friction coefficients (a slipping
 /// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights and
-/// their rates.
-const FRICTION: &[&str] = &[
-    "A2.f0",
-    "A3.f0",
-    "B2.f0",
-    "B3.f0",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
-    "A2.zr_rate",
-    "A3.zr_rate",
-    "B2.zr_rate",
-    "B3.zr_rate",
-];
+/// their rates. (The track springs' energy takes `ZR` within one instant: the rail-height
+/// inputs' values move the rails under the frame, the compressions follow.)
+const FRICTION: &[&str] = &union::<12>(&[F0, ZR, ZR_RATE]);
 
 /// What the static start depends on (docs/vehicle.md section 5): the frame, its contacts
 /// and the rails under them. The loads, the frame's coordinates and the contacts at the
 /// start follow from these.
-const REST: &[&str] = &[
-    "M", "Iy", "Ix", "a", "b", "cx", "cy", "kv", "dv", "e_A2", "e_A3", "e_B2", "e_B3", "A2.zr",
-    "A3.zr", "B2.zr", "B3.zr",
-];
+const REST: &[&str] = &union::<17>(&[
+    &[
+        "M", "Iy", "Ix", "a", "b", "cx", "cy", "kv", "dv", "e_A2", "e_A3", "e_B2", "e_B3",
+    ],
+    ZR,
+]);
 /// What the start's mode decision depends on besides: the drives, the friction and the
 /// motor torques (a wheel at zero load slips at once, a motor beyond the rolling capacity
 /// moves the vehicle off).
-const DECISION: &[&str] = &[
-    "M",
-    "Iy",
-    "Ix",
-    "a",
-    "b",
-    "cx",
-    "cy",
-    "kv",
-    "dv",
-    "e_A2",
-    "e_A3",
-    "e_B2",
-    "e_B3",
-    "A2.zr",
-    "A3.zr",
-    "B2.zr",
-    "B3.zr",
-    "mechanism",
-    "J1",
-    "J2",
-    "J3",
-    "c12",
-    "c13",
-    "b12",
-    "b13",
-    "motor.a",
-    "motor.b",
-    "r_A2",
-    "r_A3",
-    "r_B2",
-    "r_B3",
-    "k",
-    "fk_ratio",
-    "A2.f0",
-    "A3.f0",
-    "B2.f0",
-    "B3.f0",
-    "A.tau_ext",
-    "B.tau_ext",
-];
+const DECISION: &[&str] = &union::<39>(&[
+    REST,
+    &[
+        "mechanism",
+        "J1",
+        "J2",
+        "J3",
+        "c12",
+        "c13",
+        "b12",
+        "b13",
+        "motor.a",
+        "motor.b",
+        "r_A2",
+        "r_A3",
+        "r_B2",
+        "r_B3",
+        "k",
+        "fk_ratio",
+    ],
+    F0,
+    &["A.tau_ext", "B.tau_ext"],
+]);
 
 #[cfg(test)]
 mod tests;
