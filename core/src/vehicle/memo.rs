@@ -40,8 +40,14 @@ fn same_inputs(a: &VehicleInputs, b: &VehicleInputs) -> bool {
         && same_bits(zr_rate, &b.zr_rate)
 }
 
+/// Whether `a` and `b` are the same bit for bit: the differences of all the bits are joined
+/// without an early exit, which compiles to a few vector instructions (a key is compared on
+/// every output read).
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    a.iter()
+        .zip(b)
+        .fold(0, |any, (x, y)| any | (x.to_bits() ^ y.to_bits()))
+        == 0
 }
 
 impl Key {
