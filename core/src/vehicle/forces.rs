@@ -48,7 +48,9 @@ pub struct VehicleMode {
 }
 
 /// What the wheels' running gear needs from the parameters: the vehicle's mass, each wheel's
-/// radius and inertia, the rolling-resistance length k and fk_ratio (shared by both groups).
+/// radius and inertia, the rolling-resistance length k and fk_ratio (shared by both groups),
+/// and what [`forces`] divides by, inverted once (a division costs as much as a dozen
+/// multiplications, and the forces are evaluated at every stage of every step).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunningGear {
     pub mass: f64,
@@ -56,6 +58,10 @@ pub struct RunningGear {
     pub inertia: [f64; 4],
     pub k: f64,
     pub fk_ratio: f64,
+    /// 1 / r_j.
+    per_radius: [f64; 4],
+    /// J_j / r_j^2: a sticking wheel's inertia as a mass on the vehicle.
+    rolling_mass: [f64; 4],
 }
 
 impl RunningGear {
@@ -63,12 +69,16 @@ impl RunningGear {
     /// wheel 2 of each group on the left rail, wheel 3 on the right. k and fk_ratio are the
     /// front group's (the vehicle shares them).
     pub fn new(front: &Params, rear: &Params, mass: f64) -> RunningGear {
+        let radius = [front.r2, front.r3, rear.r2, rear.r3];
+        let inertia = [front.j2, front.j3, rear.j2, rear.j3];
         RunningGear {
             mass,
-            radius: [front.r2, front.r3, rear.r2, rear.r3],
-            inertia: [front.j2, front.j3, rear.j2, rear.j3],
+            radius,
+            inertia,
             k: front.k,
             fk_ratio: front.fk_ratio,
+            per_radius: radius.map(|r| 1.0 / r),
+            rolling_mass: std::array::from_fn(|j| inertia[j] / (radius[j] * radius[j])),
         }
     }
 }
@@ -111,7 +121,7 @@ pub fn forces(
     loads: &[f64; 4],
     f0: &[f64; 4],
 ) -> Forces {
-    let (r, inertia) = (&gear.radius, &gear.inertia);
+    let (r, inertia, per_r) = (&gear.radius, &gear.inertia, &gear.per_radius);
     let kp = loads.map(|p| gear.k * p);
     let mut f = [0.0; 4];
     let mut rolling = [0.0; 4];
@@ -130,8 +140,8 @@ pub fn forces(
         let (mut demand, mut capacity) = (0.0, 0.0);
         for j in 0..4 {
             if sticking[j] {
-                demand += branch[j] / r[j];
-                capacity += kp[j] / r[j];
+                demand += branch[j] * per_r[j];
+                capacity += kp[j] * per_r[j];
             } else {
                 demand += f[j];
             }
@@ -143,7 +153,7 @@ pub fn forces(
         };
         for j in (0..4).filter(|&j| sticking[j]) {
             rolling[j] = ratio * kp[j];
-            f[j] = (branch[j] - rolling[j]) / r[j];
+            f[j] = (branch[j] - rolling[j]) * per_r[j];
         }
         rest = Some(RestShare { demand, capacity });
     } else {
@@ -152,16 +162,16 @@ pub fn forces(
         for j in 0..4 {
             if sticking[j] {
                 rolling[j] = kp[j] * veh;
-                num += (branch[j] - rolling[j]) / r[j];
-                den += inertia[j] / (r[j] * r[j]);
+                num += (branch[j] - rolling[j]) * per_r[j];
+                den += gear.rolling_mass[j];
             } else {
                 num += f[j];
             }
         }
         v_dot = num / den;
         for j in (0..4).filter(|&j| sticking[j]) {
-            w_dot[j] = v_dot / r[j];
-            f[j] = (branch[j] - rolling[j] - inertia[j] * w_dot[j]) / r[j];
+            w_dot[j] = v_dot * per_r[j];
+            f[j] = (branch[j] - rolling[j] - inertia[j] * w_dot[j]) * per_r[j];
         }
     }
     for (j, w) in mode.wheels.iter().enumerate() {
