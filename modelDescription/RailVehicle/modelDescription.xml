@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RailVehicle"
-  guid="{e1d3d4f1-9c97-ee74-35fa-b9993b13463b}"
+  guid="{ca4c3114-7d9a-ad8d-4e5a-97bccd936ec8}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -761,77 +761,77 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies="32"/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="33"/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies="38 42"/>
-      <Unknown index="59" dependencies="34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="39 43"/>
-      <Unknown index="66" dependencies="34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies="40 44"/>
-      <Unknown index="73" dependencies="34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies="41 45"/>
-      <Unknown index="80" dependencies="34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies="38 39 40 41"/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
+      <Unknown index="46" dependencies="48 61 68 118 119"/>
+      <Unknown index="47" dependencies="48 61 68 118 119"/>
+      <Unknown index="48" dependencies="48"/>
+      <Unknown index="49" dependencies="32 48"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52" dependencies="54 75 82 122 123"/>
+      <Unknown index="53" dependencies="54 75 82 122 123"/>
+      <Unknown index="54" dependencies="54"/>
+      <Unknown index="55" dependencies="33 54"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58" dependencies="38 42 102 103 104 105 106 125 126 127"/>
+      <Unknown index="59" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 48 54 61 68 75 82 102 103 104 105 106 118 119 122 123 125 126 127"/>
+      <Unknown index="60" dependencies="61 102"/>
+      <Unknown index="61" dependencies="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64" dependencies="64"/>
+      <Unknown index="65" dependencies="39 43 102 103 104 105 106 125 126 127"/>
+      <Unknown index="66" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 48 54 61 68 75 82 102 103 104 105 106 118 119 122 123 125 126 127"/>
+      <Unknown index="67" dependencies="68 102"/>
+      <Unknown index="68" dependencies="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71" dependencies="71"/>
+      <Unknown index="72" dependencies="40 44 102 103 104 105 106 125 126 127"/>
+      <Unknown index="73" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 48 54 61 68 75 82 102 103 104 105 106 118 119 122 123 125 126 127"/>
+      <Unknown index="74" dependencies="75 102"/>
+      <Unknown index="75" dependencies="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78" dependencies="78"/>
+      <Unknown index="79" dependencies="41 45 102 103 104 105 106 125 126 127"/>
+      <Unknown index="80" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 48 54 61 68 75 82 102 103 104 105 106 118 119 122 123 125 126 127"/>
+      <Unknown index="81" dependencies="82 102"/>
+      <Unknown index="82" dependencies="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85" dependencies="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102" dependencies="102"/>
+      <Unknown index="103" dependencies="103"/>
+      <Unknown index="104" dependencies="104"/>
+      <Unknown index="105" dependencies="105"/>
+      <Unknown index="106" dependencies="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108" dependencies="108"/>
+      <Unknown index="109" dependencies="48 54 61 68 75 82 102 125 126 127"/>
+      <Unknown index="110" dependencies="38 39 40 41 103 104 105 106 118 119 122 123"/>
+      <Unknown index="111" dependencies="104 105 106"/>
+      <Unknown index="112" dependencies="128 129"/>
+      <Unknown index="113" dependencies="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115" dependencies="115"/>
+      <Unknown index="116" dependencies="116"/>
     </Outputs>
     <Derivatives>
       <Unknown index="130" dependencies="48"/>

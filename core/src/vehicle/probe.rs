@@ -1,11 +1,10 @@
 //! For the tests of the model-exchange Jacobian and dependencies: the unit directions of
 //! the continuous states and the Real inputs, named and scaled as the interface declares
-//! them, and the derivatives f(t, y, u) of the present mode moved along one.
+//! them, and the vehicle, its derivatives f(t, y, u) in the present mode, moved along one.
 
 use super::model::Vehicle;
 use super::rhs::{DIM, Vector, VehicleInputs};
 use super::variables::RAILVEHICLE;
-use crate::boundary::InputRamp;
 use fmu_interface::Access;
 
 /// One state or input to move.
@@ -67,15 +66,24 @@ impl Direction {
         (dx, du)
     }
 
+    /// `v` with its state and inputs moved by `h` times [`Direction::vectors`] (the inputs
+    /// through their ramp's value), in the same mode.
+    pub fn moved(&self, v: &Vehicle, h: f64) -> Vehicle {
+        let (dx, _) = self.vectors(v);
+        let mut w = v.clone();
+        for (y, d) in w.y.iter_mut().zip(dx) {
+            *y += h * d;
+        }
+        if let Along::Input(slot, scale) = self.along {
+            *slot(&mut w.ramp.value) += h * scale;
+        }
+        w
+    }
+
     /// The derivatives of `v`'s present mode at its time with the state and inputs moved by
     /// `h` times [`Direction::vectors`].
     pub fn rates(&self, v: &Vehicle, h: f64) -> Vector {
-        let (dx, _) = self.vectors(v);
-        let y: Vector = std::array::from_fn(|i| v.y[i] + h * dx[i]);
-        let mut value = v.ramp.value;
-        if let Along::Input(slot, scale) = self.along {
-            *slot(&mut value) += h * scale;
-        }
-        v.rates(&y, InputRamp { value, ..v.ramp })
+        let w = self.moved(v, h);
+        v.rates(&w.y, w.ramp)
     }
 }

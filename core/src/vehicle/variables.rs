@@ -154,77 +154,77 @@ pub static VARIABLES: &[V] = &[
     V::input("A3.zr_rate", field!(I, zr_rate[1]), "m/s", ANY, "rate of A3.zr for model exchange, which has no input derivatives: the rail under wheel A3 moves at A3.zr_rate plus the input derivative of A3.zr (co-simulation's); give one of the two"),
     V::input("B2.zr_rate", field!(I, zr_rate[2]), "m/s", ANY, "rate of B2.zr for model exchange, which has no input derivatives: the rail under wheel B2 moves at B2.zr_rate plus the input derivative of B2.zr (co-simulation's); give one of the two"),
     V::input("B3.zr_rate", field!(I, zr_rate[3]), "m/s", ANY, "rate of B3.zr for model exchange, which has no input derivatives: the rail under wheel B3 moves at B3.zr_rate plus the input derivative of B3.zr (co-simulation's); give one of the two"),
-    V::output("A.M12", group(0, signal::M12), "N.m", "moment in group A's left branch, elastic plus dissipative").display("kN.m"),
-    V::output("A.M13", group(0, signal::M13), "N.m", "moment in group A's right branch, elastic plus dissipative").display("kN.m"),
-    V::output("A.w1", group(0, signal::W1), "rad/s", "rotor speed of group A, reduced to the wheel axis").display("rpm"),
-    V::output("A.M_motor", group(0, signal::M_MOTOR), "N.m", "motor torque of group A: a - b*w1 + tau_ext").display("kN.m").depends_on(&["A.tau_ext"]).initially_depends_on(&["motor.a", "A.tau_ext"]),
-    V::output("A.M12_peak", group(0, signal::M12_PEAK), "N.m", "running maximum of abs(A.M12) over the internal solution").display("kN.m"),
-    V::output("A.M13_peak", group(0, signal::M13_PEAK), "N.m", "running maximum of abs(A.M13) over the internal solution").display("kN.m"),
-    V::output("B.M12", group(1, signal::M12), "N.m", "moment in group B's left branch, elastic plus dissipative").display("kN.m"),
-    V::output("B.M13", group(1, signal::M13), "N.m", "moment in group B's right branch, elastic plus dissipative").display("kN.m"),
-    V::output("B.w1", group(1, signal::W1), "rad/s", "rotor speed of group B, reduced to the wheel axis").display("rpm"),
-    V::output("B.M_motor", group(1, signal::M_MOTOR), "N.m", "motor torque of group B: a - b*w1 + tau_ext").display("kN.m").depends_on(&["B.tau_ext"]).initially_depends_on(&["motor.a", "B.tau_ext"]),
-    V::output("B.M12_peak", group(1, signal::M12_PEAK), "N.m", "running maximum of abs(B.M12) over the internal solution").display("kN.m"),
-    V::output("B.M13_peak", group(1, signal::M13_PEAK), "N.m", "running maximum of abs(B.M13) over the internal solution").display("kN.m"),
-    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(&["A2.zr", "A2.zr_rate"]).initially_depends_on(REST),
-    V::output("A2.F", wheel(0, signal::F), "N", "tangential rail force on the vehicle at wheel A2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
-    V::output("A2.v0", wheel(0, signal::V0), "m/s", "slip velocity of wheel A2: v - r_A2*w (> 0 skid, < 0 spin)"),
-    V::output("A2.w", wheel(0, signal::W), "rad/s", "speed of wheel A2").display("rpm"),
-    V::output("A2.P_peak", wheel(0, signal::P_PEAK), "N", "running maximum of A2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
-    V::output("A2.P_min", wheel(0, signal::P_MIN), "N", "running minimum of A2.P over the internal solution").display("kN").initially_depends_on(REST),
-    V::output("A2.W_slip", wheel(0, signal::W_SLIP), "J", "friction work dissipated at wheel A2 (a wear indicator)"),
-    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(&["A3.zr", "A3.zr_rate"]).initially_depends_on(REST),
-    V::output("A3.F", wheel(1, signal::F), "N", "tangential rail force on the vehicle at wheel A3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
-    V::output("A3.v0", wheel(1, signal::V0), "m/s", "slip velocity of wheel A3: v - r_A3*w (> 0 skid, < 0 spin)"),
-    V::output("A3.w", wheel(1, signal::W), "rad/s", "speed of wheel A3").display("rpm"),
-    V::output("A3.P_peak", wheel(1, signal::P_PEAK), "N", "running maximum of A3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
-    V::output("A3.P_min", wheel(1, signal::P_MIN), "N", "running minimum of A3.P over the internal solution").display("kN").initially_depends_on(REST),
-    V::output("A3.W_slip", wheel(1, signal::W_SLIP), "J", "friction work dissipated at wheel A3 (a wear indicator)"),
-    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(&["B2.zr", "B2.zr_rate"]).initially_depends_on(REST),
-    V::output("B2.F", wheel(2, signal::F), "N", "tangential rail force on the vehicle at wheel B2, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
-    V::output("B2.v0", wheel(2, signal::V0), "m/s", "slip velocity of wheel B2: v - r_B2*w (> 0 skid, < 0 spin)"),
-    V::output("B2.w", wheel(2, signal::W), "rad/s", "speed of wheel B2").display("rpm"),
-    V::output("B2.P_peak", wheel(2, signal::P_PEAK), "N", "running maximum of B2.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
-    V::output("B2.P_min", wheel(2, signal::P_MIN), "N", "running minimum of B2.P over the internal solution").display("kN").initially_depends_on(REST),
-    V::output("B2.W_slip", wheel(2, signal::W_SLIP), "J", "friction work dissipated at wheel B2 (a wear indicator)"),
-    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(&["B3.zr", "B3.zr_rate"]).initially_depends_on(REST),
-    V::output("B3.F", wheel(3, signal::F), "N", "tangential rail force on the vehicle at wheel B3, forward positive").display("kN").depends_on(FRICTION).initially_depends_on(DECISION),
-    V::output("B3.v0", wheel(3, signal::V0), "m/s", "slip velocity of wheel B3: v - r_B3*w (> 0 skid, < 0 spin)"),
-    V::output("B3.w", wheel(3, signal::W), "rad/s", "speed of wheel B3").display("rpm"),
-    V::output("B3.P_peak", wheel(3, signal::P_PEAK), "N", "running maximum of B3.P over the internal solution (touch-down shocks)").display("kN").initially_depends_on(REST),
-    V::output("B3.P_min", wheel(3, signal::P_MIN), "N", "running minimum of B3.P over the internal solution").display("kN").initially_depends_on(REST),
-    V::output("B3.W_slip", wheel(3, signal::W_SLIP), "J", "friction work dissipated at wheel B3 (a wear indicator)"),
-    V::integer_output("A2.mode", |m| m.wheel_mode(0), "contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0").initially_depends_on(DECISION),
-    V::integer_output("A3.mode", |m| m.wheel_mode(1), "contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0").initially_depends_on(DECISION),
-    V::integer_output("B2.mode", |m| m.wheel_mode(2), "contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0").initially_depends_on(DECISION),
-    V::integer_output("B3.mode", |m| m.wheel_mode(3), "contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0").initially_depends_on(DECISION),
-    V::boolean_output("A2.contact", |m| m.contact(0), "wheel A2 is in contact with its rail").initially_depends_on(REST),
-    V::boolean_output("A3.contact", |m| m.contact(1), "wheel A3 is in contact with its rail").initially_depends_on(REST),
-    V::boolean_output("B2.contact", |m| m.contact(2), "wheel B2 is in contact with its rail").initially_depends_on(REST),
-    V::boolean_output("B3.contact", |m| m.contact(3), "wheel B3 is in contact with its rail").initially_depends_on(REST),
-    V::integer_output("A2.slips", |m| m.slips(0) as i32, "number of stick -> slip transitions of wheel A2 (a touch-down in slip is not one)").initially_depends_on(DECISION),
-    V::integer_output("A3.slips", |m| m.slips(1) as i32, "number of stick -> slip transitions of wheel A3 (a touch-down in slip is not one)").initially_depends_on(DECISION),
-    V::integer_output("B2.slips", |m| m.slips(2) as i32, "number of stick -> slip transitions of wheel B2 (a touch-down in slip is not one)").initially_depends_on(DECISION),
-    V::integer_output("B3.slips", |m| m.slips(3) as i32, "number of stick -> slip transitions of wheel B3 (a touch-down in slip is not one)").initially_depends_on(DECISION),
-    V::integer_output("A2.lift_offs", |m| m.lift_offs(0) as i32, "number of lift-offs of wheel A2").initially_depends_on(REST),
-    V::integer_output("A3.lift_offs", |m| m.lift_offs(1) as i32, "number of lift-offs of wheel A3").initially_depends_on(REST),
-    V::integer_output("B2.lift_offs", |m| m.lift_offs(2) as i32, "number of lift-offs of wheel B2").initially_depends_on(REST),
-    V::integer_output("B3.lift_offs", |m| m.lift_offs(3) as i32, "number of lift-offs of wheel B3").initially_depends_on(REST),
-    V::output("v", signal::V, "m/s", "vehicle velocity, forward positive"),
-    V::output("x", signal::X, "m", "vehicle position along the track"),
-    V::output("z", signal::Z, "m", "heave of the wheel rectangle's centre, from the unloaded perfect track").initially_depends_on(REST),
-    V::output("sx", signal::SX, "1", "pitch slope of the frame, front up positive").initially_depends_on(REST),
-    V::output("sy", signal::SY, "1", "roll slope of the frame, left up positive").initially_depends_on(REST),
-    V::boolean_output("at_rest", Vehicle::at_rest, "the vehicle is held at rest by rolling resistance").initially_depends_on(DECISION),
-    V::output("E_motor", signal::E_MOTOR, "J", "work done by both motors"),
-    V::output("E_kinetic", signal::E_KINETIC, "J", "kinetic energy: rotating parts, translation, frame heave, pitch and roll"),
-    V::output("E_elastic", signal::E_ELASTIC, "J", "elastic energy: the shafts and the track springs in contact").depends_on(ZR).initially_depends_on(REST),
-    V::output("E_potential", signal::E_POTENTIAL, "J", "change of the frame's gravity potential since the start"),
-    V::output("E_damping", signal::E_DAMPING, "J", "energy dissipated by the shaft and track damping"),
-    V::output("E_rolling", signal::E_ROLLING, "J", "energy dissipated by rolling resistance"),
-    V::output("E_released", signal::E_RELEASED, "J", "track spring energy released at lift-offs, less that taken up at touch-downs"),
-    V::output("W_rail", signal::W_RAIL, "J", "work of the moving rails (rail-height inputs and the profile under a moving wheel)"),
-    V::output("W_transfer", signal::W_TRANSFER, "J", "work of the weight-transfer term h*F_total on the frame's pitch"),
+    V::output("A.M12", group(0, signal::M12), "N.m", "moment in group A's left branch, elastic plus dissipative").display("kN.m").depends_on(TWIST_A),
+    V::output("A.M13", group(0, signal::M13), "N.m", "moment in group A's right branch, elastic plus dissipative").display("kN.m").depends_on(TWIST_A),
+    V::output("A.w1", group(0, signal::W1), "rad/s", "rotor speed of group A, reduced to the wheel axis").display("rpm").depends_on(&["A.w1"]),
+    V::output("A.M_motor", group(0, signal::M_MOTOR), "N.m", "motor torque of group A: a - b*w1 + tau_ext").display("kN.m").depends_on(&["A.w1", "A.tau_ext"]).initially_depends_on(&["motor.a", "A.tau_ext"]),
+    V::output("A.M12_peak", group(0, signal::M12_PEAK), "N.m", "running maximum of abs(A.M12) over the internal solution").display("kN.m").on_all_knowns(),
+    V::output("A.M13_peak", group(0, signal::M13_PEAK), "N.m", "running maximum of abs(A.M13) over the internal solution").display("kN.m").on_all_knowns(),
+    V::output("B.M12", group(1, signal::M12), "N.m", "moment in group B's left branch, elastic plus dissipative").display("kN.m").depends_on(TWIST_B),
+    V::output("B.M13", group(1, signal::M13), "N.m", "moment in group B's right branch, elastic plus dissipative").display("kN.m").depends_on(TWIST_B),
+    V::output("B.w1", group(1, signal::W1), "rad/s", "rotor speed of group B, reduced to the wheel axis").display("rpm").depends_on(&["B.w1"]),
+    V::output("B.M_motor", group(1, signal::M_MOTOR), "N.m", "motor torque of group B: a - b*w1 + tau_ext").display("kN.m").depends_on(&["B.w1", "B.tau_ext"]).initially_depends_on(&["motor.a", "B.tau_ext"]),
+    V::output("B.M12_peak", group(1, signal::M12_PEAK), "N.m", "running maximum of abs(B.M12) over the internal solution").display("kN.m").on_all_knowns(),
+    V::output("B.M13_peak", group(1, signal::M13_PEAK), "N.m", "running maximum of abs(B.M13) over the internal solution").display("kN.m").on_all_knowns(),
+    V::output("A2.P", wheel(0, signal::P), "N", "vertical load on wheel A2; 0 while lifted").display("kN").depends_on(LOAD_A2).initially_depends_on(REST),
+    V::output("A2.F", wheel(0, signal::F), "N", "tangential rail force on the vehicle at wheel A2, forward positive").display("kN").depends_on(ACCELERATION).initially_depends_on(DECISION),
+    V::output("A2.v0", wheel(0, signal::V0), "m/s", "slip velocity of wheel A2: v - r_A2*w (> 0 skid, < 0 spin)").depends_on(&["v", "A2.w"]),
+    V::output("A2.w", wheel(0, signal::W), "rad/s", "speed of wheel A2").display("rpm").depends_on(&["A2.w"]),
+    V::output("A2.P_peak", wheel(0, signal::P_PEAK), "N", "running maximum of A2.P over the internal solution (touch-down shocks)").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("A2.P_min", wheel(0, signal::P_MIN), "N", "running minimum of A2.P over the internal solution").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("A2.W_slip", wheel(0, signal::W_SLIP), "J", "friction work dissipated at wheel A2 (a wear indicator)").depends_on(&["A2.W_slip"]),
+    V::output("A3.P", wheel(1, signal::P), "N", "vertical load on wheel A3; 0 while lifted").display("kN").depends_on(LOAD_A3).initially_depends_on(REST),
+    V::output("A3.F", wheel(1, signal::F), "N", "tangential rail force on the vehicle at wheel A3, forward positive").display("kN").depends_on(ACCELERATION).initially_depends_on(DECISION),
+    V::output("A3.v0", wheel(1, signal::V0), "m/s", "slip velocity of wheel A3: v - r_A3*w (> 0 skid, < 0 spin)").depends_on(&["v", "A3.w"]),
+    V::output("A3.w", wheel(1, signal::W), "rad/s", "speed of wheel A3").display("rpm").depends_on(&["A3.w"]),
+    V::output("A3.P_peak", wheel(1, signal::P_PEAK), "N", "running maximum of A3.P over the internal solution (touch-down shocks)").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("A3.P_min", wheel(1, signal::P_MIN), "N", "running minimum of A3.P over the internal solution").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("A3.W_slip", wheel(1, signal::W_SLIP), "J", "friction work dissipated at wheel A3 (a wear indicator)").depends_on(&["A3.W_slip"]),
+    V::output("B2.P", wheel(2, signal::P), "N", "vertical load on wheel B2; 0 while lifted").display("kN").depends_on(LOAD_B2).initially_depends_on(REST),
+    V::output("B2.F", wheel(2, signal::F), "N", "tangential rail force on the vehicle at wheel B2, forward positive").display("kN").depends_on(ACCELERATION).initially_depends_on(DECISION),
+    V::output("B2.v0", wheel(2, signal::V0), "m/s", "slip velocity of wheel B2: v - r_B2*w (> 0 skid, < 0 spin)").depends_on(&["v", "B2.w"]),
+    V::output("B2.w", wheel(2, signal::W), "rad/s", "speed of wheel B2").display("rpm").depends_on(&["B2.w"]),
+    V::output("B2.P_peak", wheel(2, signal::P_PEAK), "N", "running maximum of B2.P over the internal solution (touch-down shocks)").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("B2.P_min", wheel(2, signal::P_MIN), "N", "running minimum of B2.P over the internal solution").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("B2.W_slip", wheel(2, signal::W_SLIP), "J", "friction work dissipated at wheel B2 (a wear indicator)").depends_on(&["B2.W_slip"]),
+    V::output("B3.P", wheel(3, signal::P), "N", "vertical load on wheel B3; 0 while lifted").display("kN").depends_on(LOAD_B3).initially_depends_on(REST),
+    V::output("B3.F", wheel(3, signal::F), "N", "tangential rail force on the vehicle at wheel B3, forward positive").display("kN").depends_on(ACCELERATION).initially_depends_on(DECISION),
+    V::output("B3.v0", wheel(3, signal::V0), "m/s", "slip velocity of wheel B3: v - r_B3*w (> 0 skid, < 0 spin)").depends_on(&["v", "B3.w"]),
+    V::output("B3.w", wheel(3, signal::W), "rad/s", "speed of wheel B3").display("rpm").depends_on(&["B3.w"]),
+    V::output("B3.P_peak", wheel(3, signal::P_PEAK), "N", "running maximum of B3.P over the internal solution (touch-down shocks)").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("B3.P_min", wheel(3, signal::P_MIN), "N", "running minimum of B3.P over the internal solution").display("kN").on_all_knowns().initially_depends_on(REST),
+    V::output("B3.W_slip", wheel(3, signal::W_SLIP), "J", "friction work dissipated at wheel B3 (a wear indicator)").depends_on(&["B3.W_slip"]),
+    V::integer_output("A2.mode", |m| m.wheel_mode(0), "contact mode of wheel A2: 0 stick, +1 skid, -1 spin; lifted: the sign of A2.v0").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("A3.mode", |m| m.wheel_mode(1), "contact mode of wheel A3: 0 stick, +1 skid, -1 spin; lifted: the sign of A3.v0").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("B2.mode", |m| m.wheel_mode(2), "contact mode of wheel B2: 0 stick, +1 skid, -1 spin; lifted: the sign of B2.v0").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("B3.mode", |m| m.wheel_mode(3), "contact mode of wheel B3: 0 stick, +1 skid, -1 spin; lifted: the sign of B3.v0").on_all_knowns().initially_depends_on(DECISION),
+    V::boolean_output("A2.contact", |m| m.contact(0), "wheel A2 is in contact with its rail").on_all_knowns().initially_depends_on(REST),
+    V::boolean_output("A3.contact", |m| m.contact(1), "wheel A3 is in contact with its rail").on_all_knowns().initially_depends_on(REST),
+    V::boolean_output("B2.contact", |m| m.contact(2), "wheel B2 is in contact with its rail").on_all_knowns().initially_depends_on(REST),
+    V::boolean_output("B3.contact", |m| m.contact(3), "wheel B3 is in contact with its rail").on_all_knowns().initially_depends_on(REST),
+    V::integer_output("A2.slips", |m| m.slips(0) as i32, "number of stick -> slip transitions of wheel A2 (a touch-down in slip is not one)").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("A3.slips", |m| m.slips(1) as i32, "number of stick -> slip transitions of wheel A3 (a touch-down in slip is not one)").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("B2.slips", |m| m.slips(2) as i32, "number of stick -> slip transitions of wheel B2 (a touch-down in slip is not one)").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("B3.slips", |m| m.slips(3) as i32, "number of stick -> slip transitions of wheel B3 (a touch-down in slip is not one)").on_all_knowns().initially_depends_on(DECISION),
+    V::integer_output("A2.lift_offs", |m| m.lift_offs(0) as i32, "number of lift-offs of wheel A2").on_all_knowns().initially_depends_on(REST),
+    V::integer_output("A3.lift_offs", |m| m.lift_offs(1) as i32, "number of lift-offs of wheel A3").on_all_knowns().initially_depends_on(REST),
+    V::integer_output("B2.lift_offs", |m| m.lift_offs(2) as i32, "number of lift-offs of wheel B2").on_all_knowns().initially_depends_on(REST),
+    V::integer_output("B3.lift_offs", |m| m.lift_offs(3) as i32, "number of lift-offs of wheel B3").on_all_knowns().initially_depends_on(REST),
+    V::output("v", signal::V, "m/s", "vehicle velocity, forward positive").depends_on(&["v"]),
+    V::output("x", signal::X, "m", "vehicle position along the track").depends_on(&["x"]),
+    V::output("z", signal::Z, "m", "heave of the wheel rectangle's centre, from the unloaded perfect track").depends_on(&["z"]).initially_depends_on(REST),
+    V::output("sx", signal::SX, "1", "pitch slope of the frame, front up positive").depends_on(&["sx"]).initially_depends_on(REST),
+    V::output("sy", signal::SY, "1", "roll slope of the frame, left up positive").depends_on(&["sy"]).initially_depends_on(REST),
+    V::boolean_output("at_rest", Vehicle::at_rest, "the vehicle is held at rest by rolling resistance").on_all_knowns().initially_depends_on(DECISION),
+    V::output("E_motor", signal::E_MOTOR, "J", "work done by both motors").depends_on(&["E_motor"]),
+    V::output("E_kinetic", signal::E_KINETIC, "J", "kinetic energy: rotating parts, translation, frame heave, pitch and roll").depends_on(KINETIC),
+    V::output("E_elastic", signal::E_ELASTIC, "J", "elastic energy: the shafts and the track springs in contact").depends_on(ELASTIC).initially_depends_on(REST),
+    V::output("E_potential", signal::E_POTENTIAL, "J", "change of the frame's gravity potential since the start").depends_on(&["z", "sx", "sy"]),
+    V::output("E_damping", signal::E_DAMPING, "J", "energy dissipated by the shaft and track damping").depends_on(&["E_damping_shafts", "E_damping_track"]),
+    V::output("E_rolling", signal::E_ROLLING, "J", "energy dissipated by rolling resistance").depends_on(&["E_rolling"]),
+    V::output("E_released", signal::E_RELEASED, "J", "track spring energy released at lift-offs, less that taken up at touch-downs").on_all_knowns(),
+    V::output("W_rail", signal::W_RAIL, "J", "work of the moving rails (rail-height inputs and the profile under a moving wheel)").depends_on(&["W_rail"]),
+    V::output("W_transfer", signal::W_TRANSFER, "J", "work of the weight-transfer term h*F_total on the frame's pitch").depends_on(&["W_transfer"]),
     V::state("A.phi1", ix::PHI1, "rad", "rotor angle of group A, reduced to the wheel axis (a continuous state)"),
     V::state("A.q2", ix::Q2, "rad", "twist of group A's left branch (a continuous state)"),
     V::state("A.q3", ix::Q3, "rad", "twist of group A's right branch (a continuous state)"),
@@ -289,8 +289,9 @@ const fn union<const N: usize>(parts: &[&[&'static str]]) -> [&'static str; N] {
 }
 
 /// The arguments of drive group A's branch moments and twist rates: its rotor and wheel
-/// speeds and its twists (`model::dynamics::branches`; with the differential the rates of
-/// both twists take all five). The angles and the energy integrals enter no equation.
+/// speeds and its twists (`model::dynamics::branches`; with the differential both moments
+/// and the rates of both twists take all five). The angles and the energy integrals enter no
+/// equation.
 const TWIST_A: &[&str] = &["A.w1", "A.q2", "A2.w", "A.q3", "A3.w"];
 const TWIST_B: &[&str] = &["B.w1", "B.q2", "B2.w", "B.q3", "B3.w"];
 /// The rotor's acceleration: the branch moments and the motor torque (no constraint acts
@@ -314,28 +315,40 @@ const F0: &[&str] = &["A2.f0", "A3.f0", "B2.f0", "B3.f0"];
 /// (section 3), and about the centre of mass the roll sees none of it. The track damping's
 /// power and the rails' work take the compressions, their rates and the loads.
 const LOADS: &[&str] = &union::<16>(&[FRAME, ZR, ZR_RATE]);
-/// The wheels' and the vehicle's accelerations, the frame's heave and pitch accelerations
-/// and the weight transfer's power, over all modes: a moving vehicle's v' couples every
-/// sticking wheel of both groups (their branch moments and rolling resistances k P_j), the
-/// slipping wheels' kinetic forces take f0_j P_j, and F_total = M v' drives the pitch. Not
-/// the motor torques: they reach the wheels through the twists only.
+/// The wheels' and the vehicle's accelerations, the rail forces, the frame's heave and pitch
+/// accelerations and the weight transfer's power, over all modes: a moving vehicle's v'
+/// couples every sticking wheel of both groups (their branch moments and rolling resistances
+/// k P_j), a sticking wheel's force is what is left of its branch moment, the slipping
+/// wheels' kinetic forces take f0_j P_j, and F_total = M v' drives the pitch. Not the motor
+/// torques: they reach the wheels through the twists only.
 const ACCELERATION: &[&str] = &union::<30>(&[TWISTS, F0, LOADS]);
 /// The rolling losses R_j w_j: a turning wheel's R_j = k P_j s_j takes its load; where
 /// R_j takes the branch moments and the friction (a held wheel, the shared moments at
 /// rest) the wheel stands, w_j = 0.
 const ROLLING: &[&str] = &union::<20>(&[&["A2.w", "A3.w", "B2.w", "B3.w"], LOADS]);
+/// One wheel's load P_j = max(kv d_j + dv d_j', 0) while in contact: the frame's position
+/// (the profile under the wheel), speed, coordinates and rates, and its own rail's height and
+/// rate inputs.
+const LOAD_A2: &[&str] = &union::<10>(&[FRAME, &["A2.zr", "A2.zr_rate"]]);
+const LOAD_A3: &[&str] = &union::<10>(&[FRAME, &["A3.zr", "A3.zr_rate"]]);
+const LOAD_B2: &[&str] = &union::<10>(&[FRAME, &["B2.zr", "B2.zr_rate"]]);
+const LOAD_B3: &[&str] = &union::<10>(&[FRAME, &["B3.zr", "B3.zr_rate"]]);
 /// A wheel's friction power -F_j v0_j while it slips: F_j = -c_j fk_ratio f0_j P_j, its own
 /// load, and v0_j = v - r_j w_j.
-const SLIP_A2: &[&str] = &union::<12>(&[&["A2.w", "A2.f0", "A2.zr", "A2.zr_rate"], FRAME]);
-const SLIP_A3: &[&str] = &union::<12>(&[&["A3.w", "A3.f0", "A3.zr", "A3.zr_rate"], FRAME]);
-const SLIP_B2: &[&str] = &union::<12>(&[&["B2.w", "B2.f0", "B2.zr", "B2.zr_rate"], FRAME]);
-const SLIP_B3: &[&str] = &union::<12>(&[&["B3.w", "B3.f0", "B3.zr", "B3.zr_rate"], FRAME]);
-
-/// What a rail force depends on within one instant: the friction coefficients (a slipping
-/// wheel's force, a sticking wheel's limit) and, through the loads, the rail heights and
-/// their rates. (The track springs' energy takes `ZR` within one instant: the rail-height
-/// inputs' values move the rails under the frame, the compressions follow.)
-const FRICTION: &[&str] = &union::<12>(&[F0, ZR, ZR_RATE]);
+const SLIP_A2: &[&str] = &union::<12>(&[&["A2.w", "A2.f0"], LOAD_A2]);
+const SLIP_A3: &[&str] = &union::<12>(&[&["A3.w", "A3.f0"], LOAD_A3]);
+const SLIP_B2: &[&str] = &union::<12>(&[&["B2.w", "B2.f0"], LOAD_B2]);
+const SLIP_B3: &[&str] = &union::<12>(&[&["B3.w", "B3.f0"], LOAD_B3]);
+/// The kinetic energy: the vehicle's speed, the frame's rates (its mass matrix) and the six
+/// rotating speeds.
+const KINETIC: &[&str] = &[
+    "v", "z_rate", "sx_rate", "sy_rate", "A.w1", "A2.w", "A3.w", "B.w1", "B2.w", "B3.w",
+];
+/// The elastic energy: the four twists and the compressions of the springs in contact,
+/// d_j = zeta_j - X_j . q + e_j with the rail height zeta_j under the wheel (the profile at
+/// its track position, the rail-height input); not the rates.
+const ELASTIC: &[&str] =
+    &union::<12>(&[&["A.q2", "A.q3", "B.q2", "B.q3", "x", "z", "sx", "sy"], ZR]);
 
 /// What the static start depends on (docs/vehicle.md section 5): the frame, its contacts
 /// and the rails under them. The loads, the frame's coordinates and the contacts at the

@@ -4,7 +4,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RailVehicle"
-  instantiationToken="{3c51a1f9-460d-cc89-5403-a997554c36dc}"
+  instantiationToken="{dddf6f88-d182-8ff8-dc83-d9c13bb44e49}"
   description="Rail vehicle with two redundancies: a rigid frame on four unilateral wheel contacts and two drive groups with a redundant frictional constraint each; Omarov et al., MJSS 5(23), 2014"
   version="0.1.0"
   generationTool="RailDrive (fmu-interface)"
@@ -310,77 +310,77 @@
     <Float64 name="event_indicator_26" valueReference="187" description="switching function 26 of the contact modes (model exchange's event indicator; positive while the modes are consistent)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="45" dependencies=""/>
-    <Output valueReference="46" dependencies=""/>
-    <Output valueReference="47" dependencies=""/>
-    <Output valueReference="48" dependencies="31"/>
-    <Output valueReference="49" dependencies=""/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <Output valueReference="53" dependencies=""/>
-    <Output valueReference="54" dependencies="32"/>
-    <Output valueReference="55" dependencies=""/>
-    <Output valueReference="56" dependencies=""/>
-    <Output valueReference="57" dependencies="37 41"/>
-    <Output valueReference="58" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
-    <Output valueReference="59" dependencies=""/>
-    <Output valueReference="60" dependencies=""/>
-    <Output valueReference="61" dependencies=""/>
-    <Output valueReference="62" dependencies=""/>
-    <Output valueReference="63" dependencies=""/>
-    <Output valueReference="64" dependencies="38 42"/>
-    <Output valueReference="65" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
-    <Output valueReference="66" dependencies=""/>
-    <Output valueReference="67" dependencies=""/>
-    <Output valueReference="68" dependencies=""/>
-    <Output valueReference="69" dependencies=""/>
-    <Output valueReference="70" dependencies=""/>
-    <Output valueReference="71" dependencies="39 43"/>
-    <Output valueReference="72" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
-    <Output valueReference="73" dependencies=""/>
-    <Output valueReference="74" dependencies=""/>
-    <Output valueReference="75" dependencies=""/>
-    <Output valueReference="76" dependencies=""/>
-    <Output valueReference="77" dependencies=""/>
-    <Output valueReference="78" dependencies="40 44"/>
-    <Output valueReference="79" dependencies="33 34 35 36 37 38 39 40 41 42 43 44"/>
-    <Output valueReference="80" dependencies=""/>
-    <Output valueReference="81" dependencies=""/>
-    <Output valueReference="82" dependencies=""/>
-    <Output valueReference="83" dependencies=""/>
-    <Output valueReference="84" dependencies=""/>
-    <Output valueReference="85" dependencies=""/>
-    <Output valueReference="86" dependencies=""/>
-    <Output valueReference="87" dependencies=""/>
-    <Output valueReference="88" dependencies=""/>
-    <Output valueReference="89" dependencies=""/>
-    <Output valueReference="90" dependencies=""/>
-    <Output valueReference="91" dependencies=""/>
-    <Output valueReference="92" dependencies=""/>
-    <Output valueReference="93" dependencies=""/>
-    <Output valueReference="94" dependencies=""/>
-    <Output valueReference="95" dependencies=""/>
-    <Output valueReference="96" dependencies=""/>
-    <Output valueReference="97" dependencies=""/>
-    <Output valueReference="98" dependencies=""/>
-    <Output valueReference="99" dependencies=""/>
-    <Output valueReference="100" dependencies=""/>
-    <Output valueReference="101" dependencies=""/>
-    <Output valueReference="102" dependencies=""/>
-    <Output valueReference="103" dependencies=""/>
-    <Output valueReference="104" dependencies=""/>
-    <Output valueReference="105" dependencies=""/>
-    <Output valueReference="106" dependencies=""/>
-    <Output valueReference="107" dependencies=""/>
-    <Output valueReference="108" dependencies=""/>
-    <Output valueReference="109" dependencies="37 38 39 40"/>
-    <Output valueReference="110" dependencies=""/>
-    <Output valueReference="111" dependencies=""/>
-    <Output valueReference="112" dependencies=""/>
-    <Output valueReference="113" dependencies=""/>
-    <Output valueReference="114" dependencies=""/>
-    <Output valueReference="115" dependencies=""/>
+    <Output valueReference="45" dependencies="47 60 67 117 118"/>
+    <Output valueReference="46" dependencies="47 60 67 117 118"/>
+    <Output valueReference="47" dependencies="47"/>
+    <Output valueReference="48" dependencies="31 47"/>
+    <Output valueReference="49"/>
+    <Output valueReference="50"/>
+    <Output valueReference="51" dependencies="53 74 81 121 122"/>
+    <Output valueReference="52" dependencies="53 74 81 121 122"/>
+    <Output valueReference="53" dependencies="53"/>
+    <Output valueReference="54" dependencies="32 53"/>
+    <Output valueReference="55"/>
+    <Output valueReference="56"/>
+    <Output valueReference="57" dependencies="37 41 101 102 103 104 105 124 125 126"/>
+    <Output valueReference="58" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <Output valueReference="59" dependencies="60 101"/>
+    <Output valueReference="60" dependencies="60"/>
+    <Output valueReference="61"/>
+    <Output valueReference="62"/>
+    <Output valueReference="63" dependencies="63"/>
+    <Output valueReference="64" dependencies="38 42 101 102 103 104 105 124 125 126"/>
+    <Output valueReference="65" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <Output valueReference="66" dependencies="67 101"/>
+    <Output valueReference="67" dependencies="67"/>
+    <Output valueReference="68"/>
+    <Output valueReference="69"/>
+    <Output valueReference="70" dependencies="70"/>
+    <Output valueReference="71" dependencies="39 43 101 102 103 104 105 124 125 126"/>
+    <Output valueReference="72" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <Output valueReference="73" dependencies="74 101"/>
+    <Output valueReference="74" dependencies="74"/>
+    <Output valueReference="75"/>
+    <Output valueReference="76"/>
+    <Output valueReference="77" dependencies="77"/>
+    <Output valueReference="78" dependencies="40 44 101 102 103 104 105 124 125 126"/>
+    <Output valueReference="79" dependencies="33 34 35 36 37 38 39 40 41 42 43 44 47 53 60 67 74 81 101 102 103 104 105 117 118 121 122 124 125 126"/>
+    <Output valueReference="80" dependencies="81 101"/>
+    <Output valueReference="81" dependencies="81"/>
+    <Output valueReference="82"/>
+    <Output valueReference="83"/>
+    <Output valueReference="84" dependencies="84"/>
+    <Output valueReference="85"/>
+    <Output valueReference="86"/>
+    <Output valueReference="87"/>
+    <Output valueReference="88"/>
+    <Output valueReference="89"/>
+    <Output valueReference="90"/>
+    <Output valueReference="91"/>
+    <Output valueReference="92"/>
+    <Output valueReference="93"/>
+    <Output valueReference="94"/>
+    <Output valueReference="95"/>
+    <Output valueReference="96"/>
+    <Output valueReference="97"/>
+    <Output valueReference="98"/>
+    <Output valueReference="99"/>
+    <Output valueReference="100"/>
+    <Output valueReference="101" dependencies="101"/>
+    <Output valueReference="102" dependencies="102"/>
+    <Output valueReference="103" dependencies="103"/>
+    <Output valueReference="104" dependencies="104"/>
+    <Output valueReference="105" dependencies="105"/>
+    <Output valueReference="106"/>
+    <Output valueReference="107" dependencies="107"/>
+    <Output valueReference="108" dependencies="47 53 60 67 74 81 101 124 125 126"/>
+    <Output valueReference="109" dependencies="37 38 39 40 102 103 104 105 117 118 121 122"/>
+    <Output valueReference="110" dependencies="103 104 105"/>
+    <Output valueReference="111" dependencies="127 128"/>
+    <Output valueReference="112" dependencies="112"/>
+    <Output valueReference="113"/>
+    <Output valueReference="114" dependencies="114"/>
+    <Output valueReference="115" dependencies="115"/>
     <ContinuousStateDerivative valueReference="129" dependencies="47"/>
     <ContinuousStateDerivative valueReference="130" dependencies="31 47 60 67 117 118"/>
     <ContinuousStateDerivative valueReference="131" dependencies="47 60 67 117 118"/>

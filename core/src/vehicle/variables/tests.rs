@@ -4,18 +4,19 @@
 use super::*;
 use crate::boundary::Model as _;
 use crate::vehicle::cases::visited;
-use crate::vehicle::probe::{Along, directions};
+use crate::vehicle::probe::directions;
 use crate::vehicle::rhs::DIM;
 use fmu_interface::Access;
 
 /// Relative step of the moves, in units of each direction's scale. Within a mode the
-/// derivatives are at most quadratic in the state and inputs, so any step works; a large
-/// one keeps rounding far below the changes.
+/// derivatives and the outputs are at most quadratic in the state and inputs (but the rail
+/// forces at rest, shared as N / Dk), so any step works; a large one keeps rounding far
+/// below the changes.
 const STEP: f64 = 1e-3;
 
 /// A change counts as a dependency seen when it exceeds this fraction of the largest change
-/// of the same derivative along any direction in any visited state (rounding in a sum
-/// whose terms cancel, kv d d' - kv d d' say, stays below 1e-12 of it).
+/// of the same derivative or output along any direction in any visited state (rounding in a
+/// sum whose terms cancel, kv d d' - kv d d' say, stays below 1e-12 of it).
 const SEEN: f64 = 1e-9;
 
 /// For each row (a derivative or an output) and each direction: whether the row moved at all
@@ -88,8 +89,8 @@ fn check(
     }
 }
 
-/// The declared dependencies the seven cases cannot show, with the reason: each holds in a
-/// mode or for parameters the cases do not visit.
+/// The declared dependencies of derivatives and outputs the seven cases cannot show, with the
+/// reason: each holds in a mode or for parameters or a track the cases do not visit.
 const UNSEEN: &[(&str, &[&str])] = &[
     // delta' = (c13 q3 - c12 q2 + b13 (w1 - w3) - b12 (w1 - w2)) / (b12 + b13): w1 cancels
     // with equal branch damping, as in every case.
@@ -113,6 +114,10 @@ const UNSEEN: &[(&str, &[&str])] = &[
     ("der(A3.W_slip)", &["x"]),
     ("der(B3.W_slip)", &["x"]),
     ("der(W_rail)", &["A3.zr"]),
+    // For the same reason a right wheel's load takes neither x nor v (the profile's slope
+    // times v is its rail's rate).
+    ("A3.P", &["x", "v"]),
+    ("B3.P", &["x", "v"]),
 ];
 
 fn unseen(name: &str) -> &'static [&'static str] {
@@ -155,16 +160,38 @@ fn the_derivatives_depend_on_what_they_declare() {
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 
-/// Every Real output's `depends_on` is exactly the inputs it moved with in the visited
-/// modes (the direct feedthrough; the states, the outputs' other knowns in model exchange,
-/// are not listed yet: docs/vehicle.md section 11).
+/// The Real outputs declared on all knowns: what the run so far gives, not the present
+/// state and inputs.
+const HISTORY: &[&str] = &[
+    // The running maxima and minima over the internal solution.
+    "A.M12_peak",
+    "A.M13_peak",
+    "B.M12_peak",
+    "B.M13_peak",
+    "A2.P_peak",
+    "A2.P_min",
+    "A3.P_peak",
+    "A3.P_min",
+    "B2.P_peak",
+    "B2.P_min",
+    "B3.P_peak",
+    "B3.P_min",
+    // The track spring energy released at the lift-offs so far, less that taken up at the
+    // touch-downs: the event loop's tally.
+    "E_released",
+];
+
+/// Every Real output's `depends_on` is exactly the states and inputs it changes with in the
+/// modes the seven cases visit (as the derivatives'), but the few of [`UNSEEN`]; those of
+/// [`HISTORY`], and they only, are declared on all knowns, with nothing in `depends_on`, and
+/// move with none of them; so are the modes, contacts, counters and the rest flag (discrete
+/// states of the event loop). Measured: a dependency changes its output by 4.7e-6 of the
+/// output's largest change at least (B2.F along A3.zr_rate); no output moves along an
+/// undeclared direction, not even by rounding.
 #[test]
-fn the_outputs_depend_on_the_inputs_they_declare() {
-    let inputs: Vec<_> = directions()
-        .into_iter()
-        .filter(|d| matches!(d.along, Along::Input(..)))
-        .collect();
-    let names: Vec<_> = inputs.iter().map(|d| d.name).collect();
+fn the_outputs_depend_on_what_they_declare() {
+    let dirs = directions();
+    let names: Vec<_> = dirs.iter().map(|d| d.name).collect();
     let outputs: Vec<(usize, &V)> = RAILVEHICLE
         .variables
         .iter()
@@ -173,19 +200,11 @@ fn the_outputs_depend_on_the_inputs_they_declare() {
             _ => None,
         })
         .collect();
-    let mut pattern = Pattern::new(outputs.len(), inputs.len());
+    let mut pattern = Pattern::new(outputs.len(), dirs.len());
     for (_, v) in visited() {
         let at = v.reals();
-        for (c, d) in inputs.iter().enumerate() {
-            let moved = |h: f64| {
-                let mut w = v.clone();
-                let Along::Input(slot, scale) = d.along else {
-                    unreachable!()
-                };
-                *slot(&mut w.ramp.value) += h * scale;
-                w.reals()
-            };
-            let (plus, minus) = (moved(STEP), moved(-STEP));
+        for (c, d) in dirs.iter().enumerate() {
+            let (plus, minus) = (d.moved(v, STEP).reals(), d.moved(v, -STEP).reals());
             for (row, &(s, _)) in outputs.iter().enumerate() {
                 pattern.add(row, c, at[s], plus[s], minus[s]);
             }
@@ -193,13 +212,39 @@ fn the_outputs_depend_on_the_inputs_they_declare() {
     }
     let mut wrong = Vec::new();
     for (row, (_, v)) in outputs.iter().enumerate() {
-        check(
-            v.name,
-            v.depends_on,
-            pattern.of(row, &names),
-            &[],
-            &mut wrong,
+        if v.on_all_knowns {
+            let (moved, _) = pattern.of(row, &names);
+            if !(HISTORY.contains(&v.name) && v.depends_on.is_empty() && moved.is_empty()) {
+                wrong.push(format!("{}: on all knowns, moved with {moved:?}", v.name));
+            }
+        } else {
+            check(
+                v.name,
+                v.depends_on,
+                pattern.of(row, &names),
+                unseen(v.name),
+                &mut wrong,
+            );
+        }
+    }
+    let on_all: Vec<_> = outputs
+        .iter()
+        .filter(|(_, v)| v.on_all_knowns)
+        .map(|(_, v)| v.name)
+        .collect();
+    if on_all != HISTORY {
+        wrong.push(format!(
+            "on all knowns: {on_all:?}, the history outputs {HISTORY:?}"
+        ));
+    }
+    for v in RAILVEHICLE.variables {
+        let discrete = matches!(
+            v.access,
+            Access::IntegerOutput(_) | Access::BooleanOutput(_)
         );
+        if discrete && !v.on_all_knowns {
+            wrong.push(format!("{}: a discrete output, not on all knowns", v.name));
+        }
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
