@@ -411,20 +411,11 @@ pub(super) fn settle(
     Err(RunError::Chattering { time: t })
 }
 
-/// The fraction of the requested tolerance the step-size control works to (down to the
-/// smallest tolerance the settings allow, 1e-13). Where the error control alone sets the
-/// step ([`affine`]) the steps are long and the outputs and event times come from the
-/// dense output between their ends (4th order); at a tenth of the tolerance every case of
-/// docs/vehicle.md section 9 is at least as accurate as with the 2 ms bound everywhere at the
-/// full tolerance (BENCHMARKS.md, "RailVehicle").
-const CONTROL: f64 = 0.1;
-
-/// Error weights for the requested relative tolerance `requested`: the dynamic states
-/// controlled with absolute tolerances rtol times a scale (twists 0.01 rad, speeds 1, frame
-/// 1 mm and 1 cm/s), rtol = [`CONTROL`] `requested`; angles, the position and the energy
-/// integrals are quadratures and left out.
-pub(super) fn tolerance(requested: f64) -> Tolerance<DIM> {
-    let rtol = (CONTROL * requested).max(1e-13).min(requested);
+/// Error weights for the relative tolerance `rtol` (the requested one, as INTERFACE.md has
+/// it, and as RailDrive's): the dynamic states controlled with absolute tolerances rtol times
+/// a scale (twists 0.01 rad, speeds 1, frame 1 mm and 1 cm/s); angles, the position and the
+/// energy integrals are quadratures and left out.
+pub(super) fn tolerance(rtol: f64) -> Tolerance<DIM> {
     let mut atol = [0.0; DIM];
     let mut controlled = [false; DIM];
     let mut set = |i: usize, scale: f64| {

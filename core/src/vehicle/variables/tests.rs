@@ -96,9 +96,6 @@ const UNSEEN: &[(&str, &[&str])] = &[
     // with equal branch damping, as in every case.
     ("der(A.delta)", &["A.w1"]),
     ("der(B.delta)", &["B.w1"]),
-    // The differential's branches take the twists through delta'; with equal branches the
-    // power's part is 2 b (de2 - de3) ddelta'/dq = 0 while q2 = q3, as throughout the cases.
-    ("der(E_damping_shafts)", &["A.q2", "A.q3", "B.q2", "B.q3"]),
     // The heave takes the traction's pitch moment only with cx != 0 (z'' = G.q'' - cx sx''
     // - cy sy''): in offcentre_differential, where only the right wheels slip.
     ("der(z_rate)", &["A2.f0", "B2.f0"]),
