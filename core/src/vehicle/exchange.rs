@@ -19,7 +19,7 @@ const SIMULTANEOUS: f64 = 1e-9;
 impl Vehicle {
     /// f(t, y) in the current modes with the inputs `ramp` (the present's by default).
     pub(super) fn rates(&self, y: &Vector, ramp: InputRamp<VehicleInputs>) -> Vector {
-        let seg = super::model::segment(&self.fixed, self.mode, self.axle, self.t_in, ramp);
+        let seg = super::model::segment(&self.fixed, self.mode, self.axle, self.t_in, &ramp);
         let mut f = [0.0; DIM];
         seg.eval(self.t, y, &mut f);
         f

@@ -58,7 +58,7 @@ impl Key {
             mode: seg.mode,
             axle: seg.axle,
             t_in: seg.t0,
-            ramp: seg.inputs,
+            ramp: *seg.inputs,
         }
     }
 

@@ -96,7 +96,7 @@ pub(super) fn segment<'a>(
     mode: VehicleMode,
     axle: [isize; 2],
     t_in: f64,
-    ramp: VehicleRamp,
+    ramp: &'a VehicleRamp,
 ) -> Segment<'a> {
     Segment {
         drives: &fixed.drives,
@@ -213,9 +213,9 @@ impl Vehicle {
             text: None,
             rule: rule.into(),
         };
-        let (y, mode, axle) = static_start(&segment(&fixed, placeholder, [-1; 2], t0, ramp))
+        let (y, mode, axle) = static_start(&segment(&fixed, placeholder, [-1; 2], t0, &ramp))
             .map_err(|e| at_start(e.to_string()))?;
-        let ev = segment(&fixed, mode, axle, t0, ramp).evaluate(t0, &y);
+        let ev = segment(&fixed, mode, axle, t0, &ramp).evaluate(t0, &y);
         let start_potential = fixed
             .frame
             .potential(&[y[ix::Q], y[ix::Q + 1], y[ix::Q + 2]]);
@@ -251,7 +251,7 @@ impl Vehicle {
 
     /// The segment of the present mode, axle intervals and inputs.
     pub(super) fn segment(&self) -> Segment<'_> {
-        segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp)
+        segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp)
     }
 
     /// The equations at the present.
@@ -280,7 +280,7 @@ impl Vehicle {
             if t < t_end || (t == t_end && self.seg_event.is_none()) {
                 self.serve(t);
                 let (seg, y) = (
-                    segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+                    segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp),
                     self.y,
                 );
                 let ev = self.end.evaluate(&seg, t, &y);
@@ -353,7 +353,7 @@ impl Vehicle {
         on_event: &mut dyn FnMut(&ModeChange),
     ) -> Result<(), AdvanceError> {
         self.burst.count(self.t)?;
-        let mut seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
+        let mut seg = segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp);
         let result = settle(
             &mut seg,
             fired,
@@ -393,7 +393,7 @@ impl Vehicle {
         self.seg_event = None;
         self.ctrl = None;
         let (seg, y) = (
-            segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp),
+            segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp),
             self.y,
         );
         let ev = seg.evaluate(self.t, &y);
@@ -408,7 +408,7 @@ impl Vehicle {
         let (ctrl, result) = self.attempt_step(steps);
         self.ctrl = Some(ctrl);
         let (dense, crossing, samples, end) = result?;
-        let seg = segment(&self.fixed, self.mode, self.axle, self.t_in, self.ramp);
+        let seg = segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp);
         self.end.keep(&seg, dense.t1(), &dense.end(), end);
         self.seg = dense;
         self.seg_end = 1.0;

@@ -103,9 +103,10 @@ pub struct Segment<'a> {
     pub mode: VehicleMode,
     /// The track interval of the front and the rear axle.
     pub axle: [isize; 2],
-    /// The inputs, u(t) = value + slope (t - t0).
+    /// The inputs, u(t) = value + slope (t - t0) (borrowed: a segment is made for every
+    /// evaluation at the present, and the ramp is the largest part of it).
     pub t0: f64,
-    pub inputs: InputRamp<VehicleInputs>,
+    pub inputs: &'a InputRamp<VehicleInputs>,
 }
 
 /// Everything the equations give at one instant.

@@ -52,14 +52,26 @@ fn case(twist: f64, v: f64) -> Case {
     }
 }
 
+/// Inputs that hold the static friction coefficients `f0` and nothing else.
+fn friction(f0: [f64; 4]) -> InputRamp<VehicleInputs> {
+    let zero = VehicleInputs {
+        tau_ext: [0.0; 2],
+        f0: [0.0; 4],
+        zr: [0.0; 4],
+        zr_rate: [0.0; 4],
+    };
+    InputRamp {
+        value: VehicleInputs { f0, ..zero },
+        slope: zero,
+    }
+}
+
 impl Case {
-    fn segment(&self, mode: VehicleMode, f0: [f64; 4]) -> Segment<'_> {
-        let zero = VehicleInputs {
-            tau_ext: [0.0; 2],
-            f0: [0.0; 4],
-            zr: [0.0; 4],
-            zr_rate: [0.0; 4],
-        };
+    fn segment<'a>(
+        &'a self,
+        mode: VehicleMode,
+        inputs: &'a InputRamp<VehicleInputs>,
+    ) -> Segment<'a> {
         Segment {
             drives: &self.drives,
             frame: &self.frame,
@@ -68,10 +80,7 @@ impl Case {
             mode,
             axle: [-1, -1],
             t0: 0.0,
-            inputs: InputRamp {
-                value: VehicleInputs { f0, ..zero },
-                slope: zero,
-            },
+            inputs,
         }
     }
 }
@@ -91,7 +100,8 @@ fn a_drive_beyond_the_rolling_capacity_moves_off() {
         wheels: [HELD; 4],
         veh: 0,
     };
-    let seg = c.segment(rest, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let seg = c.segment(rest, &inputs);
     let h = functions(&seg, rest, &c.y);
     assert!(h[VEHICLE] < 0.0, "the rest holds: {}", h[VEHICLE]);
     let mode = decide(&seg, Some(Fired::of_slot(&rest, VEHICLE)), 0.0, &c.y).unwrap();
@@ -116,7 +126,8 @@ fn a_slip_that_pushes_another_wheel_past_its_limit_is_one_decision() {
         wheels: [ROLLING; 4],
         veh: 1,
     };
-    let probe = c.segment(rolling, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let probe = c.segment(rolling, &inputs);
     let ev = probe.evaluate(0.0, &c.y);
     let (force, load) = (ev.forces.f[0], ev.support.loads[0]);
     assert!(force > 5e4, "a large traction on the left wheels: {force}");
@@ -128,7 +139,8 @@ fn a_slip_that_pushes_another_wheel_past_its_limit_is_one_decision() {
             (force + inside) / load,
             0.25,
         ];
-        let seg = c.segment(rolling, f0);
+        let inputs = friction(f0);
+        let seg = c.segment(rolling, &inputs);
         let h = functions(&seg, rolling, &c.y);
         assert!(
             h[1] < 0.0 && h[2 * PER_WHEEL + 1] > 0.0,
@@ -161,7 +173,8 @@ fn contacts_change_first() {
         wheels: [ROLLING; 4],
         veh: 1,
     };
-    let seg = c.segment(rolling, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let seg = c.segment(rolling, &inputs);
     let mode = decide(&seg, Some(Fired::Lift(1)), 0.0, &c.y).unwrap();
     let lifted = WheelMode {
         on: false,
@@ -175,7 +188,8 @@ fn contacts_change_first() {
         wheels: [ROLLING, lifted, ROLLING, ROLLING],
         veh: 1,
     };
-    let seg = c.segment(up, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let seg = c.segment(up, &inputs);
     let mode = decide(&seg, Some(Fired::Touch(1)), 0.0, &c.y).unwrap();
     assert_eq!(
         mode.wheels[1],
@@ -255,7 +269,8 @@ fn projection_puts_the_decided_zeros_exactly_at_zero() {
         ],
         veh: 0,
     };
-    let seg = c.segment(moving, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let seg = c.segment(moving, &inputs);
     let mut y = c.y;
     project(&seg, &moving, &rest, Some(Fired::Speed), &mut y);
     assert_eq!(y[ix::V], 0.0);
@@ -274,7 +289,8 @@ fn projection_puts_the_decided_zeros_exactly_at_zero() {
         wheels: [skid_held, ROLLING, ROLLING, ROLLING],
         veh: 1,
     };
-    let seg = c.segment(moving, [0.25; 4]);
+    let inputs = friction([0.25; 4]);
+    let seg = c.segment(moving, &inputs);
     let mut y = c.y;
     project(&seg, &moving, &new, Some(Fired::SlipZero(3)), &mut y);
     assert_eq!(y[ix::V], 2.0);

@@ -107,7 +107,7 @@ fn energy_balances_in_one_mode() {
         },
         axle: [0, 0],
         t0: 0.0,
-        inputs: InputRamp {
+        inputs: &InputRamp {
             value: start_inputs(),
             slope,
         },
@@ -171,7 +171,7 @@ fn each_group_moves_as_the_drive() {
         },
         axle: [-1, -1],
         t0: 0.0,
-        inputs: InputRamp {
+        inputs: &InputRamp {
             value: start_inputs(),
             slope: VehicleInputs {
                 tau_ext: [0.0; 2],

@@ -56,7 +56,7 @@ fn at_rest(fp: FrameParams, track: &Track, twist: f64) -> [f64; COUNT] {
         },
         axle: [track.interval(fp.a, 1), track.interval(-fp.a, 1)],
         t0: 0.0,
-        inputs: inputs(),
+        inputs: &inputs(),
     };
     switching(&seg, &y, &seg.evaluate(0.0, &y))
 }
@@ -158,7 +158,7 @@ fn wheel_functions_follow_their_state() {
         },
         axle: [-1, -1],
         t0: 0.0,
-        inputs: inputs(),
+        inputs: &inputs(),
     };
     let ev = seg.evaluate(0.0, &y);
     let h = switching(&seg, &y, &ev);
