@@ -26,7 +26,7 @@ pub trait Model:
 {
     /// The real signals at one instant; [`fmu_interface::Access::Output`] and `Local` index
     /// into them.
-    type Reals: AsRef<[f64]>;
+    type Reals: AsRef<[f64]> + Clone + fmt::Debug;
     /// What the model reports as it happens inside an advance (logged under `logEvents`).
     type Event: fmt::Display;
 

@@ -2,6 +2,7 @@
 //! `fmi2GetFMUstate` copies and `fmi2SerializeFMUstate` writes; and its life cycle (set-up,
 //! initialization, steps, termination) as safe Rust.
 
+use super::live::Live;
 use super::phase::Phase;
 use super::{Error, Outcome, Result};
 use crate::boundary::{AdvanceError, InputRamp, Model, Reached, Settings};
@@ -65,7 +66,7 @@ pub struct FmuState<M: Model> {
     /// The inputs at the current time and their first derivatives: the ramp every step uses.
     pub ramp: InputRamp<M::Inputs>,
     /// The simulated model, from `fmi2ExitInitializationMode` on.
-    pub model: Option<M>,
+    pub model: Live<M>,
     pub failure: Option<Failure>,
     /// Co-simulation or model exchange: which state machine the phase follows.
     pub interface: Interface,
@@ -87,17 +88,16 @@ impl<M: Model> Default for FmuState<M> {
                 value: (m.default_inputs)(),
                 slope: M::ZERO_SLOPE,
             },
-            model: None,
+            model: Live::default(),
             failure: None,
             interface: Interface::CoSimulation,
         }
     }
 }
 
-/// The first output or local of `model` whose value is not finite, with the value. All real
-/// signals are computed in one pass; the table is searched only for a name.
-pub fn non_finite_output<M: Model>(model: &M) -> Option<(&'static str, f64)> {
-    let reals = model.reals();
+/// The first output or local among the real signals `reals` of a model `M` whose value is
+/// not finite, with the value; the table is searched only for a name.
+pub fn non_finite_output<M: Model>(reals: &M::Reals) -> Option<(&'static str, f64)> {
     let (signal, x) = reals
         .as_ref()
         .iter()
@@ -227,7 +227,7 @@ impl<M: Model> FmuState<M> {
                 Phase::EventMode
             }
         };
-        self.model = Some(model);
+        self.model = Live::new(Some(model));
         Ok(())
     }
 
@@ -326,8 +326,9 @@ impl<M: Model> FmuState<M> {
         self.ramp.value = model.inputs();
         // A finite state can still give outputs that overflow (E_kinetic = J w^2 / 2, dense
         // output between step ends): they would be garbage, so the step cannot go on either.
+        // (The signals computed here are what the master reads next.)
         let (why, terminal) = match result {
-            Ok(reached) => match non_finite_output(model) {
+            Ok(reached) => match self.model.signals().and_then(non_finite_output::<M>) {
                 None => return Ok((Outcome::Ok, reached)),
                 Some((name, x)) => (
                     format!("output {name} = {x} is not finite (overflow)"),
@@ -350,7 +351,7 @@ impl<M: Model> FmuState<M> {
             Outcome::Discard(format!(
                 "the step to {} stopped at t = {}: {why}; {next}",
                 Num(target),
-                Num(model.time())
+                Num(self.time())
             )),
             Reached::Target,
         ))

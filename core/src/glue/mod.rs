@@ -7,6 +7,7 @@
 //!   phases it is allowed in (`phase`), with panics caught at the boundary; the macro
 //!   [`export_fmi2!`](crate::export_fmi2) exports them for one model under their C names.
 //! - `fmu_state`: what an instance simulates (the FMU state), and its life cycle.
+//! - `live`: the model of an instance, with its outputs computed once per state.
 //! - `exchange`: the model-exchange operations of the FMU state (event iteration, states,
 //!   derivatives, event indicators, directional derivatives).
 //! - `values`: getting and setting variables by value reference, through the model's
@@ -19,6 +20,7 @@ mod exchange;
 pub mod exports;
 pub mod fmi3;
 mod fmu_state;
+mod live;
 mod logger;
 mod phase;
 mod registry;

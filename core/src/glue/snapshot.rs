@@ -168,7 +168,7 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
             Phase::EventMode | Phase::ContinuousTimeMode | Phase::Terminated
         ),
     };
-    match &s.model {
+    match s.model.as_ref() {
         Some(model) if initialized => {
             // The model's check covers its parameters (the costly part: the solvability of
             // the constraints), so the instance's, equal to them, need no second one.
@@ -211,6 +211,7 @@ fn validate<M: Model>(version: Version, s: &FmuState<M>) -> std::result::Result<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::glue::live::Live;
     use crate::model::{Drive, Settings};
 
     type FmuState = super::FmuState<Drive>;
@@ -279,7 +280,8 @@ mod tests {
             ..s.settings()
         };
         let drive = s.model.as_ref().unwrap();
-        s.model = Some(Drive::new(s.params, drive.inputs(), unbounded, 0.0, None).unwrap());
+        let other = Drive::new(s.params, drive.inputs(), unbounded, 0.0, None).unwrap();
+        s.model = Live::new(Some(other));
         refused(&encode(&s).unwrap(), "solver settings");
     }
 

@@ -65,7 +65,7 @@ impl<M: Model> FmuState<M> {
     /// made from the values set so far, and not kept. (No `Cow` here: moving one copies a
     /// whole model on every call.)
     pub(super) fn with_model<R>(&self, f: impl FnOnce(&M) -> Result<R>) -> Result<R> {
-        match &self.model {
+        match self.model.as_ref() {
             Some(model) => f(model),
             None => f(&self
                 .initial_model()
@@ -76,7 +76,7 @@ impl<M: Model> FmuState<M> {
     /// Makes `ramp` the instance's input ramp; a running model takes it at once, so that
     /// outputs with direct feedthrough show it before the next step.
     fn apply_ramp(&mut self, ramp: InputRamp<M::Inputs>) -> Result<()> {
-        if let Some(model) = &mut self.model {
+        if let Some(model) = self.model.as_mut() {
             model
                 .set_inputs(&ramp)
                 .map_err(|e| Error(format!("input {e}")))?;
@@ -115,15 +115,17 @@ impl<M: Model> FmuState<M> {
     /// Reals; a value that is not finite (an output of a simulation that overflowed, after
     /// fmi2DoStep returned fmi2Discard) is an error, never a value.
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
-        // A master reads many outputs at once: all of them are computed in one pass, once.
-        let signals = OnceCell::new();
+        // A master reads many outputs at once: all of them are computed in one pass, once
+        // per state of a running model (`Live`), once per call in initialization mode.
+        let made = OnceCell::new();
         let derivatives = OnceCell::new();
         self.get(vrs, out, FmiType::Real, |s, access, model| match access {
             Access::Parameter(f) => (f.get)(&s.params),
             Access::Input(f) => (f.get)(&s.ramp.value),
-            Access::Output(i) | Access::Local(i) => {
-                signals.get_or_init(|| computed(model).reals()).as_ref()[*i]
-            }
+            Access::Output(i) | Access::Local(i) => match s.model.signals() {
+                Some(signals) => signals.as_ref()[*i],
+                None => made.get_or_init(|| computed(model).reals()).as_ref()[*i],
+            },
             Access::State(i) => computed(model).continuous_states()[*i],
             Access::Derivative { state, .. } => derivatives
                 .get_or_init(|| {
