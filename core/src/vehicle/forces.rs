@@ -41,10 +41,25 @@ impl WheelMode {
 
 /// The contact modes of the four wheels (A2, A3, B2, B3) and the vehicle's direction of
 /// travel (`veh`: 0 at rest).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Eq, Serialize, Deserialize)]
 pub struct VehicleMode {
     pub wheels: [WheelMode; 4],
     pub veh: i8,
+}
+
+/// Field by field as a derived comparison, but without an early exit (a kept evaluation's
+/// key compares the mode at every output read).
+impl PartialEq for VehicleMode {
+    fn eq(&self, other: &VehicleMode) -> bool {
+        let VehicleMode { wheels, veh } = self;
+        wheels
+            .iter()
+            .zip(&other.wheels)
+            .fold(*veh == other.veh, |all, (a, b)| {
+                let WheelMode { on, c, s } = a;
+                all & (*on == b.on) & (*c == b.c) & (*s == b.s)
+            })
+    }
 }
 
 /// What the wheels' running gear needs from the parameters: the vehicle's mass, each wheel's

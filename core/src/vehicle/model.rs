@@ -279,12 +279,9 @@ impl Vehicle {
             let t_end = self.seg_t_end();
             if t < t_end || (t == t_end && self.seg_event.is_none()) {
                 self.serve(t);
-                let (seg, y) = (
-                    segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp),
-                    self.y,
-                );
-                let ev = self.end.evaluate(&seg, t, &y);
-                self.present.keep(&seg, t, &y, ev);
+                let seg = segment(&self.fixed, self.mode, self.axle, self.t_in, &self.ramp);
+                let ev = self.end.evaluate(&seg, t, &self.y);
+                self.present.keep(&seg, t, &self.y, ev);
                 return Ok(Reached::Target);
             }
             self.peaks.close(self.seg_end);

@@ -64,12 +64,31 @@ pub fn speed_index(j: usize) -> usize {
 /// friction coefficient, the rail-height offset (m) and the rate of that offset (m/s) that
 /// an importer gives where it cannot give input derivatives (model exchange; docs/vehicle.md
 /// section 2: the rails' rate is zr_rate plus the input derivative of zr).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct VehicleInputs {
     pub tau_ext: [f64; 2],
     pub f0: [f64; 4],
     pub zr: [f64; 4],
     pub zr_rate: [f64; 4],
+}
+
+/// Equal as numbers, field by field as a derived comparison, but without an early exit (a
+/// few vector instructions: every advance compares the ramp it is given with its own). The
+/// destructuring names every field, so that one added cannot be left out.
+impl PartialEq for VehicleInputs {
+    fn eq(&self, other: &VehicleInputs) -> bool {
+        let VehicleInputs {
+            tau_ext,
+            f0,
+            zr,
+            zr_rate,
+        } = self;
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).fold(true, |all, (x, y)| all & (x == y));
+        same(tau_ext, &other.tau_ext)
+            & same(f0, &other.f0)
+            & same(zr, &other.zr)
+            & same(zr_rate, &other.zr_rate)
+    }
 }
 
 impl VehicleInputs {
