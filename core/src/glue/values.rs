@@ -503,6 +503,34 @@ mod tests {
         assert!(e.contains("not an input"), "{e}");
     }
 
+    /// The outputs a step computed and kept (`Live`) are not what a read after a change of
+    /// the inputs gets: M_motor = a - b w1 + tau_ext feeds tau_ext through.
+    #[test]
+    fn an_output_read_after_an_input_set_shows_the_input() {
+        let mut s = initializing();
+        s.exit_initialization_mode().unwrap();
+        s.do_step(0.0, 0.5, &mut |_| {}).unwrap();
+        let (m, tau) = (vr("M_motor"), vr("tau_ext"));
+        let mut before = [0.0];
+        s.get_reals(&[m], &mut before).unwrap();
+        s.set_reals(&[tau], &[1000.0]).unwrap();
+        let mut after = [0.0];
+        s.get_reals(&[m], &mut after).unwrap();
+        assert_eq!(after[0] - before[0], 1000.0, "{before:?} -> {after:?}");
+        s.do_step(0.5, 0.5, &mut |_| {}).unwrap();
+        let mut fresh = [0.0];
+        s.get_reals(&[m], &mut fresh).unwrap();
+        let Access::Output(signal) = VARIABLES[m as usize].access else {
+            unreachable!("M_motor is an output")
+        };
+        let model = s.model.as_ref().unwrap();
+        assert_eq!(
+            fresh[0],
+            model.reals().as_ref()[signal],
+            "the new state's, after a step"
+        );
+    }
+
     #[test]
     fn outputs_in_initialization_mode_need_valid_parameters() {
         let mut s = initializing();
