@@ -65,8 +65,9 @@ impl PartialEq for VehicleMode {
 /// What the wheels' running gear needs from the parameters: the vehicle's mass, each wheel's
 /// radius and inertia, the rolling-resistance length k and fk_ratio (shared by both groups),
 /// and what [`forces`] divides by, inverted once (a division costs as much as a dozen
-/// multiplications, and the forces are evaluated at every stage of every step).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// multiplications, and the forces are evaluated at every stage of every step). Derived
+/// from the parameters only ([`RunningGear::new`]): an FMU state holds the parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunningGear {
     pub mass: f64,
     pub radius: [f64; 4],
